@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.25)
+project(sptune VERSION 0.1.0
+        DESCRIPTION "Robust controller design for Stewart platforms by multi-objective evolutionary optimisation"
+        LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SPTUNE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SPTUNE_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(SPTUNE_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+
+include(GNUInstallDirs)
+include(cmake/Warnings.cmake)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(NLopt REQUIRED)
+find_package(SUNDIALS REQUIRED COMPONENTS cvode)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(CLI11 REQUIRED)
+
+if(SPTUNE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Headers are included from the repository root ("lib/model/kinematics.hpp",
+# "ga/nsga2.hpp"), so every include says which layer it comes from.
+set(SPTUNE_INCLUDE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_subdirectory(lib)
+add_subdirectory(ga)
+add_subdirectory(optim)
+add_subdirectory(cli)
+
+if(SPTUNE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SPTUNE_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  else()
+    message(STATUS "Google Benchmark not found: bench/ is skipped")
+  endif()
+endif()
+
+# --- install + exported CMake package sptune:: ---------------------------------
+include(CMakePackageConfigHelpers)
+install(DIRECTORY lib ga optim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sptune
+        FILES_MATCHING PATTERN "*.hpp")
+install(EXPORT sptuneTargets NAMESPACE sptune:: FILE sptuneTargets.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sptune)
+configure_package_config_file(cmake/sptuneConfig.cmake.in
+        ${CMAKE_CURRENT_BINARY_DIR}/sptuneConfig.cmake
+        INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sptune)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/sptuneConfigVersion.cmake
+        COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sptuneConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/sptuneConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sptune)
+install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/sptune OPTIONAL)

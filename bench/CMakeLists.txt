@@ -1,0 +1,13 @@
+# Google Benchmark programs (build the release preset; run them by hand:
+# build/release/bench/<name>). Speed is reported here, never in tests.
+function(sptune_add_bench name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark)
+  sptune_warnings(${name})
+endfunction()
+
+sptune_add_bench(kinematics_bench SOURCES kinematics_bench.cpp LIBS sptune_core)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ga/CMakeLists.txt)
+  add_subdirectory(ga)
+endif()

@@ -1,0 +1,13 @@
+# The `sptune` command-line program: thin subcommands over the libraries.
+add_executable(sptune
+  main.cpp
+  cli_input.cpp
+  summary_command.cpp
+  validate_command.cpp
+  model_command.cpp
+  fk_command.cpp
+  schema_command.cpp
+)
+target_link_libraries(sptune PRIVATE sptune_optim sptune_core CLI11::CLI11)
+sptune_warnings(sptune)
+install(TARGETS sptune RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

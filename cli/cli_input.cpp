@@ -1,0 +1,26 @@
+#include "cli/cli_input.hpp"
+
+#include <iostream>
+#include <iterator>
+
+#include "lib/scenario/scenario_file.hpp"
+
+namespace sptune::cli {
+
+ScenarioSpec load_scenario_or_default(const std::string& path) {
+  return path.empty() ? default_scenario() : load_scenario_file(path);
+}
+
+nlohmann::json read_json_input(const std::string& path, std::string& source) {
+  if (!path.empty() && path != "-") {
+    source = path;
+    return read_json_file(path);
+  }
+  source = "<stdin>";
+  const std::string text((std::istreambuf_iterator<char>(std::cin)), std::istreambuf_iterator<char>());
+  return parse_json_text(text, source);
+}
+
+void print_json(const nlohmann::json& doc) { std::cout << doc.dump(2) << '\n'; }
+
+}  // namespace sptune::cli

@@ -1,0 +1,24 @@
+#pragma once
+// Each subcommand registers itself on the app; the callbacks parse, call the
+// library and print. Input errors propagate as sptune::InputError to main().
+#include <CLI/CLI.hpp>
+
+namespace sptune::cli {
+
+// Options every subcommand sees, and the exit status a command may set when a
+// computation fails (1) without the input being wrong.
+struct GlobalOptions {
+  bool quiet = false;
+  int exit_status = 0;
+};
+
+void add_summary_command(CLI::App& app, GlobalOptions& global);
+void add_validate_command(CLI::App& app, GlobalOptions& global);
+void add_model_command(CLI::App& app, GlobalOptions& global);
+void add_fk_command(CLI::App& app, GlobalOptions& global);
+void add_schema_command(CLI::App& app, GlobalOptions& global);
+
+// The default action when no subcommand is given.
+void run_default(GlobalOptions& global);
+
+}  // namespace sptune::cli

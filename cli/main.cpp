@@ -1,0 +1,39 @@
+// sptune: robust controller design for Stewart platforms.
+// Exit status: 0 success, 1 a computation failed (reported), 2 bad input.
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "lib/config/input_error.hpp"
+#include "lib/version.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"sptune: design robust controllers for Stewart platform manipulators"};
+  app.set_version_flag("--version", std::string("sptune ") + sptune::kVersion);
+  sptune::cli::GlobalOptions global;
+  app.add_flag("-q,--quiet", global.quiet, "print less on stderr");
+  app.require_subcommand(0, 1);
+  app.fallthrough();
+
+  sptune::cli::add_summary_command(app, global);
+  sptune::cli::add_validate_command(app, global);
+  sptune::cli::add_model_command(app, global);
+  sptune::cli::add_fk_command(app, global);
+  sptune::cli::add_schema_command(app, global);
+
+  try {
+    app.parse(argc, argv);
+    if (app.get_subcommands().empty()) sptune::cli::run_default(global);
+  } catch (const CLI::Success& e) {  // --help, --version
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  } catch (const sptune::InputError& e) {
+    std::cerr << "sptune: error: " << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "sptune: internal error: " << e.what() << '\n';
+    return 1;
+  }
+  return global.exit_status;
+}

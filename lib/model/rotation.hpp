@@ -1,0 +1,14 @@
+#pragma once
+// ZYX Euler angles of the pose, R = Rz(gamma) * Ry(beta) * Rx(alpha) (thesis (1.3)).
+#include "lib/model/types.hpp"
+
+namespace sptune {
+
+Mat3 rotation_zyx(double alpha, double beta, double gamma);
+
+// E(alpha, beta, gamma) maps Euler-angle rates to the platform's angular
+// velocity in the base frame: omega = E * [alpha_dot, beta_dot, gamma_dot].
+// Columns: Rz*Ry*e_x, Rz*e_y, e_z.
+Mat3 euler_rate_map(double alpha, double beta, double gamma);
+
+}  // namespace sptune

@@ -1,0 +1,27 @@
+#pragma once
+// Reading scenarios from files, text, or the embedded default (the thesis
+// platform, scenarios/thesis/platform.json compiled into the binary).
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+
+#include "lib/scenario/scenario_spec.hpp"
+
+namespace sptune {
+
+// Parses JSON text; syntax errors become InputError naming `source`, line and column.
+nlohmann::json parse_json_text(std::string_view text, const std::string& source);
+nlohmann::json read_json_file(const std::filesystem::path& path);
+
+ScenarioSpec load_scenario(const nlohmann::json& doc, const std::string& source);
+ScenarioSpec load_scenario_file(const std::filesystem::path& path);
+
+// The embedded default scenario and its text.
+std::string_view default_scenario_text();
+ScenarioSpec default_scenario();
+
+// JSON Schema of the scenario format, generated from the field lists.
+nlohmann::json scenario_schema();
+
+}  // namespace sptune

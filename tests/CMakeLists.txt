@@ -1,0 +1,20 @@
+# GoogleTest suite, one executable per area, discovered by ctest.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# sptune_add_test(NAME SOURCES... LIBS libs...)
+function(sptune_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  sptune_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+add_subdirectory(model)
+add_subdirectory(config)
+add_subdirectory(cli)
+add_subdirectory(architecture)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ga/CMakeLists.txt)
+  add_subdirectory(ga)
+endif()

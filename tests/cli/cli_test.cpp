@@ -1,0 +1,199 @@
+// The command line as users meet it: outputs, and a clear message with exit
+// status 2 for every class of bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "lib/version.hpp"
+#include "tests/cli/run_command.hpp"
+
+namespace sptune::test {
+namespace {
+
+using nlohmann::json;
+
+json thesis_scenario() {
+  std::ifstream in(std::string(SPTUNE_SOURCE_DIR) + "/scenarios/thesis/platform.json");
+  return json::parse(in);
+}
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override { dir_ = make_temp_dir("cli"); }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::string write(const std::string& name, const std::string& text) {
+    write_file(dir_ / name, text);
+    return (dir_ / name).string();
+  }
+  // Validates a mutated thesis scenario; expects exit 2 and all `needles` in stderr.
+  void expect_rejected(const json& doc, const std::vector<std::string>& needles) {
+    const std::string path = write("bad.json", doc.dump(2));
+    const CommandResult r = run_sptune("validate " + path);
+    EXPECT_EQ(r.exit_status, 2) << r.err;
+    EXPECT_NE(r.err.find(path), std::string::npos) << "message does not name the file: " << r.err;
+    for (const auto& n : needles) EXPECT_NE(r.err.find(n), std::string::npos) << "missing \"" << n << "\" in: " << r.err;
+    EXPECT_TRUE(r.out.empty());
+  }
+  std::filesystem::path dir_;
+};
+
+TEST_F(CliTest, VersionAndDefaultRun) {
+  const CommandResult v = run_sptune("--version");
+  EXPECT_EQ(v.exit_status, 0);
+  EXPECT_NE(v.out.find(std::string("sptune ") + kVersion), std::string::npos);
+
+  const CommandResult d = run_sptune("");
+  EXPECT_EQ(d.exit_status, 0) << d.err;
+  EXPECT_NE(d.out.find("thesis-platform"), std::string::npos);
+  EXPECT_NE(d.out.find("1.600071"), std::string::npos) << d.out;  // home leg length, see leg_kinematics_test
+  EXPECT_NE(d.out.find("condition number of J"), std::string::npos);
+}
+
+TEST_F(CliTest, ValidateAcceptsThesisPreset) {
+  const CommandResult r = run_sptune("validate " + std::string(SPTUNE_SOURCE_DIR) + "/scenarios/thesis/platform.json");
+  EXPECT_EQ(r.exit_status, 0) << r.err;
+  EXPECT_NE(r.out.find("valid scenario"), std::string::npos);
+}
+
+TEST_F(CliTest, UnknownKeyWithSuggestion) {
+  json d = thesis_scenario();
+  d["platform"]["body"]["masss"] = 3;
+  expect_rejected(d, {"/platform/body", "unknown key \"masss\"", "did you mean \"mass\""});
+  d = thesis_scenario();
+  d["paylod"] = json::object();
+  expect_rejected(d, {"did you mean \"payload\""});
+}
+
+TEST_F(CliTest, WrongType) {
+  json d = thesis_scenario();
+  d["platform"]["body"]["mass"] = "32";
+  expect_rejected(d, {"/platform/body/mass", "expected a number, got a string"});
+  d = thesis_scenario();
+  d["platform"]["home_pose"] = json::array({0, 0, 1.5});
+  expect_rejected(d, {"/platform/home_pose", "array of 6 numbers"});
+}
+
+TEST_F(CliTest, MissingRequiredKey) {
+  json d = thesis_scenario();
+  d["platform"]["legs"].erase("upper");
+  expect_rejected(d, {"/platform/legs", "missing required key \"upper\""});
+}
+
+TEST_F(CliTest, NonFiniteNumber) {
+  // JSON has no NaN/Inf literals; a literal that overflows a double is the way
+  // a non-finite number reaches the parser. (Bounds reject non-finite values
+  // of structs built in code as well, see json_fields_test.)
+  json d = thesis_scenario();
+  std::string text = d.dump();
+  const std::string key = "\"viscous\":50.0";
+  ASSERT_NE(text.find(key), std::string::npos);
+  text.replace(text.find(key), key.size(), "\"viscous\":1e999");
+  const std::string path = write("inf.json", text);
+  const CommandResult r = run_sptune("validate " + path);
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.err.find(path), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("numbers must be finite"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("1e999"), std::string::npos) << r.err;
+}
+
+TEST_F(CliTest, NegativeMass) {
+  json d = thesis_scenario();
+  d["platform"]["body"]["mass"] = -32;
+  expect_rejected(d, {"/platform/body/mass", "must be > 0 kg"});
+  d = thesis_scenario();
+  d["platform"]["legs"]["lower"]["mass"] = -1;
+  expect_rejected(d, {"/platform/legs/lower/mass", "must be >= 0 kg"});
+}
+
+TEST_F(CliTest, BadInertia) {
+  json d = thesis_scenario();
+  d["platform"]["body"]["inertia"][0][1] = 0.5;
+  expect_rejected(d, {"/platform/body/inertia", "symmetric"});
+  d = thesis_scenario();
+  d["platform"]["body"]["inertia"] = json::array({json::array({2, 0, 0}), json::array({0, -2, 0}),
+                                                  json::array({0, 0, 4})});
+  expect_rejected(d, {"/platform/body/inertia", "positive definite"});
+  d = thesis_scenario();
+  d["payload"] = {{"mass", 200}, {"inertia", json::array({json::array({1, 0, 0}), json::array({0, 1, 0}),
+                                                          json::array({0, 0, 0})})}};
+  expect_rejected(d, {"/payload/inertia", "positive definite"});
+}
+
+TEST_F(CliTest, CoincidentJoints) {
+  json d = thesis_scenario();
+  d["platform"]["base_joints"]["angles"][3] = d["platform"]["base_joints"]["angles"][1];
+  expect_rejected(d, {"/platform/base_joints", "joints 2 and 4 coincide"});
+}
+
+TEST_F(CliTest, OutOfRangeWorkspaceAndHome) {
+  json d = thesis_scenario();
+  d["platform"]["home_pose"][2] = 2.5;
+  expect_rejected(d, {"/platform/home_pose", "outside the workspace"});
+  d = thesis_scenario();
+  d["schema_version"] = 7;
+  expect_rejected(d, {"/schema_version", "must be in [1, 1]"});
+}
+
+TEST_F(CliTest, MalformedJsonAndMissingFile) {
+  const std::string path = write("broken.json", "{\n  \"name\": \"x\",\n  \"platform\": {\n}");
+  const CommandResult r = run_sptune("validate " + path);
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.err.find("malformed JSON at line 4"), std::string::npos) << r.err;
+
+  const CommandResult m = run_sptune("validate " + (dir_ / "nope.json").string());
+  EXPECT_EQ(m.exit_status, 2);
+  EXPECT_NE(m.err.find("cannot open"), std::string::npos);
+
+  const CommandResult u = run_sptune("frobnicate");
+  EXPECT_EQ(u.exit_status, 2);
+}
+
+TEST_F(CliTest, ModelPrintsKinematicsFromStdin) {
+  const CommandResult r = run_sptune("model", R"({"pose":[0.01,0,1.6,0,0.05,0],"rate":[0,0,0.1,0,0,0]})");
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const json out = json::parse(r.out);
+  ASSERT_EQ(out["q"].size(), 6u);
+  ASSERT_EQ(out["J"].size(), 6u);
+  // leg_rates = J * rate = 0.1 * column z of J
+  for (int i = 0; i < 6; ++i)
+    EXPECT_NEAR(out["leg_rates"][i].get<double>(), 0.1 * out["J"][i][2].get<double>(), 1e-15);
+  EXPECT_TRUE(out["in_workspace"].get<bool>());
+}
+
+TEST_F(CliTest, ModelRejectsBadRequests) {
+  CommandResult r = run_sptune("model", R"({"pose":[0,0,1.6,0,0]})");
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.err.find("<stdin>: /pose"), std::string::npos) << r.err;
+  r = run_sptune("model", R"({"pose":[0,0,1.6,0,0,0],"speed":[0,0,0,0,0,0]})");
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.err.find("unknown key \"speed\""), std::string::npos);
+  // Platform joint 1 placed on base joint 1: a zero-length leg.
+  r = run_sptune("model", R"({"pose":[0.20985740988301688, 0.2705904774487396, 0, 0, 0, 0]})");
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.err.find("not reachable"), std::string::npos) << r.err;
+}
+
+TEST_F(CliTest, FkRoundTripThroughModel) {
+  const CommandResult m = run_sptune("model", R"({"pose":[0.05,-0.03,1.7,0.1,-0.05,0.08]})");
+  ASSERT_EQ(m.exit_status, 0) << m.err;
+  const json q = json::parse(m.out)["q"];
+  const CommandResult f = run_sptune("fk", json{{"lengths", q}}.dump());
+  ASSERT_EQ(f.exit_status, 0) << f.err;
+  const json out = json::parse(f.out);
+  EXPECT_EQ(out["status"], "converged");
+  const double expected[6] = {0.05, -0.03, 1.7, 0.1, -0.05, 0.08};
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(out["pose"][i].get<double>(), expected[i], 1e-9);
+  EXPECT_LE(out["residual"].get<double>(), 1e-12);
+}
+
+TEST_F(CliTest, FkReportsFailureWithStatus1) {
+  const CommandResult f = run_sptune("fk", R"({"lengths":[1.6,1.6,1.6,1.6,1.6,3.5]})");
+  EXPECT_EQ(f.exit_status, 1) << f.err;
+  const json out = json::parse(f.out);
+  EXPECT_NE(out["status"], "converged");
+}
+
+}  // namespace
+}  // namespace sptune::test

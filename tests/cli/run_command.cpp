@@ -1,0 +1,51 @@
+#include "tests/cli/run_command.hpp"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace sptune::test {
+namespace {
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+std::filesystem::path make_temp_dir(const std::string& tag) {
+  static std::atomic<int> counter{0};
+  auto dir = std::filesystem::temp_directory_path() /
+             ("sptune-test-" + tag + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+void write_file(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
+
+CommandResult run_sptune(const std::string& args, const std::string& input) {
+  const auto dir = make_temp_dir("run");
+  write_file(dir / "stdin", input);
+  const std::string cmd = std::string(SPTUNE_EXE) + " " + args + " < " + (dir / "stdin").string() + " > " +
+                          (dir / "stdout").string() + " 2> " + (dir / "stderr").string();
+  const int raw = std::system(cmd.c_str());
+  CommandResult r;
+  r.exit_status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.out = slurp(dir / "stdout");
+  r.err = slurp(dir / "stderr");
+  std::filesystem::remove_all(dir);
+  return r;
+}
+
+}  // namespace sptune::test

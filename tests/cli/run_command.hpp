@@ -1,0 +1,21 @@
+#pragma once
+// Runs the sptune binary as a user would and captures what it printed.
+#include <filesystem>
+#include <string>
+
+namespace sptune::test {
+
+struct CommandResult {
+  int exit_status = -1;
+  std::string out;
+  std::string err;
+};
+
+// `args` is appended to the binary's path as shell words; `input` goes to stdin.
+CommandResult run_sptune(const std::string& args, const std::string& input = "");
+
+// A fresh folder under the system temp dir, removed by the caller's fixture.
+std::filesystem::path make_temp_dir(const std::string& tag);
+void write_file(const std::filesystem::path& path, const std::string& text);
+
+}  // namespace sptune::test
