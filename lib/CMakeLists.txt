@@ -16,6 +16,9 @@ add_library(sptune_core
   model/platform.cpp
   model/leg_kinematics.cpp
   model/forward_kinematics.cpp
+  model/platform_dynamics.cpp
+  model/disturbance.cpp
+  sim/cvode_integrator.cpp
   scenario/scenario_file.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_default.cpp
 )
@@ -25,7 +28,7 @@ target_include_directories(sptune_core PUBLIC
   $<BUILD_INTERFACE:${SPTUNE_INCLUDE_ROOT}>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sptune>)
-target_link_libraries(sptune_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_link_libraries(sptune_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE SUNDIALS::cvode_shared)
 sptune_warnings(sptune_core)
 install(TARGETS sptune_core EXPORT sptuneTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -24,10 +24,16 @@ class Platform {
   const std::optional<RigidBodySpec>& payload() const { return payload_; }
   const PlatformSpec& spec() const { return spec_; }
 
+  // Platform plus payload as one rigid body: total mass, composite CG
+  // (platform frame) and inertia about that CG (parallel-axis theorem).
+  const RigidBodySpec& moving_body() const { return moving_; }
+  double gravity() const { return 9.81; }  // m/s^2 along -z of the base frame
+
  private:
   Platform() = default;
   PlatformSpec spec_;
   std::optional<RigidBodySpec> payload_;
+  RigidBodySpec moving_;
   Mat36 base_ = Mat36::Zero();
   Mat36 platform_ = Mat36::Zero();
 };

@@ -175,6 +175,52 @@ TEST_F(CliTest, ModelRejectsBadRequests) {
   EXPECT_NE(r.err.find("not reachable"), std::string::npos) << r.err;
 }
 
+TEST_F(CliTest, ModelPrintsDynamicsAndStaticForcesHold) {
+  const std::string state = R"("pose":[0.02,-0.01,1.65,0.05,-0.03,0.02],"rate":[0.1,0,-0.05,0.2,0,0.1])";
+  const CommandResult r = run_sptune("model", "{" + state + "}");
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const json out = json::parse(r.out);
+  for (const char* key : {"M", "Cv", "G", "acc", "static_forces"}) EXPECT_TRUE(out.contains(key)) << key;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) EXPECT_DOUBLE_EQ(out["M"][i][j].get<double>(), out["M"][j][i].get<double>());
+  // Static forces at rest give zero acceleration.
+  const CommandResult rest = run_sptune("model", R"({"pose":[0.02,-0.01,1.65,0.05,-0.03,0.02]})");
+  ASSERT_EQ(rest.exit_status, 0) << rest.err;
+  const json f = json::parse(rest.out)["static_forces"];
+  const CommandResult held =
+      run_sptune("model", json{{"pose", {0.02, -0.01, 1.65, 0.05, -0.03, 0.02}}, {"forces", f}}.dump());
+  ASSERT_EQ(held.exit_status, 0) << held.err;
+  for (const auto& a : json::parse(held.out)["acc"]) EXPECT_LT(std::abs(a.get<double>()), 1e-9);
+}
+
+TEST_F(CliTest, ModelPayloadChangesTheStaticForces) {
+  const CommandResult bare = run_sptune("model", R"({"pose":[0,0,1.563,0,0,0]})");
+  const CommandResult loaded = run_sptune(
+      "model", R"({"pose":[0,0,1.563,0,0,0],"payload":{"mass":200,"inertia":[[12.5,0,0],[0,12.5,0],[0,0,25]]}})");
+  ASSERT_EQ(bare.exit_status, 0) << bare.err;
+  ASSERT_EQ(loaded.exit_status, 0) << loaded.err;
+  const json a = json::parse(bare.out), b = json::parse(loaded.out);
+  EXPECT_DOUBLE_EQ(b["moving_mass"].get<double>() - a["moving_mass"].get<double>(), 200.0);
+  // 200 kg more on six symmetric legs: each carries 200 g / (6 a_z) more, a_z = 1.563 / q.
+  const double per_leg = 200 * 9.81 / (6 * 1.563 / a["q"][0].get<double>());
+  EXPECT_NEAR(b["static_forces"][0].get<double>() - a["static_forces"][0].get<double>(), per_leg, 1e-6);
+}
+
+TEST_F(CliTest, ModelRejectsBadPayloadAndSingularPose) {
+  CommandResult r = run_sptune("model", R"({"pose":[0,0,1.563,0,0,0],"payload":{"mass":-5,"inertia":[[1,0,0],[0,1,0],[0,0,1]]}})");
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.err.find("/payload/mass"), std::string::npos) << r.err;
+  r = run_sptune("model", R"({"pose":[0,0,1.563,0,0,0],"payload":{"mass":5,"inertia":[[1,2,0],[2,1,0],[0,0,1]]}})");
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.err.find("/payload/inertia"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("positive definite"), std::string::npos) << r.err;
+  // Platform in the base plane: every leg horizontal, J has a zero z column.
+  r = run_sptune("model", R"({"pose":[0,0,0,0,0,0]})");
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.err.find("singular"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty());
+}
+
 TEST_F(CliTest, FkRoundTripThroughModel) {
   const CommandResult m = run_sptune("model", R"({"pose":[0.05,-0.03,1.7,0.1,-0.05,0.08]})");
   ASSERT_EQ(m.exit_status, 0) << m.err;
