@@ -9,6 +9,7 @@ endfunction()
 
 sptune_add_bench(kinematics_bench SOURCES kinematics_bench.cpp LIBS sptune_core)
 sptune_add_bench(dynamics_bench SOURCES dynamics_bench.cpp LIBS sptune_core)
+sptune_add_bench(sim_bench SOURCES sim_bench.cpp LIBS sptune_core)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ga/CMakeLists.txt)
   add_subdirectory(ga)
 endif()

@@ -7,7 +7,13 @@ add_executable(sptune
   model_command.cpp
   fk_command.cpp
   schema_command.cpp
+  simulate_command.cpp
+  step_command.cpp
+  simulation_runner.cpp
+  run_folder.cpp
+  gnuplot_svg.cpp
+  ga_bench_command.cpp
 )
-target_link_libraries(sptune PRIVATE sptune_optim sptune_core CLI11::CLI11)
+target_link_libraries(sptune PRIVATE sptune_optim sptune_core sptune_ga_openmp CLI11::CLI11)
 sptune_warnings(sptune)
 install(TARGETS sptune RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

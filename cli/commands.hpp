@@ -17,6 +17,9 @@ void add_validate_command(CLI::App& app, GlobalOptions& global);
 void add_model_command(CLI::App& app, GlobalOptions& global);
 void add_fk_command(CLI::App& app, GlobalOptions& global);
 void add_schema_command(CLI::App& app, GlobalOptions& global);
+void add_simulate_command(CLI::App& app, GlobalOptions& global);
+void add_step_command(CLI::App& app, GlobalOptions& global);
+void add_ga_bench_command(CLI::App& app, GlobalOptions& global);
 
 // The default action when no subcommand is given.
 void run_default(GlobalOptions& global);

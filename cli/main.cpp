@@ -19,6 +19,9 @@ int main(int argc, char** argv) {
   sptune::cli::add_model_command(app, global);
   sptune::cli::add_fk_command(app, global);
   sptune::cli::add_schema_command(app, global);
+  sptune::cli::add_simulate_command(app, global);
+  sptune::cli::add_step_command(app, global);
+  sptune::cli::add_ga_bench_command(app, global);
 
   try {
     app.parse(argc, argv);

@@ -1,16 +1,33 @@
 # sptune_core: the simulation and control core (model, sim, control, ...).
 # Knows nothing of ga/ or optim/.
 
-# The thesis platform scenario is compiled in as the default scenario.
-set(SPTUNE_DEFAULT_SCENARIO ${PROJECT_SOURCE_DIR}/scenarios/thesis/platform.json)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SPTUNE_DEFAULT_SCENARIO})
-file(READ ${SPTUNE_DEFAULT_SCENARIO} SPTUNE_DEFAULT_SCENARIO_TEXT)
-configure_file(scenario/embedded_default.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_default.cpp @ONLY)
+# Scenarios compiled into the binary: the thesis platform (the default of
+# summary/model/fk and the platform of scenarios that omit one) and the
+# default scenarios of the subcommands.
+set(SPTUNE_EMBEDDED_SCENARIOS
+  "platform=thesis/platform.json"
+  "simulate=thesis/ch5_fast_loaded.json")
+set(SPTUNE_EMBEDDED_ENTRIES "")
+foreach(entry IN LISTS SPTUNE_EMBEDDED_SCENARIOS)
+  string(REPLACE "=" ";" parts "${entry}")
+  list(GET parts 0 key)
+  list(GET parts 1 file)
+  set(path ${PROJECT_SOURCE_DIR}/scenarios/${file})
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${path})
+  file(READ ${path} text)
+  string(APPEND SPTUNE_EMBEDDED_ENTRIES
+         "    {\"${key}\", \"scenarios/${file}\", R\"sptune_json(${text})sptune_json\"},\n")
+endforeach()
+configure_file(scenario/embedded_scenarios.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenarios.cpp @ONLY)
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/lib/version.hpp @ONLY)
+
+include(sim/sim_sources.cmake)
+include(control/control_sources.cmake)
 
 add_library(sptune_core
   config/did_you_mean.cpp
   config/json_loader.cpp
+  config/atomic_file.cpp
   model/rotation.cpp
   model/platform_spec.cpp
   model/platform.cpp
@@ -18,9 +35,11 @@ add_library(sptune_core
   model/forward_kinematics.cpp
   model/platform_dynamics.cpp
   model/disturbance.cpp
-  sim/cvode_integrator.cpp
+  ${SPTUNE_SIM_SOURCES}
+  ${SPTUNE_CONTROL_SOURCES}
   scenario/scenario_file.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/embedded_default.cpp
+  scenario/prepared_scenario.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenarios.cpp
 )
 add_library(sptune::core ALIAS sptune_core)
 set_target_properties(sptune_core PROPERTIES EXPORT_NAME core)

@@ -4,6 +4,7 @@
 // keys are errors with a "did you mean" suggestion.
 #include <Eigen/Core>
 #include <array>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -12,6 +13,7 @@
 
 #include "lib/config/did_you_mean.hpp"
 #include "lib/config/field_doc.hpp"
+#include "lib/config/gains6.hpp"
 #include "lib/config/input_error.hpp"
 #include "lib/config/json_path.hpp"
 
@@ -44,6 +46,8 @@ template <class T> struct is_std_array : std::false_type {};
 template <class T, std::size_t N> struct is_std_array<std::array<T, N>> : std::true_type {};
 template <class T> struct is_std_vector : std::false_type {};
 template <class T, class A> struct is_std_vector<std::vector<T, A>> : std::true_type {};
+template <class T> struct is_string_map : std::false_type {};
+template <class T, class C, class A> struct is_string_map<std::map<std::string, T, C, A>> : std::true_type {};
 template <class T> struct is_fixed_matrix : std::false_type {};
 template <int R, int C, int O, int MR, int MC>
 struct is_fixed_matrix<Eigen::Matrix<double, R, C, O, MR, MC>> : std::bool_constant<(R > 0 && C > 0)> {};
@@ -124,6 +128,15 @@ void load_value(const nlohmann::json& j, const JsonPath& at, T& out, const Field
     out = j.get<std::string>();
   } else if constexpr (std::is_same_v<T, nlohmann::json>) {
     out = j;
+  } else if constexpr (std::is_same_v<T, Gains6>) {
+    if (j.is_number()) {
+      double v = 0.0;
+      load_value(j, at, v, doc);
+      out = Gains6(v);
+    } else {
+      if (!j.is_array() || j.size() != 6) type_error("a number or an array of 6 numbers");
+      load_value(j, at, out.value, doc);
+    }
   } else if constexpr (is_optional<T>::value) {
     typename T::value_type v{};
     load_value(j, at, v, doc);
@@ -148,8 +161,17 @@ void load_value(const nlohmann::json& j, const JsonPath& at, T& out, const Field
     for (std::size_t i = 0; i < out.size(); ++i) load_value(j[i], at.index(i), out[i], doc);
   } else if constexpr (is_std_vector<T>::value) {
     if (!j.is_array()) type_error("an array");
-    out.assign(j.size(), typename T::value_type{});
+    using Item = typename T::value_type;
+    if constexpr (is_fixed_matrix<Item>::value) {
+      out.assign(j.size(), Item::Zero());  // Eigen leaves {} uninitialised
+    } else {
+      out.assign(j.size(), Item{});
+    }
     for (std::size_t i = 0; i < out.size(); ++i) load_value(j[i], at.index(i), out[i], doc);
+  } else if constexpr (is_string_map<T>::value) {
+    if (!j.is_object()) type_error("an object");
+    out.clear();
+    for (auto it = j.begin(); it != j.end(); ++it) load_value(it.value(), at.key(it.key()), out[it.key()], doc);
   } else if constexpr (HasFields<T>) {
     JsonLoader loader(j, at);
     out.visit_fields(loader);

@@ -32,6 +32,8 @@ nlohmann::json save_value(const T& v) {
   if constexpr (std::is_same_v<T, double> || std::is_same_v<T, int> || std::is_same_v<T, bool> ||
                 std::is_same_v<T, std::string> || std::is_same_v<T, nlohmann::json>) {
     return nlohmann::json(v);
+  } else if constexpr (std::is_same_v<T, Gains6>) {
+    return save_value(v.value);
   } else if constexpr (is_fixed_matrix<T>::value) {
     nlohmann::json a = nlohmann::json::array();
     if constexpr (T::ColsAtCompileTime == 1) {
@@ -48,6 +50,10 @@ nlohmann::json save_value(const T& v) {
     nlohmann::json a = nlohmann::json::array();
     for (const auto& x : v) a.push_back(save_value(x));
     return a;
+  } else if constexpr (is_string_map<T>::value) {
+    nlohmann::json o = nlohmann::json::object();
+    for (const auto& [k, x] : v) o[k] = save_value(x);
+    return o;
   } else if constexpr (HasFields<T>) {
     JsonSaver saver;
     T copy = v;  // visit_fields is one non-const list for all visitors

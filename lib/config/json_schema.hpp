@@ -56,6 +56,8 @@ nlohmann::json schema_of(const FieldDoc& doc) {
     return {{"type", "string"}};
   } else if constexpr (std::is_same_v<T, nlohmann::json>) {
     return nlohmann::json::object();
+  } else if constexpr (std::is_same_v<T, Gains6>) {
+    return {{"oneOf", {number_schema(doc), fixed_array_schema(number_schema(doc), 6)}}};
   } else if constexpr (is_optional<T>::value) {
     return schema_of<typename T::value_type>(doc);
   } else if constexpr (is_fixed_matrix<T>::value) {
@@ -66,6 +68,8 @@ nlohmann::json schema_of(const FieldDoc& doc) {
     return fixed_array_schema(schema_of<typename T::value_type>(doc), std::tuple_size_v<T>);
   } else if constexpr (is_std_vector<T>::value) {
     return {{"type", "array"}, {"items", schema_of<typename T::value_type>(doc)}};
+  } else if constexpr (is_string_map<T>::value) {
+    return {{"type", "object"}, {"additionalProperties", schema_of<typename T::mapped_type>(doc)}};
   } else if constexpr (HasFields<T>) {
     JsonSchemaWriter w;
     T tmp{};

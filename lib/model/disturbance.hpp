@@ -1,12 +1,10 @@
 #pragma once
 // External leg-force disturbance: per leg uniform in [-max, max], one draw
-// per control period (held in between), from a seeded generator owned by the
-// simulation. Same seed => same sequence on every platform and thread count
-// (xoshiro256** seeded by SplitMix64; no std:: distributions, whose output is
-// implementation-defined).
-#include <array>
+// per control period (held in between), from a seeded stream owned by the
+// simulation. Same seed => same sequence on every platform and thread count.
 #include <cstdint>
 
+#include "lib/model/random_stream.hpp"
 #include "lib/model/types.hpp"
 
 namespace sptune {
@@ -20,9 +18,8 @@ class DisturbanceSequence {
   double max_force() const { return max_; }
 
  private:
-  double uniform();  // [0, 1) with 53 random bits
   double max_;
-  std::array<std::uint64_t, 4> s_{};
+  RandomStream rng_;
 };
 
 }  // namespace sptune

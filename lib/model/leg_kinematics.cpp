@@ -42,6 +42,23 @@ Vec6 leg_lengths(const Platform& platform, const Vec6& pose) {
   return q;
 }
 
+Vec6 leg_bias_accelerations(const LegKinematics& k, const Vec6& pose, const Vec6& rate) {
+  const Vec3 w = k.rate_map * rate.tail<3>();
+  const Vec3 alpha_bias = euler_rate_map_bias(pose(kBeta), pose(kGamma), rate.tail<3>());
+  const Vec3 rdot = rate.head<3>();
+  Vec6 out;
+  for (int i = 0; i < 6; ++i) {
+    const Vec3 rho = k.rotated.col(i);
+    const Vec3 a = k.axes.col(i);
+    const Vec3 pdot = rdot + w.cross(rho);
+    const Vec3 pdd = alpha_bias.cross(rho) + w.cross(w.cross(rho));
+    const double along = a.dot(pdot);
+    // qdd = adot.Pdot + a.Pdd with adot = (Pdot - (a.Pdot) a) / q
+    out(i) = (pdot.squaredNorm() - along * along) / k.lengths(i) + a.dot(pdd);
+  }
+  return out;
+}
+
 double jacobian_condition(const Mat6& jacobian) {
   const Eigen::JacobiSVD<Mat6> svd(jacobian);
   const Vec6 s = svd.singularValues();

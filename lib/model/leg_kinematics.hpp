@@ -27,6 +27,10 @@ Vec6 leg_lengths(const Platform& platform, const Vec6& pose);
 // Leg extension rates qdot = J Xdot.
 inline Vec6 leg_rates(const LegKinematics& k, const Vec6& pose_rate) { return k.jacobian * pose_rate; }
 
+// Jdot * Xdot: the leg accelerations when Xdd = 0, so qdd = J Xdd + this.
+// Requires `k` computed at `pose`.
+Vec6 leg_bias_accelerations(const LegKinematics& k, const Vec6& pose, const Vec6& pose_rate);
+
 // 2-norm condition number of J (singular values' ratio); infinity when singular.
 double jacobian_condition(const Mat6& jacobian);
 

@@ -16,16 +16,6 @@ Mat3 skew(const Vec3& v) {
   return s;
 }
 
-// d/dt(E) * Euler rates, the velocity-product part of the platform's angular
-// acceleration: omega_dot = E * theta_dd + edot_rate.
-Vec3 rate_map_bias(double beta, double gamma, const Vec3& th) {
-  const double cb = std::cos(beta), sb = std::sin(beta), cg = std::cos(gamma), sg = std::sin(gamma);
-  const double bd = th(1), gd = th(2);
-  const Vec3 col0_dot(-sb * cg * bd - cb * sg * gd, -sb * sg * bd + cb * cg * gd, -cb * bd);
-  const Vec3 col1_dot(-cg * gd, -sg * gd, 0.0);
-  return th(0) * col0_dot + th(1) * col1_dot;
-}
-
 // Velocity Jacobian of a point fixed to the platform at rho = R*p (base frame):
 // v = rdot + omega x rho = [I, -[rho]x E] Xd.
 Mat3x6 point_jacobian(const Vec3& rho, const Mat3& e) {
@@ -56,7 +46,7 @@ DynamicsStatus compute_dynamics(const Platform& platform, const Vec6& pose, cons
   const Vec3 theta_dot = rate.tail<3>();
   d.omega.noalias() = k.rate_map * theta_dot;
   const Vec3& w = d.omega;
-  const Vec3 alpha_bias = rate_map_bias(pose(kBeta), pose(kGamma), theta_dot);
+  const Vec3 alpha_bias = euler_rate_map_bias(pose(kBeta), pose(kGamma), theta_dot);
   d.leg_rates.noalias() = k.jacobian * rate;
 
   // Platform + payload: one rigid body.

@@ -25,4 +25,12 @@ Mat3 euler_rate_map(double /*alpha*/, double beta, double gamma) {
   return e;
 }
 
+Vec3 euler_rate_map_bias(double beta, double gamma, const Vec3& th) {
+  const double cb = std::cos(beta), sb = std::sin(beta), cg = std::cos(gamma), sg = std::sin(gamma);
+  const double bd = th(1), gd = th(2);
+  const Vec3 col0_dot(-sb * cg * bd - cb * sg * gd, -sb * sg * bd + cb * cg * gd, -cb * bd);
+  const Vec3 col1_dot(-cg * gd, -sg * gd, 0.0);
+  return th(0) * col0_dot + th(1) * col1_dot;
+}
+
 }  // namespace sptune

@@ -11,4 +11,8 @@ Mat3 rotation_zyx(double alpha, double beta, double gamma);
 // Columns: Rz*Ry*e_x, Rz*e_y, e_z.
 Mat3 euler_rate_map(double alpha, double beta, double gamma);
 
+// dE/dt * theta_dot: the velocity-product part of the angular acceleration,
+// omega_dot = E * theta_dd + euler_rate_map_bias(beta, gamma, theta_dot).
+Vec3 euler_rate_map_bias(double beta, double gamma, const Vec3& theta_dot);
+
 }  // namespace sptune

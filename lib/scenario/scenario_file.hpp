@@ -17,9 +17,11 @@ nlohmann::json read_json_file(const std::filesystem::path& path);
 ScenarioSpec load_scenario(const nlohmann::json& doc, const std::string& source);
 ScenarioSpec load_scenario_file(const std::filesystem::path& path);
 
-// The embedded default scenario and its text.
+// The embedded default scenario (the thesis platform) and its text.
 std::string_view default_scenario_text();
 ScenarioSpec default_scenario();
+// Any embedded scenario by name (lib/scenario/embedded_scenarios.hpp).
+ScenarioSpec embedded_scenario(std::string_view name);
 
 // JSON Schema of the scenario format, generated from the field lists.
 nlohmann::json scenario_schema();

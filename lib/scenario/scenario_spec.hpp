@@ -1,12 +1,17 @@
 #pragma once
-// A scenario: the platform, its payload and actuators. Later sections (cases,
-// controller, design) are added here as their features arrive; the top level
-// rejects unknown keys like every other level.
+// A scenario: the platform (absent = the thesis platform), its payload and
+// actuators, the controller, the simulation settings and the cases. The
+// design section is added by the design issue; the top level rejects unknown
+// keys like every other level.
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "lib/control/controller_registry.hpp"
 #include "lib/model/actuator_spec.hpp"
 #include "lib/model/platform_spec.hpp"
+#include "lib/scenario/case_spec.hpp"
+#include "lib/sim/sim_options.hpp"
 
 namespace sptune {
 
@@ -16,9 +21,13 @@ struct ScenarioSpec {
   int schema_version = kScenarioSchemaVersion;
   std::string name;
   std::string description;
-  PlatformSpec platform;
-  std::optional<RigidBodySpec> payload;  // rigid body fixed to the platform
+  PlatformSpec platform;                 // filled with the thesis platform when absent
+  std::optional<RigidBodySpec> payload;  // rigid body fixed to the platform (summary, model)
   ActuatorSpec actuators;
+  std::optional<ControllerSpec> controller;
+  SimOptions simulation;
+  std::vector<CaseSpec> cases;
+  std::optional<nlohmann::json> design;  // read by optim/ (DesignSpec), which lib/ does not know
 
   template <class V>
   void visit_fields(V& v) {
@@ -27,10 +36,15 @@ struct ScenarioSpec {
              .bounds = Bounds::closed(kScenarioSchemaVersion, kScenarioSchemaVersion)});
     v.field("name", name, {.description = "short name, used in output folder names"});
     v.field("description", description, {.required = false});
-    v.field("platform", platform);
+    v.field("platform", platform, {.description = "the platform (absent = the thesis platform)", .required = false});
     v.field("payload", payload, {.description = "rigid payload fixed to the platform (absent = none)"});
     v.field("actuators", actuators, {.required = false});
+    v.field("controller", controller, {.description = "controller used by simulate and step"});
+    v.field("simulation", simulation, {.description = "default simulation settings of the cases", .required = false});
+    v.field("cases", cases, {.description = "simulation cases", .required = false});
+    v.field("design", design, {.description = "the design problem of `sptune design` (docs/design.md)"});
   }
+  void check(const FieldChecker& c) const;
 };
 
 }  // namespace sptune

@@ -7,15 +7,10 @@
 #include <memory>
 #include <string>
 
+#include "lib/sim/plant_integrator.hpp"
+
 namespace sptune {
 
-// The right-hand side. Return 0 on success, > 0 for a recoverable failure
-// (CVODE retries with a smaller step), < 0 to stop.
-class OdeSystem {
- public:
-  virtual ~OdeSystem() = default;
-  virtual int rhs(double t, const double* y, double* ydot) = 0;
-};
 
 enum class CvodeMethod { adams, bdf };
 
@@ -34,7 +29,7 @@ struct CvodeStats {
   long resets = 0;
 };
 
-class CvodeIntegrator {
+class CvodeIntegrator final : public PlantIntegrator {
  public:
   CvodeIntegrator(int size, const CvodeOptions& options);
   ~CvodeIntegrator();
@@ -42,12 +37,13 @@ class CvodeIntegrator {
   CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
 
   // Restart at (t0, y0) with `system` as the right-hand side (CVodeReInit).
-  void reset(OdeSystem& system, double t0, const double* y0);
+  void reset(OdeSystem& system, double t0, const double* y0) override;
   // Integrate to exactly t_out (stop time, no overshoot) and copy y(t_out).
   // Returns false on a CVODE failure; `last_error()` says which.
-  bool advance(double t_out, double* y);
+  bool advance(double t_out, double* y) override;
 
-  const std::string& last_error() const { return error_; }
+  const std::string& last_error() const override { return error_; }
+  long rhs_evaluations() const override { return stats().rhs_evals; }
   CvodeStats stats() const;  // cumulative since construction
   int size() const { return size_; }
 

@@ -241,5 +241,81 @@ TEST_F(CliTest, FkReportsFailureWithStatus1) {
   EXPECT_NE(out["status"], "converged");
 }
 
+
+TEST_F(CliTest, SimulateWritesMetricsTraceAndReportsDivergence) {
+  const std::string out = (dir_ / "sim").string();
+  CommandResult r = run_sptune("simulate --horizon 0.2 --ts 1e-3 -q --out " + out);
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const json m = json::parse(std::ifstream(out + "/metrics.json"));
+  ASSERT_EQ(m["cases"].size(), 1u);
+  EXPECT_EQ(m["cases"][0]["status"], "completed");
+  EXPECT_EQ(m["controller"]["type"], "task_ismc");
+  EXPECT_EQ(m["cases"][0]["metrics"]["samples"], 200);
+  EXPECT_TRUE(std::filesystem::exists(out + "/trace.csv"));
+  // Same seed: identical metrics, run again into another folder.
+  r = run_sptune("simulate --horizon 0.2 --ts 1e-3 -q --out " + out + "2");
+  const json m2 = json::parse(std::ifstream(out + "2/metrics.json"));
+  EXPECT_EQ(m["cases"][0]["metrics"].dump(), m2["cases"][0]["metrics"].dump());
+
+  // An unstable controller: a finished run whose metrics say it diverged, and when; exit 1.
+  const std::string ctrl = write("wild.json", R"({"type":"computed_torque_pd","params":{"kp":1e8,"kd":100}})");
+  r = run_sptune("simulate --horizon 1 --ts 1e-3 -q -c " + ctrl + " --out " + out + "3");
+  EXPECT_EQ(r.exit_status, 1) << r.err;
+  const json m3 = json::parse(std::ifstream(out + "3/metrics.json"));
+  EXPECT_NE(m3["cases"][0]["status"], "completed");
+  EXPECT_LT(m3["cases"][0]["stop_time"].get<double>(), 1.0);
+  EXPECT_FALSE(m3["cases"][0]["reason"].get<std::string>().empty());
+}
+
+TEST_F(CliTest, SimulateLeavingTheWorkspaceIsReported) {
+  const std::string scen = write("out.json", R"({"schema_version":1,"name":"escape",
+    "controller":{"type":"computed_torque_pd","params":{"kp":400,"kd":40}},
+    "simulation":{"sample_period":0.001,"horizon":2},
+    "cases":[{"name":"up","trajectory":{"type":"step","dof":"z","size":0.8}}]})");
+  const CommandResult r = run_sptune("simulate " + scen + " -q --out " + (dir_ / "esc").string());
+  EXPECT_EQ(r.exit_status, 1) << r.err;
+  const json m = json::parse(std::ifstream((dir_ / "esc/metrics.json").string()));
+  EXPECT_EQ(m["cases"][0]["status"], "left_safety_box");
+}
+
+TEST_F(CliTest, SimulateBadInputFailsBeforeRunning) {
+  CommandResult r = run_sptune("simulate -q -c " + write("c.json", R"({"type":"task_ismx"})"));
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.err.find("did you mean \"task_ismc\""), std::string::npos) << r.err;
+  r = run_sptune("simulate -q -c " + write("c2.json", R"({"type":"pid","params":{"kp":1,"kd":1,"kx":1}})"));
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.err.find("/params: unknown key \"kx\""), std::string::npos) << r.err;
+  r = run_sptune("simulate -q --ts 0");
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.err.find("sample_period"), std::string::npos) << r.err;
+  r = run_sptune("simulate -q --ts 0.01 --horizon 0.005");
+  EXPECT_EQ(r.exit_status, 2);
+  r = run_sptune("simulate -q -c " + write("c3.json", R"({"type":"pid","params":{"kp":1e999,"kd":1}})"));
+  EXPECT_EQ(r.exit_status, 2);
+  r = run_sptune("simulate -q --case nope");
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.err.find("no case named"), std::string::npos);
+  r = run_sptune("simulate -q --out /proc/forbidden/x");
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.err.find("output folder"), std::string::npos) << r.err;
+  const std::string scen = write("bt.json", R"({"schema_version":1,"name":"b","cases":[{"name":"a","trajectory":{"type":"ch5_fastt"}}]})");
+  r = run_sptune("validate " + scen);
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.err.find("/cases/0/trajectory"), std::string::npos) << r.err;
+}
+
+TEST_F(CliTest, StepReportsStepMetrics) {
+  const CommandResult r = run_sptune("step " + std::string(SPTUNE_SOURCE_DIR) +
+                                     "/scenarios/thesis/ch5_fast_cases.json --case no_load --dof z --size 0.01 "
+                                     "--horizon 0.5 --ts 1e-3 --filter 0.02");
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const json out = json::parse(r.out);
+  EXPECT_EQ(out["status"], "completed");
+  EXPECT_EQ(out["step"]["dof"], "z");
+  EXPECT_LT(out["step"]["overshoot_percent"].get<double>(), 5.0);  // prefiltered step
+  EXPECT_GT(out["step"]["rise_time"].get<double>(), 0.02);
+  EXPECT_LT(out["step"]["steady_state_error"].get<double>(), 1e-4);
+}
+
 }  // namespace
 }  // namespace sptune::test

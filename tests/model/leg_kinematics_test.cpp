@@ -81,3 +81,32 @@ TEST(LegKinematics, ZeroLengthLegIsReported) {
 
 }  // namespace
 }  // namespace sptune
+
+namespace sptune {
+namespace {
+
+TEST(LegKinematics, LegAccelerationsMatchDifferencesOfLegRates) {
+  // qdd = J Xdd + Jdot Xd; check against d/dt of qdot = J(X) Xd along X(t) = X + t Xd + t^2/2 Xdd.
+  const Platform p = test::thesis_platform();
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  LegKinematics k, kp, km;
+  for (int n = 0; n < 200; ++n) {
+    const Vec6 x = test::random_workspace_pose(p, rng);
+    Vec6 xd, xdd;
+    for (int i = 0; i < 6; ++i) {
+      xd(i) = 0.5 * u(rng);
+      xdd(i) = 3.0 * u(rng);
+    }
+    ASSERT_TRUE(compute_leg_kinematics(p, x, k));
+    const Vec6 qdd = k.jacobian * xdd + leg_bias_accelerations(k, x, xd);
+    const double h = 1e-5;
+    compute_leg_kinematics(p, x + h * xd + 0.5 * h * h * xdd, kp);
+    compute_leg_kinematics(p, x - h * xd + 0.5 * h * h * xdd, km);
+    const Vec6 fd = (kp.jacobian * (xd + h * xdd) - km.jacobian * (xd - h * xdd)) / (2 * h);
+    EXPECT_LT((qdd - fd).norm(), 1e-6 * (1.0 + qdd.norm()));
+  }
+}
+
+}  // namespace
+}  // namespace sptune

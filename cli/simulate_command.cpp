@@ -1,0 +1,96 @@
+// `sptune simulate [SCENARIO] [--controller FILE] [--case NAME] --out DIR`:
+// closed-loop simulation of a scenario's cases. Writes metrics.json, the
+// trace CSV and SVG plots (with gnuplot); exit 1 when a case did not finish.
+#include <iostream>
+
+#include "cli/cli_input.hpp"
+#include "cli/commands.hpp"
+#include "cli/gnuplot_svg.hpp"
+#include "cli/run_folder.hpp"
+#include "cli/simulation_runner.hpp"
+#include "lib/config/atomic_file.hpp"
+#include "lib/scenario/embedded_scenarios.hpp"
+#include "lib/scenario/scenario_file.hpp"
+#include "lib/version.hpp"
+
+namespace sptune::cli {
+namespace {
+
+struct SimulateArgs {
+  std::string scenario, controller, case_name, out;
+  std::uint64_t seed = 1;
+  std::optional<double> ts, horizon;
+  std::string integrator;
+};
+
+void run_simulate(const SimulateArgs& a, GlobalOptions& global) {
+  const std::string source =
+      a.scenario.empty() ? "<embedded " + std::string(embedded_scenario_file("simulate")) + ">" : a.scenario;
+  ScenarioSpec spec = a.scenario.empty() ? embedded_scenario("simulate") : load_scenario_file(a.scenario);
+  if (a.ts) spec.simulation.sample_period = *a.ts;
+  if (a.horizon) spec.simulation.horizon = *a.horizon;
+  if (!a.integrator.empty()) spec.simulation.integrator.method = a.integrator;
+  if (a.ts || a.horizon)
+    for (auto& c : spec.cases) {
+      if (a.ts) c.sample_period = *a.ts;
+      if (a.horizon) c.horizon = *a.horizon;
+    }
+  spec.simulation.validate();
+  JsonPath controller_at;
+  const ControllerSpec controller = choose_controller(spec, source, a.controller, controller_at);
+  const PreparedScenario prepared = prepare_scenario(spec, source);
+  (void)make_controller(controller, prepared.nominal, controller_at);  // bad parameters fail before any run
+  const auto cases = choose_cases(prepared, a.case_name, source);
+  const auto dir = prepare_run_folder(a.out, "simulate", spec.name);
+
+  nlohmann::json record = {{"sptune_version", kVersion},
+                           {"scenario", spec.name},
+                           {"scenario_source", source},
+                           {"controller", {{"type", controller.type},
+                                           {"params", normalized_parameters(controller, controller_at)}}},
+                           {"seed", a.seed},
+                           {"cases", nlohmann::json::array()}};
+  ClosedLoopSimulator sim;
+  bool all_ok = true;
+  for (const PreparedCase* c : cases) {
+    const std::size_t index = static_cast<std::size_t>(c - prepared.cases.data());
+    auto ctrl = make_controller(controller, prepared.nominal, controller_at);
+    const long samples = std::lround(c->options.horizon / c->options.sample_period);
+    TraceOptions topt;
+    // About 5000 rows; an odd step, so a period-2 chatter of the sampled loop
+    // shows in the trace instead of being aliased away.
+    topt.decimation = static_cast<int>(std::max<long>(1, samples / 5000)) | 1;
+    TraceRecorder trace(topt);
+    const SimSummary r = sim.run(c->setup(prepared.nominal), *ctrl, case_seed(a.seed, index), &trace);
+    all_ok = all_ok && r.ok();
+    const std::string trace_name = cases.size() == 1 ? "trace.csv" : "trace-" + c->name + ".csv";
+    trace.write_csv(dir / trace_name);
+    nlohmann::json entry = summary_json(c->name, r);
+    entry["trace"] = trace_name;
+    entry["case_seed"] = case_seed(a.seed, index);
+    record["cases"].push_back(entry);
+    print_summary_line(c->name, r);
+    plot_trace(dir / trace_name, dir, c->name, global.quiet);
+  }
+  write_file_atomically(dir / "metrics.json", record.dump(2) + "\n");
+  if (!global.quiet) std::cerr << "sptune: wrote " << (dir / "metrics.json").string() << "\n";
+  if (!all_ok) global.exit_status = 1;
+}
+
+}  // namespace
+
+void add_simulate_command(CLI::App& app, GlobalOptions& global) {
+  auto* cmd = app.add_subcommand("simulate", "closed-loop simulation of a scenario's cases");
+  auto a = std::make_shared<SimulateArgs>();
+  cmd->add_option("scenario", a->scenario, "scenario JSON (default: embedded ch5_fast, 200 kg, task-space ISMC)");
+  cmd->add_option("-c,--controller", a->controller, "controller JSON {\"type\":..., \"params\":{...}}");
+  cmd->add_option("--case", a->case_name, "run only this case");
+  cmd->add_option("-o,--out", a->out, "output folder (default runs/<time>-simulate-<name>)");
+  cmd->add_option("--seed", a->seed, "seed of disturbances and sensor noise");
+  cmd->add_option("--ts", a->ts, "controller sample period Ts, s (overrides the scenario)");
+  cmd->add_option("--horizon", a->horizon, "simulated time, s (overrides the scenario)");
+  cmd->add_option("--integrator", a->integrator, "rk4 | cvode_adams | cvode_bdf (overrides the scenario)");
+  cmd->callback([a, &global] { run_simulate(*a, global); });
+}
+
+}  // namespace sptune::cli

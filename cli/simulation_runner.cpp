@@ -1,0 +1,68 @@
+#include "cli/simulation_runner.hpp"
+
+#include <cstdio>
+#include <iostream>
+
+#include "lib/config/did_you_mean.hpp"
+#include "lib/config/input_error.hpp"
+#include "lib/config/json_loader.hpp"
+#include "lib/config/json_saver.hpp"
+#include "lib/scenario/scenario_file.hpp"
+
+namespace sptune::cli {
+
+ControllerSpec choose_controller(const ScenarioSpec& s, const std::string& source, const std::string& controller_file,
+                                 JsonPath& at) {
+  if (!controller_file.empty()) {
+    at = JsonPath{controller_file, ""};
+    return load_from_json<ControllerSpec>(read_json_file(controller_file), at);
+  }
+  if (!s.controller)
+    throw InputError(JsonPath{source, ""}.where(), "the scenario has no \"controller\"; give one with --controller FILE");
+  at = JsonPath{source, "/controller"};
+  return *s.controller;
+}
+
+std::vector<const PreparedCase*> choose_cases(const PreparedScenario& p, const std::string& name,
+                                              const std::string& source) {
+  if (p.cases.empty()) throw InputError(JsonPath{source, ""}.where(), "the scenario has no \"cases\" to simulate");
+  std::vector<const PreparedCase*> out;
+  if (name.empty()) {
+    for (const auto& c : p.cases) out.push_back(&c);
+    return out;
+  }
+  if (const PreparedCase* c = p.find(name)) return {c};
+  std::vector<std::string> names;
+  for (const auto& c : p.cases) names.push_back(c.name);
+  std::string msg = "no case named \"" + name + "\"";
+  const std::string guess = closest_name(name, names);
+  if (!guess.empty()) msg += " (did you mean \"" + guess + "\"?)";
+  std::string all;
+  for (const auto& n : names) all += (all.empty() ? "" : ", ") + n;
+  throw InputError("--case", msg + "; cases: " + all);
+}
+
+nlohmann::json summary_json(const std::string& case_name, const SimSummary& r) {
+  return {{"name", case_name},
+          {"status", std::string(to_string(r.status))},
+          {"reason", r.reason},
+          {"stop_time", r.stop_time},
+          {"samples", r.samples},
+          {"rhs_evaluations", r.rhs_evaluations},
+          {"wall_seconds", r.wall_seconds},
+          {"metrics", save_value(r.metrics)}};
+}
+
+void print_summary_line(const std::string& case_name, const SimSummary& r) {
+  char buf[512];
+  const auto& e = r.metrics.max_abs_error;
+  std::snprintf(buf, sizeof buf,
+                "%-16s %-18s max|e| x %.4g y %.4g z %.4g mm  alpha %.4g beta %.4g gamma %.4g mrad  "
+                "peak |f| %.4g N  chattering %.3g N/s",
+                case_name.c_str(), std::string(to_string(r.status)).c_str(), e[0] * 1e3, e[1] * 1e3, e[2] * 1e3,
+                e[3] * 1e3, e[4] * 1e3, e[5] * 1e3, r.metrics.effort.peak_force, r.metrics.effort.chattering);
+  std::cout << buf << "\n";
+  if (!r.ok()) std::cout << "                 stopped at t = " << r.stop_time << " s: " << r.reason << "\n";
+}
+
+}  // namespace sptune::cli

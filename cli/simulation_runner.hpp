@@ -1,0 +1,28 @@
+#pragma once
+// What `simulate` and `step` share: choosing the controller and cases of a
+// scenario, running them, and the JSON record of a run.
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lib/scenario/prepared_scenario.hpp"
+
+namespace sptune::cli {
+
+// --controller FILE if given, else the scenario's controller.
+ControllerSpec choose_controller(const ScenarioSpec& s, const std::string& source, const std::string& controller_file,
+                                 JsonPath& controller_at);
+
+// The case named `name` (with a suggestion when unknown), or all cases.
+std::vector<const PreparedCase*> choose_cases(const PreparedScenario& p, const std::string& name,
+                                              const std::string& source);
+
+// One case's summary as JSON: status, reason, stop_time, counts, metrics.
+nlohmann::json summary_json(const std::string& case_name, const SimSummary& r);
+
+// Human summary line per case on stdout: status and max errors (mm, mrad).
+void print_summary_line(const std::string& case_name, const SimSummary& r);
+
+}  // namespace sptune::cli

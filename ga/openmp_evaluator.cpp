@@ -1,0 +1,47 @@
+#include "ga/openmp_evaluator.hpp"
+
+#include <omp.h>
+
+#include <exception>
+#include <limits>
+#include <memory>
+
+namespace sptune::ga {
+
+int OpenMpEvaluator::threads() const { return threads_ > 0 ? threads_ : omp_get_max_threads(); }
+
+std::string OpenMpEvaluator::name() const { return "openmp(" + std::to_string(threads()) + ")"; }
+
+void OpenMpEvaluator::evaluate(const Problem& problem, const EvaluationBatch& batch, EvaluationResults& results) {
+  const auto n = static_cast<long>(batch.size());
+  // An exception must not leave a parallel region; keep the one of the lowest
+  // index so the error reported does not depend on the schedule either.
+  std::exception_ptr first_error;
+  long first_error_index = std::numeric_limits<long>::max();
+#pragma omp parallel num_threads(threads())
+  {
+    std::unique_ptr<ProblemWorkspace> workspace;
+    bool have_workspace = false;
+#pragma omp for schedule(dynamic, 1)
+    for (long i = 0; i < n; ++i) {
+      try {
+        if (!have_workspace) {
+          workspace = problem.make_workspace();
+          have_workspace = true;
+        }
+        const auto k = static_cast<std::size_t>(i);
+        const EvaluationContext context{batch.seeds[k], batch.generation, k, workspace.get()};
+        problem.evaluate(batch.x(k), context, results.f(k), results.g(k));
+      } catch (...) {
+#pragma omp critical(sptune_ga_openmp_error)
+        if (i < first_error_index) {
+          first_error_index = i;
+          first_error = std::current_exception();
+        }
+      }
+    }
+  }
+  if (first_error) std::rethrow_exception(first_error);
+}
+
+}  // namespace sptune::ga

@@ -1,0 +1,54 @@
+#pragma once
+// How the engine sees an optimisation problem: genes (bounds and kinds), the
+// number of objectives (all minimised) and constraints (g(x) <= 0 satisfied),
+// and the evaluation of one individual. Whole populations are evaluated as a
+// batch by an Evaluator (serial, OpenMP, later MPI), which calls evaluate()
+// for each member, possibly concurrently: implementations must be const-safe
+// and keep per-thread scratch in a ProblemWorkspace, never in members.
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "ga/gene.hpp"
+
+namespace sptune::ga {
+
+// Scratch space one worker owns for the length of a batch (e.g. an integrator).
+class ProblemWorkspace {
+ public:
+  virtual ~ProblemWorkspace() = default;
+};
+
+struct EvaluationContext {
+  std::uint64_t seed = 0;  // for random disturbances; see evaluation_seed()
+  std::uint64_t generation = 0;
+  std::size_t index = 0;  // position in the batch
+  ProblemWorkspace* workspace = nullptr;
+};
+
+class Problem {
+ public:
+  virtual ~Problem() = default;
+
+  virtual std::string name() const = 0;
+  virtual std::vector<Gene> genes() const = 0;
+  virtual std::size_t num_objectives() const = 0;
+  virtual std::size_t num_constraints() const { return 0; }
+  // One per worker and batch; nullptr when the problem needs no scratch.
+  virtual std::unique_ptr<ProblemWorkspace> make_workspace() const { return nullptr; }
+
+  // Checks the span sizes once, then calls do_evaluate. Non-finite outputs are
+  // allowed (an expected numerical failure): the engine marks such an
+  // individual infeasible and counts it.
+  void evaluate(std::span<const double> x, const EvaluationContext& context, std::span<double> objectives,
+                std::span<double> constraints) const;
+
+ private:
+  virtual void do_evaluate(std::span<const double> x, const EvaluationContext& context,
+                           std::span<double> objectives, std::span<double> constraints) const = 0;
+};
+
+}  // namespace sptune::ga

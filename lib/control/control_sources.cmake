@@ -1,0 +1,11 @@
+# Sources of lib/control, included by lib/CMakeLists.txt.
+set(SPTUNE_CONTROL_SOURCES
+  control/controller.cpp
+  control/task_space_law.cpp
+  control/controller_registry.cpp
+  control/independent_pid.cpp
+  control/task_smc.cpp
+  control/task_ismc.cpp
+  control/joint_ismc.cpp
+  control/computed_torque_pd.cpp
+)

@@ -1,0 +1,41 @@
+#include "lib/control/controller.hpp"
+
+#include <cmath>
+
+namespace sptune {
+namespace {
+
+bool finite_input(const ControllerInput& in) {
+  return std::isfinite(in.t) && in.ts > 0.0 && in.ref.pose.allFinite() && in.ref.rate.allFinite() &&
+         in.ref.acc.allFinite() && in.pose.allFinite() && in.rate.allFinite() && in.legs.allFinite() &&
+         in.leg_rates.allFinite() && in.legs_ref.allFinite() && in.leg_rates_ref.allFinite() &&
+         in.leg_acc_ref.allFinite();
+}
+
+}  // namespace
+
+std::string_view to_string(ControlStatus s) {
+  switch (s) {
+    case ControlStatus::ok: return "ok";
+    case ControlStatus::singular_jacobian: return "singular_jacobian";
+    case ControlStatus::model_failure: return "model_failure";
+    case ControlStatus::non_finite: return "non_finite";
+  }
+  return "unknown";
+}
+
+ControlStatus Controller::reset(const ControllerInput& in) {
+  if (!finite_input(in)) return ControlStatus::non_finite;
+  do_reset(in);
+  return ControlStatus::ok;
+}
+
+ControlStatus Controller::compute(const ControllerInput& in, ControllerOutput& out) {
+  if (!finite_input(in)) return ControlStatus::non_finite;
+  const ControlStatus s = do_compute(in, out);
+  if (s != ControlStatus::ok) return s;
+  if (!out.forces.allFinite() || (out.has_sliding && !out.sliding.allFinite())) return ControlStatus::non_finite;
+  return ControlStatus::ok;
+}
+
+}  // namespace sptune

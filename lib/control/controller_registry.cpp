@@ -1,0 +1,74 @@
+#include "lib/control/controller_registry.hpp"
+
+#include <functional>
+
+#include "lib/config/did_you_mean.hpp"
+#include "lib/config/input_error.hpp"
+#include "lib/config/json_loader.hpp"
+#include "lib/config/json_saver.hpp"
+#include "lib/config/json_schema.hpp"
+#include "lib/control/computed_torque_pd.hpp"
+#include "lib/control/independent_pid.hpp"
+#include "lib/control/joint_ismc.hpp"
+#include "lib/control/task_ismc.hpp"
+#include "lib/control/task_smc.hpp"
+
+namespace sptune {
+namespace {
+
+struct Entry {
+  std::string type;
+  std::function<std::unique_ptr<Controller>(const nlohmann::json&, const JsonPath&, const Platform&)> make;
+  std::function<nlohmann::json(const nlohmann::json&, const JsonPath&)> normalize;
+  std::function<nlohmann::json()> schema;
+};
+
+template <class C>
+Entry entry() {
+  using P = typename C::Params;
+  return {std::string(C::kType),
+          [](const nlohmann::json& j, const JsonPath& at, const Platform& nominal) -> std::unique_ptr<Controller> {
+            return std::make_unique<C>(load_from_json<P>(j, at), nominal);
+          },
+          [](const nlohmann::json& j, const JsonPath& at) { return save_value(load_from_json<P>(j, at)); },
+          [] { return schema_of<P>(FieldDoc{}); }};
+}
+
+// The registry: one line per controller.
+const std::vector<Entry>& registry() {
+  static const std::vector<Entry> entries = {
+      entry<IndependentPid>(), entry<TaskSmc>(), entry<TaskIsmc>(), entry<JointIsmc>(), entry<ComputedTorquePd>(),
+  };
+  return entries;
+}
+
+const Entry& find(const std::string& type, const JsonPath& at) {
+  for (const Entry& e : registry())
+    if (e.type == type) return e;
+  std::string msg = "unknown controller type \"" + type + "\"";
+  const std::string guess = closest_name(type, controller_types());
+  if (!guess.empty()) msg += " (did you mean \"" + guess + "\"?)";
+  std::string all;
+  for (const auto& t : controller_types()) all += (all.empty() ? "" : ", ") + t;
+  throw InputError(at.key("type").where(), msg + "; known types: " + all);
+}
+
+}  // namespace
+
+std::vector<std::string> controller_types() {
+  std::vector<std::string> out;
+  for (const Entry& e : registry()) out.push_back(e.type);
+  return out;
+}
+
+std::unique_ptr<Controller> make_controller(const ControllerSpec& spec, const Platform& nominal, const JsonPath& at) {
+  return find(spec.type, at).make(spec.params, at.key("params"), nominal);
+}
+
+nlohmann::json normalized_parameters(const ControllerSpec& spec, const JsonPath& at) {
+  return find(spec.type, at).normalize(spec.params, at.key("params"));
+}
+
+nlohmann::json controller_parameter_schema(const std::string& type) { return find(type, JsonPath{}).schema(); }
+
+}  // namespace sptune

@@ -1,0 +1,40 @@
+#pragma once
+// Controllers by name. Adding a controller = one new file (its Params struct
+// with visit_fields and the class) plus one line in controller_registry.cpp.
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "lib/config/json_path.hpp"
+#include "lib/control/controller.hpp"
+
+namespace sptune {
+
+class Platform;
+
+// {"type": "task_ismc", "params": {...}} in scenarios and controller files.
+struct ControllerSpec {
+  std::string type;
+  nlohmann::json params = nlohmann::json::object();
+
+  template <class V>
+  void visit_fields(V& v) {
+    v.field("type", type, {.description = "controller type (see `sptune controllers`)"});
+    v.field("params", params, {.description = "the controller's named parameters", .required = false});
+  }
+};
+
+std::vector<std::string> controller_types();
+
+// Throws InputError naming `at` (file + path of the spec) for an unknown type,
+// unknown or out-of-range parameters. `nominal` must outlive the controller.
+std::unique_ptr<Controller> make_controller(const ControllerSpec& spec, const Platform& nominal, const JsonPath& at);
+
+// The full parameter set with defaults filled in (validated), for outputs.
+nlohmann::json normalized_parameters(const ControllerSpec& spec, const JsonPath& at);
+
+// JSON Schema of one controller type's parameters (units in "x-unit").
+nlohmann::json controller_parameter_schema(const std::string& type);
+
+}  // namespace sptune

@@ -1,0 +1,162 @@
+#include "lib/sim/closed_loop.hpp"
+
+#include <cmath>
+
+#include "lib/config/input_error.hpp"
+#include "lib/model/backlash.hpp"
+#include "lib/model/disturbance.hpp"
+#include "lib/model/saturation.hpp"
+#include "lib/sim/cvode_integrator.hpp"
+#include "lib/sim/leg_sensor.hpp"
+#include "lib/sim/metrics_accumulator.hpp"
+#include "lib/sim/plant_ode.hpp"
+#include "lib/sim/rk4_integrator.hpp"
+
+namespace sptune {
+
+std::string_view to_string(SimStatus s) {
+  switch (s) {
+    case SimStatus::completed: return "completed";
+    case SimStatus::diverged: return "diverged";
+    case SimStatus::integrator_failure: return "integrator_failure";
+    case SimStatus::left_safety_box: return "left_safety_box";
+    case SimStatus::singular_jacobian: return "singular_jacobian";
+    case SimStatus::fk_failure: return "fk_failure";
+    case SimStatus::controller_failure: return "controller_failure";
+  }
+  return "unknown";
+}
+
+ClosedLoopSimulator::ClosedLoopSimulator() = default;
+ClosedLoopSimulator::~ClosedLoopSimulator() = default;
+
+PlantIntegrator& ClosedLoopSimulator::integrator_for(const IntegratorSpec& spec) {
+  const bool same = integrator_ && spec.method == integrator_spec_.method && spec.rtol == integrator_spec_.rtol &&
+                    spec.atol == integrator_spec_.atol && spec.rk4_max_step == integrator_spec_.rk4_max_step;
+  if (!same) {
+    if (spec.method == "rk4") {
+      integrator_ = std::make_unique<Rk4Integrator>(spec.rk4_max_step);
+    } else {
+      CvodeOptions o;
+      o.method = spec.method == "cvode_bdf" ? CvodeMethod::bdf : CvodeMethod::adams;
+      o.rtol = spec.rtol;
+      o.atol = spec.atol;
+      integrator_ = std::make_unique<CvodeIntegrator>(12, o);
+    }
+    integrator_spec_ = spec;
+  }
+  return *integrator_;
+}
+
+namespace {
+
+bool inside_box(const Platform& p, double margin, const Vec6& x) {
+  const Vec6 span = p.workspace().upper - p.workspace().lower;
+  return (x.array() >= (p.workspace().lower - margin * span).array()).all() &&
+         (x.array() <= (p.workspace().upper + margin * span).array()).all();
+}
+
+// Reference in joint space: q_d = q(X_d), qdot_d = J Xdot_d, qdd_d = J Xdd_d + Jdot Xdot_d.
+void joint_reference(const Platform& geometry, const Reference& ref, LegKinematics& k, ControllerInput& in) {
+  compute_leg_kinematics(geometry, ref.pose, k);
+  in.legs_ref = k.lengths;
+  in.leg_rates_ref = k.jacobian * ref.rate;
+  in.leg_acc_ref = k.jacobian * ref.acc + leg_bias_accelerations(k, ref.pose, ref.rate);
+}
+
+}  // namespace
+
+SimSummary ClosedLoopSimulator::run(const SimulationSetup& setup, Controller& controller, std::uint64_t seed,
+                                    TraceRecorder* trace) {
+  if (!setup.plant || !setup.geometry || !setup.trajectory)
+    throw InputError("simulation setup", "plant, geometry and trajectory are required");
+  const SimOptions& opt = setup.options;
+  opt.validate();
+  const auto wall_start = std::chrono::steady_clock::now();
+  const double ts = opt.sample_period;
+  const long n_samples = std::lround(opt.horizon / ts);
+
+  // Independent streams for the disturbance and the sensor noise.
+  std::uint64_t s = seed;
+  DisturbanceSequence disturbance(setup.disturbance_max, RandomStream::splitmix64(s));
+  LegSensor sensor(opt.measurement, *setup.geometry, ts, RandomStream::splitmix64(s));
+  Backlash backlash(setup.backlash_width);
+  MetricsAccumulator metrics(opt.metrics);
+  metrics.reset(setup.geometry->home_pose(), ts);
+  if (trace) trace->reset(static_cast<std::size_t>(n_samples));
+  PlantOde plant(*setup.plant, setup.friction);
+  PlantIntegrator& integrator = integrator_for(opt.integrator);
+  const long rhs_before = integrator.rhs_evaluations();
+
+  Eigen::Matrix<double, 12, 1> y = Eigen::Matrix<double, 12, 1>::Zero();
+  y.head<6>() = setup.initial_pose.value_or(setup.trajectory->at(0.0).pose);
+
+  SimSummary out;
+  LegKinematics ref_kin;
+  ControllerInput in;
+  ControllerOutput cmd;
+  in.ts = ts;
+  auto stop = [&](SimStatus status, std::string reason, double t) {
+    out.status = status;
+    out.reason = std::move(reason);
+    out.stop_time = t;
+  };
+
+  long k = 0;
+  for (; k < n_samples; ++k) {
+    const double t = k * ts;
+    const Vec6 pose = y.head<6>(), rate = y.tail<6>();
+    if (!y.allFinite()) {
+      stop(SimStatus::diverged, "plant state became non-finite", t);
+      break;
+    }
+    if (!inside_box(*setup.geometry, opt.safety_margin, pose)) {
+      stop(SimStatus::left_safety_box, "pose left the safety box (workspace widened by " +
+                                           std::to_string(opt.safety_margin) + " of its span)", t);
+      break;
+    }
+    in.t = t;
+    in.ref = setup.trajectory->at(t);
+    joint_reference(*setup.geometry, in.ref, ref_kin, in);
+    if (!sensor.measure(pose, rate, k == 0, in)) {
+      stop(SimStatus::fk_failure, sensor.error(), t);
+      break;
+    }
+    if (k == 0) controller.reset(in);
+    const ControlStatus cs = controller.compute(in, cmd);
+    if (cs != ControlStatus::ok) {
+      stop(cs == ControlStatus::singular_jacobian ? SimStatus::singular_jacobian : SimStatus::controller_failure,
+           "controller: " + std::string(to_string(cs)), t);
+      break;
+    }
+    const Vec6 applied = saturate(backlash.apply(cmd.forces), setup.force_limit);
+    const Vec6 dist = setup.disturbance_max > 0.0 ? disturbance.next() : Vec6::Zero();
+    metrics.add_sample(t, in.ref, pose, applied, cmd.has_sliding ? &cmd.sliding : nullptr);
+    if (trace) trace->add_sample(t, in.ref, pose, applied, cmd.has_sliding ? &cmd.sliding : nullptr);
+
+    plant.hold(applied, dist);
+    integrator.reset(plant, t, y.data());
+    bool ok = true;
+    for (int j = 1; j <= opt.intersample_points && ok; ++j) {
+      const double tj = t + ts * j / (opt.intersample_points + 1);
+      ok = integrator.advance(tj, y.data());
+      if (ok) metrics.add_intersample(tj, setup.trajectory->at(tj).pose, y.head<6>());
+    }
+    if (ok) ok = integrator.advance((k + 1) * ts, y.data());
+    if (!ok) {
+      const DynamicsStatus ds = plant.last_status();
+      stop(ds == DynamicsStatus::ok ? SimStatus::integrator_failure : SimStatus::diverged,
+           integrator.last_error() + (ds == DynamicsStatus::ok ? "" : " (plant: " + std::string(to_string(ds)) + ")"),
+           t);
+      break;
+    }
+  }
+  out.samples = k;
+  if (out.status == SimStatus::completed) out.stop_time = n_samples * ts;
+  out.rhs_evaluations = integrator.rhs_evaluations() - rhs_before;
+  out.metrics = metrics.result();
+  out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return out;
+}
+
+}  // namespace sptune

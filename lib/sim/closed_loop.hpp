@@ -1,0 +1,78 @@
+#pragma once
+// The sampled-data closed loop (SPEC section 4): every Ts the controller
+// sees a measurement and commands leg forces; backlash and saturation act on
+// the command, a seeded disturbance is drawn for the period, and the plant is
+// integrated to the next sample with the input held (restarting the
+// integrator there, since the input jumps). Metrics are accumulated on the
+// fly; a simulation that diverges stops early and says why.
+//
+// One ClosedLoopSimulator per worker thread, reused across simulations (it
+// owns the integrator). The setup's models and trajectory are immutable and
+// shared; controllers are per simulation.
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "lib/control/controller.hpp"
+#include "lib/model/actuator_spec.hpp"
+#include "lib/model/platform.hpp"
+#include "lib/sim/plant_integrator.hpp"
+#include "lib/sim/sim_metrics.hpp"
+#include "lib/sim/sim_options.hpp"
+#include "lib/sim/trace_recorder.hpp"
+#include "lib/sim/trajectory.hpp"
+
+namespace sptune {
+
+struct SimulationSetup {
+  const Platform* plant = nullptr;     // the case's true model (payload, ...)
+  const Platform* geometry = nullptr;  // nominal: sensor FK and reference IK
+  const Trajectory* trajectory = nullptr;
+  FrictionSpec friction;
+  double disturbance_max = 0.0;  // N per leg, uniform, held per period
+  double backlash_width = 0.0;   // N
+  std::optional<double> force_limit;
+  SimOptions options;
+  std::optional<Vec6> initial_pose;  // default: the trajectory's pose at t = 0 (at rest)
+};
+
+enum class SimStatus {
+  completed,
+  diverged,            // non-finite state
+  integrator_failure,  // CVODE error / plant model failure
+  left_safety_box,
+  singular_jacobian,
+  fk_failure,
+  controller_failure,
+};
+std::string_view to_string(SimStatus s);
+
+struct SimSummary {
+  SimStatus status = SimStatus::completed;
+  std::string reason;      // empty when completed
+  double stop_time = 0.0;  // time reached
+  long samples = 0;
+  long rhs_evaluations = 0;
+  double wall_seconds = 0.0;
+  SimMetrics metrics;
+  bool ok() const { return status == SimStatus::completed; }
+};
+
+class ClosedLoopSimulator {
+ public:
+  ClosedLoopSimulator();
+  ~ClosedLoopSimulator();
+
+  // Throws InputError for an invalid setup (missing models, bad options).
+  SimSummary run(const SimulationSetup& setup, Controller& controller, std::uint64_t seed,
+                 TraceRecorder* trace = nullptr);
+
+ private:
+  PlantIntegrator& integrator_for(const IntegratorSpec& spec);
+  std::unique_ptr<PlantIntegrator> integrator_;
+  IntegratorSpec integrator_spec_;
+};
+
+}  // namespace sptune

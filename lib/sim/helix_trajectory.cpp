@@ -1,0 +1,46 @@
+#include "lib/sim/helix_trajectory.hpp"
+
+#include <cmath>
+
+#include "lib/config/json_loader.hpp"
+#include "lib/sim/quintic_blend.hpp"
+
+namespace sptune {
+
+void HelixParams::check(const FieldChecker& c) const {
+  if (!std::isfinite(heave_height)) c.fail("heave_height", "must be a finite number (m)");
+  if (!(heave_duration > 0.0 && std::isfinite(heave_duration))) c.fail("heave_duration", "must be > 0 s");
+  if (!(radius >= 0.0 && std::isfinite(radius))) c.fail("radius", "must be >= 0 m");
+  if (!std::isfinite(omega)) c.fail("omega", "must be a finite number (rad/s)");
+  if (!(ramp_duration > 0.0 && std::isfinite(ramp_duration))) c.fail("ramp_duration", "must be > 0 s");
+}
+
+void HelixParams::validate() const { check(FieldChecker(JsonPath{})); }
+
+HelixTrajectory::HelixTrajectory(const HelixParams& params, const Vec6& home_pose) : p_(params), home_(home_pose) {}
+
+Reference HelixTrajectory::at(double t) const {
+  Reference ref;
+  ref.pose = home_;
+  const CurvePoint heave = p_.heave_height * quintic_blend(t, 0.0, p_.heave_duration);
+  ref.pose(kZ) += heave.v;
+  ref.rate(kZ) = heave.d1;
+  ref.acc(kZ) = heave.d2;
+
+  const double tc = t - p_.heave_duration;
+  if (tc <= 0.0) return ref;  // the radius and its derivatives are zero before the circle starts
+  const CurvePoint r = p_.radius * quintic_blend(tc, 0.0, p_.ramp_duration);
+  const double w = p_.omega;
+  const double s = std::sin(w * tc), c = std::cos(w * tc);
+  const CurvePoint x = r * CurvePoint{s, w * c, -w * w * s};
+  const CurvePoint y = r * CurvePoint{c, -w * s, -w * w * c};
+  ref.pose(kX) += x.v;
+  ref.rate(kX) = x.d1;
+  ref.acc(kX) = x.d2;
+  ref.pose(kY) += y.v;
+  ref.rate(kY) = y.d1;
+  ref.acc(kY) = y.d2;
+  return ref;
+}
+
+}  // namespace sptune

@@ -1,0 +1,54 @@
+#include "lib/sim/rk4_integrator.hpp"
+
+#include <cmath>
+
+#include "lib/config/input_error.hpp"
+
+namespace sptune {
+
+Rk4Integrator::Rk4Integrator(double max_step) : max_step_(max_step) {
+  if (!(max_step > 0.0) || !std::isfinite(max_step)) throw InputError("integrator: rk4_max_step", "must be > 0");
+}
+
+void Rk4Integrator::reset(OdeSystem& system, double t0, const double* y0) {
+  system_ = &system;
+  t_ = t0;
+  y_ = Eigen::Map<const State>(y0);
+  error_.clear();
+}
+
+bool Rk4Integrator::eval(double t, const State& y, State& dy) {
+  ++rhs_evals_;
+  if (system_->rhs(t, y.data(), dy.data()) != 0) {
+    error_ = "plant right-hand side failed";
+    return false;
+  }
+  return true;
+}
+
+bool Rk4Integrator::advance(double t_out, double* y) {
+  const double span = t_out - t_;
+  const int n = std::max(1, static_cast<int>(std::ceil(span / max_step_ - 1e-9)));
+  const double h = span / n;
+  for (int i = 0; i < n; ++i) {
+    const double t = t_ + i * h;
+    if (!eval(t, y_, k1_)) return false;
+    tmp_ = y_ + 0.5 * h * k1_;
+    if (!eval(t + 0.5 * h, tmp_, k2_)) return false;
+    tmp_ = y_ + 0.5 * h * k2_;
+    if (!eval(t + 0.5 * h, tmp_, k3_)) return false;
+    tmp_ = y_ + h * k3_;
+    if (!eval(t + h, tmp_, k4_)) return false;
+    y_ += (h / 6.0) * (k1_ + 2.0 * k2_ + 2.0 * k3_ + k4_);
+  }
+  t_ = t_out;
+  Eigen::Map<State> out(y);
+  out = y_;
+  if (!y_.allFinite()) {
+    error_ = "plant state became non-finite";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace sptune

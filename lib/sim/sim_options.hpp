@@ -1,0 +1,82 @@
+#pragma once
+// Settings of one closed-loop simulation (SPEC section 4), loadable from JSON.
+#include <optional>
+#include <string>
+
+#include "lib/config/field_doc.hpp"
+#include "lib/config/json_loader.hpp"
+#include "lib/sim/metrics_options.hpp"
+
+namespace sptune {
+
+// How the controller sees the plant: `ideal` (true pose and rate) or `legs`
+// (leg-length sensors -> forward kinematics warm-started from the last
+// estimate -> filtered differentiation), with optional seeded noise and
+// quantisation of the leg lengths.
+struct MeasurementSpec {
+  std::string mode = "ideal";
+  double noise_std = 0.0;          // m, Gaussian, per leg and sample
+  double quantum = 0.0;            // m, 0 = no quantisation
+  double derivative_filter = 0.0;  // s, first-order low-pass time constant on differences (0 = none)
+
+  template <class V>
+  void visit_fields(V& v) {
+    v.field("mode", mode, {.description = "ideal | legs", .required = false});
+    v.field("noise_std", noise_std,
+            {.description = "leg-length sensor noise (std)", .unit = "m", .bounds = Bounds::non_negative(), .required = false});
+    v.field("quantum", quantum,
+            {.description = "leg-length sensor resolution", .unit = "m", .bounds = Bounds::non_negative(), .required = false});
+    v.field("derivative_filter", derivative_filter,
+            {.description = "time constant of the low-pass on differentiated signals", .unit = "s",
+             .bounds = Bounds::non_negative(), .required = false});
+  }
+  void check(const FieldChecker& c) const;
+};
+
+// The plant integrator: fixed-step RK4 (fast, the design default) or CVODE.
+struct IntegratorSpec {
+  std::string method = "rk4";  // rk4 | cvode_adams | cvode_bdf
+  double rk4_max_step = 1e-3;  // s; one step per sample at Ts <= 1 ms (docs/simulation.md)
+  double rtol = 1e-8;
+  double atol = 1e-10;
+
+  template <class V>
+  void visit_fields(V& v) {
+    v.field("method", method, {.description = "rk4 | cvode_adams | cvode_bdf", .required = false});
+    v.field("rk4_max_step", rk4_max_step,
+            {.description = "largest RK4 step", .unit = "s", .bounds = Bounds::positive(), .required = false});
+    v.field("rtol", rtol, {.description = "CVODE relative tolerance", .bounds = Bounds::closed(1e-14, 1e-2), .required = false});
+    v.field("atol", atol, {.description = "CVODE absolute tolerance", .bounds = Bounds::closed(1e-16, 1e-2), .required = false});
+  }
+  void check(const FieldChecker& c) const;
+};
+
+struct SimOptions {
+  double sample_period = 1e-4;  // Ts, s
+  double horizon = 5.0;         // s
+  IntegratorSpec integrator;
+  MeasurementSpec measurement;
+  MetricsOptions metrics;
+  double safety_margin = 0.5;  // stop when the pose leaves the workspace widened by this x its span
+  int intersample_points = 0;  // extra error evaluations between samples (fine grid)
+
+  template <class V>
+  void visit_fields(V& v) {
+    v.field("sample_period", sample_period,
+            {.description = "controller period Ts", .unit = "s", .bounds = Bounds::closed(1e-6, 0.1), .required = false});
+    v.field("horizon", horizon, {.description = "simulated time", .unit = "s", .bounds = Bounds::closed(1e-6, 3600), .required = false});
+    v.field("integrator", integrator, {.required = false});
+    v.field("measurement", measurement, {.required = false});
+    v.field("metrics", metrics, {.required = false});
+    v.field("safety_margin", safety_margin,
+            {.description = "safety box = workspace widened by this fraction of its span", .bounds = Bounds::closed(0, 10),
+             .required = false});
+    v.field("intersample_points", intersample_points,
+            {.description = "error evaluations between control samples", .bounds = Bounds::closed(0, 100), .required = false});
+  }
+  void check(const FieldChecker& c) const;
+  // Runs every check of the field lists on options built in code; throws InputError.
+  void validate() const;
+};
+
+}  // namespace sptune

@@ -1,0 +1,87 @@
+#include "lib/sim/trace_recorder.hpp"
+
+#include <algorithm>
+#include <charconv>
+
+#include "lib/config/atomic_file.hpp"
+#include "lib/config/json_loader.hpp"
+
+namespace sptune {
+namespace {
+
+// Shortest text that reads back as the same double (17 significant digits at most).
+void append_number(std::string& out, double v) {
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, res.ptr);
+}
+
+void append_vec(std::string& out, const Vec6& v) {
+  for (int i = 0; i < 6; ++i) {
+    out += ',';
+    append_number(out, v(i));
+  }
+}
+
+}  // namespace
+
+void TraceOptions::check(const FieldChecker& c) const {
+  if (decimation < 1) c.fail("decimation", "must be >= 1");
+}
+
+void TraceOptions::validate() const { check(FieldChecker(JsonPath{})); }
+
+TraceRecorder::TraceRecorder(const TraceOptions& options) : options_(options) { options_.validate(); }
+
+void TraceRecorder::reset(std::size_t expected_samples) {
+  rows_.clear();
+  seen_ = 0;
+  const auto n = static_cast<std::size_t>(options_.decimation);
+  rows_.reserve((expected_samples + n - 1) / n + 1);  // +1: the final sample, if the engine adds one
+}
+
+void TraceRecorder::add_sample(double t, const Reference& ref, const Vec6& pose, const Vec6& leg_forces,
+                               const Vec6* sliding) {
+  const bool keep = seen_ % static_cast<std::size_t>(options_.decimation) == 0;
+  ++seen_;
+  if (!keep) return;
+  Row& r = rows_.emplace_back();
+  r.t = t;
+  r.ref = ref.pose;
+  r.pose = pose;
+  r.forces = leg_forces;
+  if (sliding) {
+    r.sliding = *sliding;
+    r.has_sliding = true;
+  }
+}
+
+std::string TraceRecorder::csv() const {
+  const bool with_sliding = std::any_of(rows_.begin(), rows_.end(), [](const Row& r) { return r.has_sliding; });
+  std::string out = "t";
+  for (const char* n : kDofNames) out += std::string(",") + n + "_ref";
+  for (const char* n : kDofNames) out += std::string(",") + n;
+  for (const char* n : kDofNames) out += std::string(",e_") + n;
+  for (int i = 1; i <= 6; ++i) out += ",f" + std::to_string(i);
+  if (with_sliding)
+    for (const char* n : kDofNames) out += std::string(",s_") + n;
+  out += '\n';
+  out.reserve(out.size() + rows_.size() * 24 * (with_sliding ? 31 : 25));
+  for (const Row& r : rows_) {
+    append_number(out, r.t);
+    append_vec(out, r.ref);
+    append_vec(out, r.pose);
+    append_vec(out, r.ref - r.pose);  // the same e = reference − actual as the metrics
+    append_vec(out, r.forces);
+    if (with_sliding) {
+      if (r.has_sliding) append_vec(out, r.sliding);
+      else out += ",,,,,,";
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+void TraceRecorder::write_csv(const std::filesystem::path& path) const { write_file_atomically(path, csv()); }
+
+}  // namespace sptune

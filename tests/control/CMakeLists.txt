@@ -1,0 +1,1 @@
+sptune_add_test(control_tests SOURCES closed_loop_test.cpp controller_registry_test.cpp LIBS sptune_core)

@@ -1,0 +1,70 @@
+// The per-sample calls of the metrics and the trace recorder must not touch
+// the heap (STYLE §2): this binary counts every operator new.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "lib/sim/metrics_accumulator.hpp"
+#include "lib/sim/trace_recorder.hpp"
+
+// GCC cannot see that these replacements pair malloc with free.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace sptune {
+namespace {
+
+TEST(NoAllocation, MetricsAndTracePerSample) {
+  MetricsOptions o;
+  o.step = StepAnalysisOptions{.dof = "z", .size = 0.01};
+  MetricsAccumulator acc(o);
+  TraceRecorder trace({.decimation = 10});
+  const Vec6 home = (Vec6() << 0, 0, 1.563, 0, 0, 0).finished();
+  const int n = 5000;
+  acc.reset(home, 1e-3);
+  trace.reset(n);
+  const std::size_t capacity = trace.capacity();
+  Reference ref;
+  ref.pose = home;
+  Vec6 pose = home, f = Vec6::Constant(100.0), s = Vec6::Zero();
+
+  const long before = g_allocations.load();
+  for (int k = 0; k < n; ++k) {
+    const double t = 1e-3 * k;
+    ref.pose(kZ) = home(kZ) + 0.01;
+    pose(kZ) = home(kZ) + 0.01 * (1 - std::exp(-t / 0.05));
+    f(0) = 100.0 * std::sin(t);
+    s(2) = ref.pose(kZ) - pose(kZ);
+    acc.add_sample(t, ref, pose, f, &s);
+    acc.add_intersample(t + 5e-4, ref.pose, pose);
+    trace.add_sample(t, ref, pose, f, &s);
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(trace.capacity(), capacity);  // the reserve was enough
+  EXPECT_EQ(trace.size(), 500u);
+  const SimMetrics m = acc.result();
+  EXPECT_EQ(m.samples, n);
+  ASSERT_TRUE(m.sliding.has_value());
+  EXPECT_TRUE(m.step->rise_time.has_value());  // the step path ran too
+
+  // Reusing the accumulator for the next simulation keeps its buffer too.
+  const long before_reset = g_allocations.load();
+  acc.reset(home, 1e-3);
+  EXPECT_EQ(g_allocations.load() - before_reset, 0);
+}
+
+}  // namespace
+}  // namespace sptune
