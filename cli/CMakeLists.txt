@@ -9,6 +9,8 @@ add_executable(sptune
   schema_command.cpp
   simulate_command.cpp
   step_command.cpp
+  design_command.cpp
+  export_command.cpp
   simulation_runner.cpp
   run_folder.cpp
   gnuplot_svg.cpp

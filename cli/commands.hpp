@@ -19,6 +19,8 @@ void add_fk_command(CLI::App& app, GlobalOptions& global);
 void add_schema_command(CLI::App& app, GlobalOptions& global);
 void add_simulate_command(CLI::App& app, GlobalOptions& global);
 void add_step_command(CLI::App& app, GlobalOptions& global);
+void add_design_command(CLI::App& app, GlobalOptions& global);
+void add_export_command(CLI::App& app, GlobalOptions& global);
 void add_ga_bench_command(CLI::App& app, GlobalOptions& global);
 
 // The default action when no subcommand is given.

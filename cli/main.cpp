@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
   sptune::cli::add_schema_command(app, global);
   sptune::cli::add_simulate_command(app, global);
   sptune::cli::add_step_command(app, global);
+  sptune::cli::add_design_command(app, global);
+  sptune::cli::add_export_command(app, global);
   sptune::cli::add_ga_bench_command(app, global);
 
   try {

@@ -6,7 +6,8 @@
 # default scenarios of the subcommands.
 set(SPTUNE_EMBEDDED_SCENARIOS
   "platform=thesis/platform.json"
-  "simulate=thesis/ch5_fast_loaded.json")
+  "simulate=thesis/ch5_fast_loaded.json"
+  "design=examples/robust_task_ismc.json")
 set(SPTUNE_EMBEDDED_ENTRIES "")
 foreach(entry IN LISTS SPTUNE_EMBEDDED_SCENARIOS)
   string(REPLACE "=" ";" parts "${entry}")

@@ -1,6 +1,18 @@
-# sptune_optim: design problems on top of the core and the GA engine.
-add_library(sptune_optim INTERFACE)
+# sptune_optim: design problems (search spaces, objectives, constraints) on top
+# of the simulation core and the GA engine, NLopt refinement.
+add_library(sptune_optim
+  design_spec.cpp
+  objective_catalogue.cpp
+  gain_layout.cpp
+  design_problem.cpp
+  front_choice.cpp
+  refinement.cpp
+  design_run.cpp
+  design_report.cpp
+)
 add_library(sptune::optim ALIAS sptune_optim)
 set_target_properties(sptune_optim PROPERTIES EXPORT_NAME optim)
-target_link_libraries(sptune_optim INTERFACE sptune_core sptune_ga NLopt::nlopt)
-install(TARGETS sptune_optim EXPORT sptuneTargets)
+target_link_libraries(sptune_optim PUBLIC sptune_core sptune_ga sptune_ga_openmp PRIVATE NLopt::nlopt)
+sptune_warnings(sptune_optim)
+install(TARGETS sptune_optim EXPORT sptuneTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -1,0 +1,207 @@
+// `sptune design [SCENARIO]`: robust multi-objective gain design (the main
+// job). Writes pareto.csv/json, gains.json, history.csv, run.json, a
+// checkpoint per generation, traces and SVG plots of the chosen design.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+#include "cli/cli_input.hpp"
+#include "cli/commands.hpp"
+#include "cli/gnuplot_svg.hpp"
+#include "cli/run_folder.hpp"
+#include "ga/stop_signal.hpp"
+#include "lib/config/atomic_file.hpp"
+#include "lib/config/did_you_mean.hpp"
+#include "lib/config/input_error.hpp"
+#include "lib/config/json_loader.hpp"
+#include "lib/config/json_saver.hpp"
+#include "lib/scenario/embedded_scenarios.hpp"
+#include "lib/scenario/scenario_file.hpp"
+#include "lib/version.hpp"
+#include "optim/design_report.hpp"
+
+namespace sptune::cli {
+namespace {
+
+struct DesignArgs {
+  std::string scenario, out, resume;
+  std::uint64_t seed = 1;
+  int threads = 0;
+  bool no_refine = false;
+  bool progress = false;
+};
+
+std::vector<std::size_t> case_indices(const ScenarioSpec& s, const DesignSpec& d, const std::string& source) {
+  std::vector<std::size_t> out;
+  std::vector<std::string> names;
+  for (const auto& c : s.cases) names.push_back(c.name);
+  if (d.cases.empty()) {
+    for (std::size_t i = 0; i < s.cases.size(); ++i) out.push_back(i);
+  }
+  for (std::size_t j = 0; j < d.cases.size(); ++j) {
+    const auto it = std::find(names.begin(), names.end(), d.cases[j]);
+    if (it == names.end()) {
+      const std::string guess = closest_name(d.cases[j], names);
+      throw InputError(JsonPath{source, "/design/cases/" + std::to_string(j)}.where(),
+                       "no case named \"" + d.cases[j] + "\"" +
+                           (guess.empty() ? "" : " (did you mean \"" + guess + "\"?)"));
+    }
+    out.push_back(static_cast<std::size_t>(it - names.begin()));
+  }
+  if (out.empty()) throw InputError(JsonPath{source, "/cases"}.where(), "the design needs at least one case");
+  return out;
+}
+
+std::string objectives_text(const std::vector<std::string>& labels, const std::vector<double>& f) {
+  std::string s;
+  char buf[64];
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    std::snprintf(buf, sizeof buf, "%s%s = %.4g", i ? ", " : "", labels[i].c_str(), f[i]);
+    s += buf;
+  }
+  return s;
+}
+
+void plot_design(const std::filesystem::path& dir, const DesignProblem& problem, bool quiet) {
+  if (!gnuplot_available()) return;  // plot_trace already said so
+  const auto labels = problem.objective_labels();
+  const std::string head = "set terminal svg size 800,560 dynamic font 'sans,11' noenhanced\nset output '@OUT@'\n"
+                           "set datafile separator ','\nset grid\n";
+  const std::size_t n = problem.layout().gene_names().size();
+  std::string error;
+  if (labels.size() >= 2) {
+    const std::string csv = (dir / "pareto.csv").string();
+    const std::string c1 = std::to_string(n + 1), c2 = std::to_string(n + 2), chosen = std::to_string(n + labels.size() + 2);
+    const std::string script = head + "set title 'Pareto front (final population, first front)'\nset xlabel '" +
+                               labels[0] + "'\nset ylabel '" + labels[1] + "'\nset logscale xy\nplot '" + csv +
+                               "' every ::1 using " + c1 + ":" + c2 + " with points pt 7 title 'front', '" + csv +
+                               "' every ::1 using ($" + chosen + "==1?$" + c1 + ":1/0):" + c2 +
+                               " with points pt 9 ps 2.5 lc rgb 'red' title 'chosen'\n";
+    if (!render_svg(script, dir / "pareto.svg", error) && !quiet) std::cerr << "sptune: warning: pareto plot: " << error << "\n";
+  }
+  const std::string hv = head + "set title 'hypervolume per generation'\nset xlabel 'generation'\nset ylabel 'HV'\n"
+                                "plot '" + (dir / "history.csv").string() + "' every ::1 using 1:3 with linespoints pt 7 notitle\n";
+  if (!render_svg(hv, dir / "hypervolume.svg", error) && !quiet) std::cerr << "sptune: warning: HV plot: " << error << "\n";
+}
+
+void run_design_command(const DesignArgs& a, GlobalOptions& global) {
+  const std::string source =
+      a.scenario.empty() ? "<embedded " + std::string(embedded_scenario_file("design")) + ">" : a.scenario;
+  const ScenarioSpec spec = a.scenario.empty() ? embedded_scenario("design") : load_scenario_file(a.scenario);
+  if (!spec.design) throw InputError(JsonPath{source, ""}.where(), "the scenario has no \"design\" section");
+  DesignSpec design = load_from_json<DesignSpec>(*spec.design, JsonPath{source, "/design"});
+  if (a.no_refine) design.refine.enabled = false;
+  const auto cases = case_indices(spec, design, source);
+  const PreparedScenario prepared = prepare_scenario(spec, source);
+  const DesignProblem problem(design, prepared, cases, a.seed, spec.name);
+  if (!a.resume.empty() && !std::filesystem::exists(a.resume))
+    throw InputError(a.resume, "checkpoint file not found");
+  const auto dir = prepare_run_folder(a.out, "design", spec.name);
+
+  const bool show = !global.quiet && (a.progress || ::isatty(2));
+  const auto labels = problem.objective_labels();
+  const auto t0 = std::chrono::steady_clock::now();
+  DesignRunOptions opt;
+  opt.seed = a.seed;
+  opt.threads = a.threads;
+  opt.checkpoint_path = (dir / "checkpoint.json").string();
+  opt.resume_from = a.resume;
+  std::atomic<bool> stop{false};
+  ga::SigintStop sigint(stop);
+  opt.stop_flag = &stop;
+  opt.on_generation = [&](const ga::GenerationRecord& g) {
+    if (!show) return;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double eta = g.generation ? elapsed / g.generation * (design.ga.generations - g.generation) : 0.0;
+    std::fprintf(stderr, "\rgeneration %zu/%d  evaluations %zu  front %zu  HV %.4g  ETA %.0f s   ", g.generation,
+                 design.ga.generations, g.evaluations, g.front_size, g.hypervolume, eta);
+    std::fflush(stderr);
+  };
+  const DesignResult r = run_design(problem, opt);
+  if (show) std::fprintf(stderr, "\n");
+
+  write_pareto_csv(dir / "pareto.csv", problem, r);
+  write_file_atomically(dir / "pareto.json", pareto_json(problem, r).dump(2) + "\n");
+  write_history_csv(dir / "history.csv", r);
+  // The base design (the scenario's parameters, e.g. the thesis gains) on the same objectives.
+  ClosedLoopSimulator sim;
+  const CandidateResult b = problem.evaluate_params(design.params, sim);
+  const nlohmann::json base = {{"params", b.params}, {"objectives", b.objectives}, {"violation", b.violation()}};
+  std::cout << "base design (design.params): " << objectives_text(labels, b.objectives)
+            << (b.violation() > 0 ? "  [infeasible: a case did not finish or a constraint is violated]" : "") << "\n";
+  nlohmann::json run = {{"sptune_version", kVersion},
+                        {"scenario", spec.name},
+                        {"scenario_source", source},
+                        {"seed", a.seed},
+                        {"threads", a.threads},
+                        {"design", save_value(design)},
+                        {"objective_names", labels},
+                        {"termination", std::string(ga::to_string(r.ga.summary.reason))},
+                        {"generations", r.ga.summary.generations},
+                        {"evaluations", r.ga.summary.evaluations},
+                        {"non_finite_evaluations", r.ga.summary.non_finite_evaluations},
+                        {"wall_seconds", r.ga.summary.wall_seconds},
+                        {"evaluation_seconds", r.ga.summary.evaluation_seconds},
+                        {"engine_seconds", r.ga.summary.engine_seconds},
+                        {"resumed_from_generation", r.ga.summary.resumed_from_generation},
+                        {"reference_point", r.reference_point},
+                        {"front_size", r.front.size()},
+                        {"base_design", base}};
+  if (r.front.empty()) {
+    write_file_atomically(dir / "run.json", run.dump(2) + "\n");
+    std::cout << "no feasible design found; see " << (dir / "pareto.json").string() << "\n";
+    global.exit_status = 1;
+    return;
+  }
+  const GainsContext ctx{spec.name, fnv1a_hex(save_value(spec).dump()), kVersion, a.seed};
+  write_file_atomically(dir / "gains.json", gains_json(problem, r, prepared, ctx).dump(2) + "\n");
+  // Traces of the final design, one per case, for the plots.
+  std::vector<TraceRecorder> traces;
+  for (std::size_t k : cases) {
+    const auto& c = prepared.cases[k];
+    TraceOptions t;
+    t.decimation = static_cast<int>(std::max<long>(1, std::lround(c.options.horizon / c.options.sample_period) / 5000)) | 1;
+    traces.emplace_back(t);
+  }
+  const CandidateResult final_again = problem.evaluate_candidate(r.final_x, sim, &traces);
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    const std::string name = prepared.cases[cases[k]].name;
+    traces[k].write_csv(dir / ("trace-" + name + ".csv"));
+    plot_trace(dir / ("trace-" + name + ".csv"), dir, name, global.quiet);
+  }
+  run["final_objectives_resimulated"] = final_again.objectives;
+  write_file_atomically(dir / "run.json", run.dump(2) + "\n");
+  plot_design(dir, problem, global.quiet);
+  std::cout << "chosen design (" << (design.prefer ? "preference" : "knee") << " of " << r.front.size()
+            << " front points): " << objectives_text(labels, r.chosen_result.objectives) << "\n";
+  if (r.refined)
+    std::cout << "after " << design.refine.algorithm << " refinement (" << r.refined->evaluations
+              << " evaluations): " << objectives_text(labels, r.final_result.objectives)
+              << (r.refined->improved ? "" : "  [no improvement, kept the GA's]") << "\n";
+  std::cout << "gains: " << r.final_result.params.dump() << "\n";
+  if (!global.quiet)
+    std::cerr << "sptune: wrote " << dir.string() << " (gains.json, pareto.csv, history.csv, run.json)\n";
+  if (r.ga.summary.reason == ga::TerminationReason::stopped_by_user) {
+    std::cerr << "sptune: stopped by the user; resume with --resume " << opt.checkpoint_path << "\n";
+    global.exit_status = 130;
+  }
+}
+
+}  // namespace
+
+void add_design_command(CLI::App& app, GlobalOptions& global) {
+  auto* cmd = app.add_subcommand("design", "robust multi-objective gain design (the main job)");
+  auto a = std::make_shared<DesignArgs>();
+  cmd->add_option("scenario", a->scenario, "scenario JSON with a design section (default: the embedded robust design)");
+  cmd->add_option("-o,--out", a->out, "output folder (default runs/<time>-design-<name>)");
+  cmd->add_option("--seed", a->seed, "seed of the GA and of the cases' disturbances");
+  cmd->add_option("-t,--threads", a->threads, "worker threads (0 = all cores)")->check(CLI::Range(0, 1024));
+  cmd->add_option("--resume", a->resume, "continue from a checkpoint.json of an earlier run");
+  cmd->add_flag("--no-refine", a->no_refine, "skip the NLopt refinement of the chosen point");
+  cmd->add_flag("--progress", a->progress, "show the progress line even when stderr is not a terminal");
+  cmd->callback([a, &global] { run_design_command(*a, global); });
+}
+
+}  // namespace sptune::cli

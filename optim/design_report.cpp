@@ -1,0 +1,136 @@
+#include "optim/design_report.hpp"
+
+#include <charconv>
+#include <cstdio>
+#include <sstream>
+
+#include "lib/config/atomic_file.hpp"
+#include "lib/control/controller_registry.hpp"
+#include "optim/front_choice.hpp"
+
+namespace sptune {
+namespace {
+
+std::string num(double v) {
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
+
+nlohmann::json candidate_json(const DesignProblem& problem, const CandidateResult& r) {
+  nlohmann::json per_case = nlohmann::json::object();
+  const auto labels = problem.objective_labels();
+  for (std::size_t k = 0; k < r.per_case.size(); ++k) {
+    nlohmann::json o = nlohmann::json::object();
+    for (std::size_t i = 0; i < labels.size(); ++i) o[labels[i]] = r.per_case[k][i];
+    o["status"] = std::string(to_string(r.summaries[k].status));
+    per_case[problem.spec().cases.empty() ? std::to_string(k) : problem.spec().cases[k]] = o;
+  }
+  nlohmann::json objectives = nlohmann::json::object();
+  for (std::size_t i = 0; i < labels.size(); ++i) objectives[labels[i]] = r.objectives[i];
+  return {{"objectives", objectives}, {"objectives_per_case", per_case}, {"violation", r.violation()}};
+}
+
+}  // namespace
+
+std::string fnv1a_hex(std::string_view text) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ULL;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+void write_pareto_csv(const std::filesystem::path& path, const DesignProblem& problem, const DesignResult& r) {
+  std::ostringstream s;
+  for (const auto& n : problem.layout().gene_names()) s << n << ",";
+  for (const auto& o : problem.objective_labels()) s << o << ",";
+  s << "violation,chosen\n";
+  const auto& pop = r.ga.population;
+  for (std::size_t i : r.front) {
+    for (double x : pop.x(i)) s << num(x) << ",";
+    for (double f : pop.f(i)) s << num(f) << ",";
+    s << num(pop.violation[i]) << "," << (i == r.chosen ? 1 : 0) << "\n";
+  }
+  write_file_atomically(path, s.str());
+}
+
+nlohmann::json pareto_json(const DesignProblem& problem, const DesignResult& r) {
+  nlohmann::json rows = nlohmann::json::array();
+  const auto& pop = r.ga.population;
+  for (std::size_t i = 0; i < pop.size(); ++i) {
+    const auto x = pop.x(i), f = pop.f(i), g = pop.g(i);
+    rows.push_back({{"genes", std::vector<double>(x.begin(), x.end())},
+                    {"objectives", std::vector<double>(f.begin(), f.end())},
+                    {"constraints", std::vector<double>(g.begin(), g.end())},
+                    {"violation", std::isfinite(pop.violation[i]) ? nlohmann::json(pop.violation[i]) : nlohmann::json("inf")},
+                    {"rank", pop.rank[i]},
+                    {"chosen", i == r.chosen && !r.front.empty()}});
+  }
+  return {{"gene_names", problem.layout().gene_names()},
+          {"objective_names", problem.objective_labels()},
+          {"constraint_names", problem.constraint_labels()},
+          {"reference_point", r.reference_point},
+          {"population", rows}};
+}
+
+nlohmann::json gains_json(const DesignProblem& problem, const DesignResult& r, const PreparedScenario& scenario,
+                          const GainsContext& ctx) {
+  const ControllerSpec spec{problem.spec().controller, r.final_result.params};
+  const nlohmann::json params = normalized_parameters(spec, JsonPath{"", "/design"});
+  const nlohmann::json schema = controller_parameter_schema(spec.type);
+  nlohmann::json parameters = nlohmann::json::array();
+  for (auto it = params.begin(); it != params.end(); ++it) {
+    const auto& prop = schema["properties"][it.key()];
+    parameters.push_back({{"name", it.key()},
+                          {"value", it.value()},
+                          {"unit", prop.value("x-unit", "")},
+                          {"description", prop.value("description", "")}});
+  }
+  std::vector<std::string> case_names;
+  for (std::size_t k : problem.cases()) case_names.push_back(scenario.cases[k].name);
+  nlohmann::json out = {{"schema_version", kGainsSchemaVersion},
+                        {"sptune_version", ctx.sptune_version},
+                        {"controller", {{"type", spec.type}, {"params", params}}},
+                        {"parameters", parameters},
+                        {"scenario", ctx.scenario_name},
+                        {"scenario_hash", ctx.scenario_hash},
+                        {"seed", ctx.seed},
+                        {"cases", case_names},
+                        {"refined", r.refined && r.refined->improved}};
+  nlohmann::json design = candidate_json(problem, r.final_result);
+  out["objectives"] = design["objectives"];
+  out["objectives_per_case"] = nlohmann::json::object();
+  for (std::size_t k = 0; k < case_names.size(); ++k) {
+    nlohmann::json o = nlohmann::json::object();
+    const auto labels = problem.objective_labels();
+    for (std::size_t i = 0; i < labels.size(); ++i) o[labels[i]] = r.final_result.per_case[k][i];
+    o["status"] = std::string(to_string(r.final_result.summaries[k].status));
+    out["objectives_per_case"][case_names[k]] = o;
+  }
+  nlohmann::json before = candidate_json(problem, r.chosen_result)["objectives"];
+  out["before_refinement"] = {{"params", r.chosen_result.params}, {"objectives", before}};
+  if (r.refined) {
+    out["refinement"] = {{"algorithm", problem.spec().refine.algorithm},
+                         {"evaluations", r.refined->evaluations},
+                         {"status", r.refined->status},
+                         {"scalarisation_before", r.refined->scalar_before},
+                         {"scalarisation_after", r.refined->scalar_after},
+                         {"improved", r.refined->improved}};
+  }
+  return out;
+}
+
+void write_history_csv(const std::filesystem::path& path, const DesignResult& r) {
+  std::ostringstream s;
+  s << "generation,evaluations,hypervolume,front_size,wall_seconds,engine_seconds\n";
+  for (const auto& h : r.ga.summary.history)
+    s << h.generation << "," << h.evaluations << "," << num(h.hypervolume) << "," << h.front_size << ","
+      << num(h.wall_seconds) << "," << num(h.engine_seconds) << "\n";
+  write_file_atomically(path, s.str());
+}
+
+}  // namespace sptune

@@ -1,0 +1,32 @@
+#pragma once
+// The files of a design run (all written atomically): pareto.csv and
+// pareto.json (genes, objectives, constraint violation of the final
+// population's first front), gains.json (the chosen design, schema-versioned,
+// scenarios/schema/gains.schema.json) and history.csv.
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "optim/design_run.hpp"
+
+namespace sptune {
+
+inline constexpr int kGainsSchemaVersion = 1;
+
+struct GainsContext {
+  std::string scenario_name;
+  std::string scenario_hash;  // FNV-1a of the scenario as loaded (canonical JSON)
+  std::string sptune_version;
+  std::uint64_t seed = 0;
+};
+
+void write_pareto_csv(const std::filesystem::path& path, const DesignProblem& problem, const DesignResult& r);
+nlohmann::json pareto_json(const DesignProblem& problem, const DesignResult& r);
+nlohmann::json gains_json(const DesignProblem& problem, const DesignResult& r, const PreparedScenario& scenario,
+                          const GainsContext& context);
+void write_history_csv(const std::filesystem::path& path, const DesignResult& r);
+
+// 16 hex digits of FNV-1a 64 over `text`.
+std::string fnv1a_hex(std::string_view text);
+
+}  // namespace sptune

@@ -1,0 +1,158 @@
+// The design run end to end through the CLI on a small problem: outputs exist
+// and load back, threads do not change results, resume gives the same front,
+// the chosen gains re-simulate to the recorded objectives, bad input fails
+// before any simulation.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "tests/cli/run_command.hpp"
+
+namespace sptune::test {
+namespace {
+
+using nlohmann::json;
+
+// Population 8, 3 generations, 0.3 s horizon at Ts = 1 ms.
+json small_design() {
+  return json::parse(R"({
+    "schema_version": 1, "name": "small",
+    "controller": {"type": "task_ismc", "params": {"g1": 117, "k": 7983, "kp": 4e4, "kd": 200, "phi": 0.01}},
+    "simulation": {"sample_period": 0.001, "horizon": 0.3},
+    "cases": [{"name": "no_load", "trajectory": {"type": "ch5_fast"}},
+              {"name": "loaded", "trajectory": {"type": "ch5_fast"},
+               "payload": {"mass": 200, "inertia": [[12.5,0,0],[0,12.5,0],[0,0,25]]}, "disturbance_max": 50}],
+    "design": {"controller": "task_ismc", "params": {"g1": 117, "k": 7983, "kp": 4e4, "kd": 200, "phi": 0.01},
+      "search": {"kp": {"lower": 1e3, "upper": 1e5, "log": true}, "k": {"lower": 100, "upper": 2e4, "log": true},
+                 "phi": {"lower": 0.001, "upper": 2, "log": true}},
+      "objectives": [{"metric": "rms_error"}, {"metric": "chattering"}],
+      "ga": {"population": 8, "generations": 3},
+      "refine": {"max_evaluations": 5}}})");
+}
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class DesignCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = make_temp_dir("design");
+    write_file(dir_ / "small.json", small_design().dump(2));
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  CommandResult design(const std::string& out, const std::string& extra = "") {
+    return run_sptune("design " + (dir_ / "small.json").string() + " -q --out " + (dir_ / out).string() + " " + extra);
+  }
+  std::filesystem::path dir_;
+};
+
+TEST_F(DesignCli, SmallDesignWritesValidOutputsThatResimulate) {
+  const CommandResult r = design("a", "--threads 2");
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  for (const char* f : {"pareto.csv", "pareto.json", "gains.json", "history.csv", "run.json", "checkpoint.json",
+                        "trace-no_load.csv", "trace-loaded.csv"})
+    EXPECT_TRUE(std::filesystem::exists(dir_ / "a" / f)) << f;
+  const json gains = json::parse(slurp(dir_ / "a/gains.json"));
+  EXPECT_EQ(gains["schema_version"], 1);
+  EXPECT_EQ(gains["controller"]["type"], "task_ismc");
+  EXPECT_EQ(gains["cases"], json::array({"no_load", "loaded"}));
+  ASSERT_TRUE(gains["objectives"].contains("worst rms_error[x,y,z]"));
+  for (const auto& p : gains["parameters"]) EXPECT_TRUE(p.contains("unit")) << p.dump();
+  const json history = json::parse(slurp(dir_ / "a/run.json"));
+  EXPECT_EQ(history["generations"], 3);
+  EXPECT_EQ(history["evaluations"], 32);
+  // The recorded objectives are reproduced by simulating the gains again.
+  EXPECT_EQ(history["final_objectives_resimulated"][0], gains["objectives"]["worst rms_error[x,y,z]"]);
+
+  // sptune simulate with the exported controller reproduces the per-case objective exactly.
+  write_file(dir_ / "ctrl.json", gains["controller"].dump());
+  const CommandResult s = run_sptune("simulate " + (dir_ / "small.json").string() + " -q -c " +
+                                     (dir_ / "ctrl.json").string() + " --out " + (dir_ / "s").string());
+  ASSERT_EQ(s.exit_status, 0) << s.err;
+  const json m = json::parse(slurp(dir_ / "s/metrics.json"));
+  for (const auto& c : m["cases"]) {
+    const auto& e = c["metrics"]["rms_error"];
+    const double worst_xyz = std::max({e["x"].get<double>(), e["y"].get<double>(), e["z"].get<double>()});
+    EXPECT_EQ(worst_xyz, gains["objectives_per_case"][c["name"].get<std::string>()]["worst rms_error[x,y,z]"].get<double>())
+        << c["name"];
+  }
+
+  const CommandResult hdr = run_sptune("export " + (dir_ / "a/gains.json").string() + " --format header");
+  ASSERT_EQ(hdr.exit_status, 0) << hdr.err;
+  EXPECT_NE(hdr.out.find("inline constexpr double g1[6] = {"), std::string::npos) << hdr.out;
+  const CommandResult js = run_sptune("export " + (dir_ / "a/gains.json").string());
+  EXPECT_EQ(json::parse(js.out)["controller"], "task_ismc");
+}
+
+TEST_F(DesignCli, ThreadsDoNotChangeTheFrontAndResumeMatches) {
+  ASSERT_EQ(design("t1", "--threads 1 --no-refine").exit_status, 0);
+  ASSERT_EQ(design("t2", "--threads 2 --no-refine").exit_status, 0);
+  EXPECT_EQ(slurp(dir_ / "t1/pareto.csv"), slurp(dir_ / "t2/pareto.csv"));
+  EXPECT_EQ(slurp(dir_ / "t1/pareto.json"), slurp(dir_ / "t2/pareto.json"));
+  // A 1-generation run's checkpoint, resumed to 3 generations, ends where the full run does.
+  json one = small_design();
+  one["design"]["ga"]["generations"] = 1;
+  write_file(dir_ / "one.json", one.dump());
+  ASSERT_EQ(run_sptune("design " + (dir_ / "one.json").string() + " -q --no-refine --out " + (dir_ / "g1").string())
+                .exit_status,
+            0);
+  const CommandResult resumed = design("res", "--no-refine --resume " + (dir_ / "g1/checkpoint.json").string());
+  ASSERT_EQ(resumed.exit_status, 0) << resumed.err;
+  EXPECT_EQ(slurp(dir_ / "t1/pareto.json"), slurp(dir_ / "res/pareto.json"));
+}
+
+TEST_F(DesignCli, BadDesignsFailBeforeSimulating) {
+  auto expect_error = [&](json d, const std::string& needle) {
+    write_file(dir_ / "bad.json", d.dump());
+    const CommandResult r = run_sptune("design " + (dir_ / "bad.json").string() + " -q --out " + (dir_ / "bad").string());
+    EXPECT_EQ(r.exit_status, 2) << needle;
+    EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir_ / "bad/pareto.csv"));
+  };
+  json d = small_design();
+  d["design"]["search"]["kp"]["lower"] = 2e5;
+  expect_error(d, "/design/search/kp/lower: empty or inverted range");
+  d = small_design();
+  d["design"]["objectives"][0]["metric"] = "rms_eror";
+  expect_error(d, "did you mean \"rms_error\"");
+  d = small_design();
+  d["design"]["search"]["kq"] = {{"lower", 1}, {"upper", 2}};
+  expect_error(d, "unknown key \"kq\"");
+  d = small_design();
+  d["design"]["cases"] = {"no_lod"};
+  expect_error(d, "no case named \"no_lod\" (did you mean \"no_load\"?)");
+  d = small_design();
+  d["cases"][0]["trajectory"]["type"] = "spiral";
+  expect_error(d, "/cases/0/trajectory");
+  d = small_design();
+  d["design"]["ga"]["population"] = 7;
+  expect_error(d, "population must be even");
+  const CommandResult r = run_sptune("design " + (dir_ / "small.json").string() + " -q --out /proc/no/such");
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.err.find("output folder"), std::string::npos) << r.err;
+}
+
+TEST_F(DesignCli, ThesisPresetRunsWithTheThesisGaSettings) {
+  // The thesis preset with its GA settings (population 20, 20 generations,
+  // pc 0.8, pm 0.01) on a shortened horizon.
+  json t = json::parse(slurp(std::filesystem::path(SPTUNE_SOURCE_DIR) / "scenarios/thesis/design_task_ismc.json"));
+  EXPECT_EQ(t["design"]["ga"]["population"], 20);
+  EXPECT_EQ(t["design"]["ga"]["generations"], 20);
+  t["simulation"]["horizon"] = 0.02;
+  write_file(dir_ / "thesis.json", t.dump());
+  const CommandResult r = run_sptune("design " + (dir_ / "thesis.json").string() + " -q --out " + (dir_ / "th").string());
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const json run = json::parse(slurp(dir_ / "th/run.json"));
+  EXPECT_EQ(run["evaluations"], 20 * 21);
+  EXPECT_EQ(run["design"]["ga"]["crossover"], 0.8);
+  EXPECT_EQ(run["design"]["ga"]["mutation"], 0.01);
+}
+
+}  // namespace
+}  // namespace sptune::test
