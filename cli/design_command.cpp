@@ -13,7 +13,7 @@
 #include "cli/run_folder.hpp"
 #include "ga/stop_signal.hpp"
 #include "lib/config/atomic_file.hpp"
-#include "lib/config/did_you_mean.hpp"
+#include "lib/config/name_choice.hpp"
 #include "lib/config/input_error.hpp"
 #include "lib/config/json_loader.hpp"
 #include "lib/config/json_saver.hpp"
@@ -43,10 +43,8 @@ std::vector<std::size_t> case_indices(const ScenarioSpec& s, const DesignSpec& d
   for (std::size_t j = 0; j < d.cases.size(); ++j) {
     const auto it = std::find(names.begin(), names.end(), d.cases[j]);
     if (it == names.end()) {
-      const std::string guess = closest_name(d.cases[j], names);
       throw InputError(JsonPath{source, "/design/cases/" + std::to_string(j)}.where(),
-                       "no case named \"" + d.cases[j] + "\"" +
-                           (guess.empty() ? "" : " (did you mean \"" + guess + "\"?)"));
+                       unknown_name_message("case", d.cases[j], names));
     }
     out.push_back(static_cast<std::size_t>(it - names.begin()));
   }

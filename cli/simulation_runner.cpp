@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <iostream>
 
-#include "lib/config/did_you_mean.hpp"
+#include "lib/config/name_choice.hpp"
 #include "lib/config/input_error.hpp"
 #include "lib/config/json_loader.hpp"
 #include "lib/config/json_saver.hpp"
@@ -14,8 +14,14 @@ namespace sptune::cli {
 ControllerSpec choose_controller(const ScenarioSpec& s, const std::string& source, const std::string& controller_file,
                                  JsonPath& at) {
   if (!controller_file.empty()) {
+    const nlohmann::json doc = read_json_file(controller_file);
+    // A gains.json of sptune design carries its controller under "controller".
+    if (doc.is_object() && doc.contains("schema_version") && doc.contains("controller")) {
+      at = JsonPath{controller_file, "/controller"};
+      return load_from_json<ControllerSpec>(doc["controller"], at);
+    }
     at = JsonPath{controller_file, ""};
-    return load_from_json<ControllerSpec>(read_json_file(controller_file), at);
+    return load_from_json<ControllerSpec>(doc, at);
   }
   if (!s.controller)
     throw InputError(JsonPath{source, ""}.where(), "the scenario has no \"controller\"; give one with --controller FILE");
@@ -34,12 +40,7 @@ std::vector<const PreparedCase*> choose_cases(const PreparedScenario& p, const s
   if (const PreparedCase* c = p.find(name)) return {c};
   std::vector<std::string> names;
   for (const auto& c : p.cases) names.push_back(c.name);
-  std::string msg = "no case named \"" + name + "\"";
-  const std::string guess = closest_name(name, names);
-  if (!guess.empty()) msg += " (did you mean \"" + guess + "\"?)";
-  std::string all;
-  for (const auto& n : names) all += (all.empty() ? "" : ", ") + n;
-  throw InputError("--case", msg + "; cases: " + all);
+  throw InputError("--case", unknown_name_message("case", name, names));
 }
 
 nlohmann::json summary_json(const std::string& case_name, const SimSummary& r) {

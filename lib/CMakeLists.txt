@@ -27,6 +27,7 @@ include(control/control_sources.cmake)
 
 add_library(sptune_core
   config/did_you_mean.cpp
+  config/name_choice.cpp
   config/json_loader.cpp
   config/atomic_file.cpp
   model/rotation.cpp

@@ -2,25 +2,10 @@
 
 #include <cmath>
 
-#include "lib/config/did_you_mean.hpp"
+#include "lib/config/name_choice.hpp"
 #include "optim/objective_catalogue.hpp"
 
 namespace sptune {
-namespace {
-
-void check_choice(const FieldChecker& c, std::string_view key, const std::string& value,
-                  const std::vector<std::string>& allowed) {
-  for (const auto& a : allowed)
-    if (a == value) return;
-  std::string msg = "unknown value \"" + value + "\"";
-  const std::string guess = closest_name(value, allowed);
-  if (!guess.empty()) msg += " (did you mean \"" + guess + "\"?)";
-  std::string all;
-  for (const auto& a : allowed) all += (all.empty() ? "" : ", ") + a;
-  c.fail(key, msg + "; allowed: " + all);
-}
-
-}  // namespace
 
 void GainRange::check(const FieldChecker& c) const {
   if (!std::isfinite(lower) || !std::isfinite(upper)) c.fail("lower", "bounds must be finite");

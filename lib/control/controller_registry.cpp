@@ -2,7 +2,7 @@
 
 #include <functional>
 
-#include "lib/config/did_you_mean.hpp"
+#include "lib/config/name_choice.hpp"
 #include "lib/config/input_error.hpp"
 #include "lib/config/json_loader.hpp"
 #include "lib/config/json_saver.hpp"
@@ -45,12 +45,7 @@ const std::vector<Entry>& registry() {
 const Entry& find(const std::string& type, const JsonPath& at) {
   for (const Entry& e : registry())
     if (e.type == type) return e;
-  std::string msg = "unknown controller type \"" + type + "\"";
-  const std::string guess = closest_name(type, controller_types());
-  if (!guess.empty()) msg += " (did you mean \"" + guess + "\"?)";
-  std::string all;
-  for (const auto& t : controller_types()) all += (all.empty() ? "" : ", ") + t;
-  throw InputError(at.key("type").where(), msg + "; known types: " + all);
+  throw InputError(at.key("type").where(), unknown_name_message("controller type", type, controller_types()));
 }
 
 }  // namespace

@@ -1,24 +1,9 @@
 #include "lib/sim/sim_options.hpp"
 
-#include "lib/config/did_you_mean.hpp"
+#include "lib/config/name_choice.hpp"
 #include "lib/config/json_saver.hpp"
 
 namespace sptune {
-namespace {
-
-void check_choice(const FieldChecker& c, std::string_view key, const std::string& value,
-                  const std::vector<std::string>& allowed) {
-  for (const auto& a : allowed)
-    if (a == value) return;
-  std::string msg = "unknown value \"" + value + "\"";
-  const std::string guess = closest_name(value, allowed);
-  if (!guess.empty()) msg += " (did you mean \"" + guess + "\"?)";
-  std::string all;
-  for (const auto& a : allowed) all += (all.empty() ? "" : ", ") + a;
-  c.fail(key, msg + "; allowed: " + all);
-}
-
-}  // namespace
 
 void MeasurementSpec::check(const FieldChecker& c) const { check_choice(c, "mode", mode, {"ideal", "legs"}); }
 

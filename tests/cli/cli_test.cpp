@@ -294,7 +294,7 @@ TEST_F(CliTest, SimulateBadInputFailsBeforeRunning) {
   EXPECT_EQ(r.exit_status, 2);
   r = run_sptune("simulate -q --case nope");
   EXPECT_EQ(r.exit_status, 2);
-  EXPECT_NE(r.err.find("no case named"), std::string::npos);
+  EXPECT_NE(r.err.find("unknown case \"nope\""), std::string::npos);
   r = run_sptune("simulate -q --out /proc/forbidden/x");
   EXPECT_EQ(r.exit_status, 2);
   EXPECT_NE(r.err.find("output folder"), std::string::npos) << r.err;

@@ -71,9 +71,8 @@ TEST_F(DesignCli, SmallDesignWritesValidOutputsThatResimulate) {
   EXPECT_EQ(history["final_objectives_resimulated"][0], gains["objectives"]["worst rms_error[x,y,z]"]);
 
   // sptune simulate with the exported controller reproduces the per-case objective exactly.
-  write_file(dir_ / "ctrl.json", gains["controller"].dump());
   const CommandResult s = run_sptune("simulate " + (dir_ / "small.json").string() + " -q -c " +
-                                     (dir_ / "ctrl.json").string() + " --out " + (dir_ / "s").string());
+                                     (dir_ / "a/gains.json").string() + " --out " + (dir_ / "s").string());
   ASSERT_EQ(s.exit_status, 0) << s.err;
   const json m = json::parse(slurp(dir_ / "s/metrics.json"));
   for (const auto& c : m["cases"]) {
@@ -126,7 +125,7 @@ TEST_F(DesignCli, BadDesignsFailBeforeSimulating) {
   expect_error(d, "unknown key \"kq\"");
   d = small_design();
   d["design"]["cases"] = {"no_lod"};
-  expect_error(d, "no case named \"no_lod\" (did you mean \"no_load\"?)");
+  expect_error(d, "unknown case \"no_lod\" (did you mean \"no_load\"?)");
   d = small_design();
   d["cases"][0]["trajectory"]["type"] = "spiral";
   expect_error(d, "/cases/0/trajectory");
