@@ -190,7 +190,8 @@ TEST_F(CliTest, ModelPrintsDynamicsAndStaticForcesHold) {
   const CommandResult held =
       run_sptune("model", json{{"pose", {0.02, -0.01, 1.65, 0.05, -0.03, 0.02}}, {"forces", f}}.dump());
   ASSERT_EQ(held.exit_status, 0) << held.err;
-  for (const auto& a : json::parse(held.out)["acc"]) EXPECT_LT(std::abs(a.get<double>()), 1e-9);
+  const json held_out = json::parse(held.out);  // range-for over a temporary's member would dangle
+  for (const auto& a : held_out["acc"]) EXPECT_LT(std::abs(a.get<double>()), 1e-9);
 }
 
 TEST_F(CliTest, ModelPayloadChangesTheStaticForces) {
