@@ -31,6 +31,7 @@ struct DesignArgs {
   int threads = 0;
   bool no_refine = false;
   bool progress = false;
+  std::vector<double> prefer;
 };
 
 std::vector<std::size_t> case_indices(const ScenarioSpec& s, const DesignSpec& d, const std::string& source) {
@@ -91,6 +92,10 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
   if (!spec.design) throw InputError(JsonPath{source, ""}.where(), "the scenario has no \"design\" section");
   DesignSpec design = load_from_json<DesignSpec>(*spec.design, JsonPath{source, "/design"});
   if (a.no_refine) design.refine.enabled = false;
+  if (!a.prefer.empty()) {
+    design.prefer = a.prefer;
+    design.check(FieldChecker(JsonPath{"--prefer", ""}));  // one non-negative weight per objective
+  }
   const auto cases = case_indices(spec, design, source);
   const PreparedScenario prepared = prepare_scenario(spec, source);
   const DesignProblem problem(design, prepared, cases, a.seed, spec.name);
@@ -198,6 +203,8 @@ void add_design_command(CLI::App& app, GlobalOptions& global) {
   cmd->add_option("-t,--threads", a->threads, "worker threads (0 = all cores)")->check(CLI::Range(0, 1024));
   cmd->add_option("--resume", a->resume, "continue from a checkpoint.json of an earlier run");
   cmd->add_flag("--no-refine", a->no_refine, "skip the NLopt refinement of the chosen point");
+  cmd->add_option("--prefer", a->prefer, "objective weights for the chosen point, e.g. 1,0.2 (default: the knee)")
+      ->delimiter(',');
   cmd->add_flag("--progress", a->progress, "show the progress line even when stderr is not a terminal");
   cmd->callback([a, &global] { run_design_command(*a, global); });
 }

@@ -132,6 +132,10 @@ TEST_F(DesignCli, BadDesignsFailBeforeSimulating) {
   d = small_design();
   d["design"]["ga"]["population"] = 7;
   expect_error(d, "population must be even");
+  CommandResult p = run_sptune("design " + (dir_ / "small.json").string() + " -q --prefer 1,2,3 --out " +
+                               (dir_ / "pref").string());
+  EXPECT_EQ(p.exit_status, 2);
+  EXPECT_NE(p.err.find("one weight per objective"), std::string::npos) << p.err;
   const CommandResult r = run_sptune("design " + (dir_ / "small.json").string() + " -q --out /proc/no/such");
   EXPECT_EQ(r.exit_status, 2);
   EXPECT_NE(r.err.find("output folder"), std::string::npos) << r.err;
