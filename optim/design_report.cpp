@@ -17,18 +17,12 @@ std::string num(double v) {
   return std::string(buf, res.ptr);
 }
 
-nlohmann::json candidate_json(const DesignProblem& problem, const CandidateResult& r) {
-  nlohmann::json per_case = nlohmann::json::object();
+// {"<objective label>": value, ...}
+nlohmann::json objectives_json(const DesignProblem& problem, const std::vector<double>& values) {
+  nlohmann::json o = nlohmann::json::object();
   const auto labels = problem.objective_labels();
-  for (std::size_t k = 0; k < r.per_case.size(); ++k) {
-    nlohmann::json o = nlohmann::json::object();
-    for (std::size_t i = 0; i < labels.size(); ++i) o[labels[i]] = r.per_case[k][i];
-    o["status"] = std::string(to_string(r.summaries[k].status));
-    per_case[problem.spec().cases.empty() ? std::to_string(k) : problem.spec().cases[k]] = o;
-  }
-  nlohmann::json objectives = nlohmann::json::object();
-  for (std::size_t i = 0; i < labels.size(); ++i) objectives[labels[i]] = r.objectives[i];
-  return {{"objectives", objectives}, {"objectives_per_case", per_case}, {"violation", r.violation()}};
+  for (std::size_t i = 0; i < labels.size(); ++i) o[labels[i]] = values[i];
+  return o;
 }
 
 }  // namespace
@@ -101,18 +95,15 @@ nlohmann::json gains_json(const DesignProblem& problem, const DesignResult& r, c
                         {"seed", ctx.seed},
                         {"cases", case_names},
                         {"refined", r.refined && r.refined->improved}};
-  nlohmann::json design = candidate_json(problem, r.final_result);
-  out["objectives"] = design["objectives"];
+  out["objectives"] = objectives_json(problem, r.final_result.objectives);
   out["objectives_per_case"] = nlohmann::json::object();
   for (std::size_t k = 0; k < case_names.size(); ++k) {
-    nlohmann::json o = nlohmann::json::object();
-    const auto labels = problem.objective_labels();
-    for (std::size_t i = 0; i < labels.size(); ++i) o[labels[i]] = r.final_result.per_case[k][i];
+    nlohmann::json o = objectives_json(problem, r.final_result.per_case[k]);
     o["status"] = std::string(to_string(r.final_result.summaries[k].status));
     out["objectives_per_case"][case_names[k]] = o;
   }
-  nlohmann::json before = candidate_json(problem, r.chosen_result)["objectives"];
-  out["before_refinement"] = {{"params", r.chosen_result.params}, {"objectives", before}};
+  out["before_refinement"] = {{"params", r.chosen_result.params},
+                              {"objectives", objectives_json(problem, r.chosen_result.objectives)}};
   if (r.refined) {
     out["refinement"] = {{"algorithm", problem.spec().refine.algorithm},
                          {"evaluations", r.refined->evaluations},
