@@ -2,7 +2,8 @@
 // A small seeded random stream (xoshiro256**, seeded by SplitMix64) with
 // uniform and normal draws written out here, not taken from std::
 // distributions (whose output is implementation-defined): the same seed gives
-// the same numbers on every platform, compiler and thread count.
+// the same numbers on every platform, compiler and thread count. (ga/random
+// has its own copy of the generator: ga/ and lib/ may not include each other.)
 #include <array>
 #include <cmath>
 #include <cstdint>

@@ -232,6 +232,27 @@ TEST(ClosedLoop, ThesisPresetsOrderedLikeTheThesisUnderLoad) {
   }
 }
 
+TEST(ClosedLoop, IsmcG1ActsOnlyThroughDiscretisation) {
+  // In continuous time G1 cancels from ds/dt (SPEC section 6): with ideal
+  // measurement its effect on the tracking error is a sampling effect and
+  // shrinks with Ts. Compare G1 = 100 and 400 at Ts = 1 ms and 0.25 ms.
+  std::vector<double> effect;
+  for (double ts : {1e-3, 2.5e-4}) {
+    test::SimRig rig(json{{"type", "ch5_fast"}}, 200.0);
+    rig.setup.options.sample_period = ts;
+    rig.setup.options.horizon = 1.0;
+    rig.setup.friction = FrictionSpec{};
+    json params = {{"k", 2000}, {"kp", 4e4}, {"kd", 400}, {"phi", 1.0}};
+    params["g1"] = 100;
+    const SimSummary low = rig.run("task_ismc", params);
+    params["g1"] = 400;
+    const SimSummary high = rig.run("task_ismc", params);
+    ASSERT_TRUE(low.ok() && high.ok());
+    effect.push_back(rel_diff(low.metrics.rms_error[kX], high.metrics.rms_error[kX]));
+  }
+  EXPECT_LT(effect[1], 0.5 * effect[0]);  // at least first order in Ts
+}
+
 TEST(ClosedLoop, BadOptionsAreInputErrors) {
   test::SimRig rig(json{{"type", "ch5_fast"}});
   rig.setup.options.sample_period = 0.0;
