@@ -26,6 +26,7 @@ class ComputedTorquePd final : public Controller {
   static constexpr std::string_view kType = "computed_torque_pd";
   ComputedTorquePd(const Params& p, const Platform& nominal) : p_(p), nominal_(nominal) {}
   std::string_view type() const override { return kType; }
+  bool uses_joint_reference() const override { return false; }
 
  private:
   void do_reset(const ControllerInput&) override {}

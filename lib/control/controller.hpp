@@ -41,6 +41,9 @@ class Controller {
  public:
   virtual ~Controller() = default;
   virtual std::string_view type() const = 0;
+  // Whether compute() reads the joint-space reference (legs_ref, ...); the
+  // loop skips its inverse kinematics for controllers that do not.
+  virtual bool uses_joint_reference() const { return true; }
 
   // Called at the first sample, before compute(); resets internal state.
   ControlStatus reset(const ControllerInput& in);

@@ -34,6 +34,7 @@ class TaskIsmc final : public Controller {
   static constexpr std::string_view kType = "task_ismc";
   TaskIsmc(const Params& p, const Platform& nominal) : p_(p), nominal_(nominal) {}
   std::string_view type() const override { return kType; }
+  bool uses_joint_reference() const override { return false; }
 
  private:
   void do_reset(const ControllerInput& in) override;

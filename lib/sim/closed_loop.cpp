@@ -96,6 +96,7 @@ SimSummary ClosedLoopSimulator::run(const SimulationSetup& setup, Controller& co
   ControllerInput in;
   ControllerOutput cmd;
   in.ts = ts;
+  const bool joint_ref = controller.uses_joint_reference();
   auto stop = [&](SimStatus status, std::string reason, double t) {
     out.status = status;
     out.reason = std::move(reason);
@@ -117,7 +118,7 @@ SimSummary ClosedLoopSimulator::run(const SimulationSetup& setup, Controller& co
     }
     in.t = t;
     in.ref = setup.trajectory->at(t);
-    joint_reference(*setup.geometry, in.ref, ref_kin, in);
+    if (joint_ref) joint_reference(*setup.geometry, in.ref, ref_kin, in);
     if (!sensor.measure(pose, rate, k == 0, in)) {
       stop(SimStatus::fk_failure, sensor.error(), t);
       break;
