@@ -7,8 +7,9 @@
 
 namespace sptune::cli {
 
-ScenarioSpec load_scenario_or_default(const std::string& path) {
-  return path.empty() ? default_scenario() : load_scenario_file(path);
+ScenarioInput load_scenario_input(const std::string& path, std::string_view embedded) {
+  if (path.empty()) return {embedded_scenario(embedded), embedded_scenario_source(embedded)};
+  return {load_scenario_file(path), path};
 }
 
 nlohmann::json read_json_input(const std::string& path, std::string& source) {

@@ -8,8 +8,15 @@
 
 namespace sptune::cli {
 
-// Loads `path`, or the embedded default scenario when `path` is empty.
-ScenarioSpec load_scenario_or_default(const std::string& path);
+// A scenario and the name its errors and outputs use for it.
+struct ScenarioInput {
+  ScenarioSpec spec;
+  std::string source;
+};
+
+// Loads `path`, or the embedded scenario `embedded` ("platform", "simulate",
+// "design") when `path` is empty.
+ScenarioInput load_scenario_input(const std::string& path, std::string_view embedded);
 
 // Reads a JSON document from `path`, or from stdin when `path` is empty or "-".
 // Returns the document and sets `source` to the name used in error messages.

@@ -17,7 +17,6 @@
 #include "lib/config/input_error.hpp"
 #include "lib/config/json_loader.hpp"
 #include "lib/config/json_saver.hpp"
-#include "lib/scenario/embedded_scenarios.hpp"
 #include "lib/scenario/scenario_file.hpp"
 #include "lib/version.hpp"
 #include "optim/design_report.hpp"
@@ -86,9 +85,7 @@ void plot_design(const std::filesystem::path& dir, const DesignProblem& problem,
 }
 
 void run_design_command(const DesignArgs& a, GlobalOptions& global) {
-  const std::string source =
-      a.scenario.empty() ? "<embedded " + std::string(embedded_scenario_file("design")) + ">" : a.scenario;
-  const ScenarioSpec spec = a.scenario.empty() ? embedded_scenario("design") : load_scenario_file(a.scenario);
+  const auto [spec, source] = load_scenario_input(a.scenario, "design");
   if (!spec.design) throw InputError(JsonPath{source, ""}.where(), "the scenario has no \"design\" section");
   DesignSpec design = load_from_json<DesignSpec>(*spec.design, JsonPath{source, "/design"});
   if (a.no_refine) design.refine.enabled = false;
@@ -164,9 +161,7 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
   std::vector<TraceRecorder> traces;
   for (std::size_t k : cases) {
     const auto& c = prepared.cases[k];
-    TraceOptions t;
-    t.decimation = static_cast<int>(std::max<long>(1, std::lround(c.options.horizon / c.options.sample_period) / 5000)) | 1;
-    traces.emplace_back(t);
+    traces.emplace_back(plot_trace_options(c.options.horizon, c.options.sample_period));
   }
   const CandidateResult final_again = problem.evaluate_candidate(r.final_x, sim, &traces);
   for (std::size_t k = 0; k < cases.size(); ++k) {

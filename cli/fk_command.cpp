@@ -29,7 +29,7 @@ struct FkRequest {
 };
 
 void run_fk(const std::string& request_path, const std::string& scenario_path, GlobalOptions& global) {
-  const ScenarioSpec s = load_scenario_or_default(scenario_path);
+  const ScenarioSpec s = load_scenario_input(scenario_path, "platform").spec;
   const Platform platform = Platform::from_spec(s.platform, s.payload);
   std::string source;
   const nlohmann::json doc = read_json_input(request_path, source);

@@ -2,12 +2,19 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
 
 namespace sptune::cli {
+
+TraceOptions plot_trace_options(double horizon, double sample_period) {
+  TraceOptions t;
+  t.decimation = static_cast<int>(std::max<long>(1, std::lround(horizon / sample_period) / 5000)) | 1;
+  return t;
+}
 
 bool gnuplot_available() { return std::system("command -v gnuplot > /dev/null 2>&1") == 0; }
 

@@ -38,7 +38,7 @@ nlohmann::json matrix_json(const Mat6& m) {
 }
 
 void run_model(const std::string& request_path, const std::string& scenario_path) {
-  const ScenarioSpec s = load_scenario_or_default(scenario_path);
+  const ScenarioSpec s = load_scenario_input(scenario_path, "platform").spec;
   std::string source;
   const nlohmann::json doc = read_json_input(request_path, source);
   const auto req = load_from_json<ModelRequest>(doc, JsonPath{source, ""});

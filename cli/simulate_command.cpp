@@ -9,7 +9,6 @@
 #include "cli/run_folder.hpp"
 #include "cli/simulation_runner.hpp"
 #include "lib/config/atomic_file.hpp"
-#include "lib/scenario/embedded_scenarios.hpp"
 #include "lib/scenario/scenario_file.hpp"
 #include "lib/version.hpp"
 
@@ -24,9 +23,7 @@ struct SimulateArgs {
 };
 
 void run_simulate(const SimulateArgs& a, GlobalOptions& global) {
-  const std::string source =
-      a.scenario.empty() ? "<embedded " + std::string(embedded_scenario_file("simulate")) + ">" : a.scenario;
-  ScenarioSpec spec = a.scenario.empty() ? embedded_scenario("simulate") : load_scenario_file(a.scenario);
+  auto [spec, source] = load_scenario_input(a.scenario, "simulate");
   if (a.ts) spec.simulation.sample_period = *a.ts;
   if (a.horizon) spec.simulation.horizon = *a.horizon;
   if (!a.integrator.empty()) spec.simulation.integrator.method = a.integrator;
@@ -55,12 +52,7 @@ void run_simulate(const SimulateArgs& a, GlobalOptions& global) {
   for (const PreparedCase* c : cases) {
     const std::size_t index = static_cast<std::size_t>(c - prepared.cases.data());
     auto ctrl = make_controller(controller, prepared.nominal, controller_at);
-    const long samples = std::lround(c->options.horizon / c->options.sample_period);
-    TraceOptions topt;
-    // About 5000 rows; an odd step, so a period-2 chatter of the sampled loop
-    // shows in the trace instead of being aliased away.
-    topt.decimation = static_cast<int>(std::max<long>(1, samples / 5000)) | 1;
-    TraceRecorder trace(topt);
+    TraceRecorder trace(plot_trace_options(c->options.horizon, c->options.sample_period));
     const SimSummary r = sim.run(c->setup(prepared.nominal), *ctrl, case_seed(a.seed, index), &trace);
     all_ok = all_ok && r.ok();
     const std::string trace_name = cases.size() == 1 ? "trace.csv" : "trace-" + c->name + ".csv";

@@ -8,7 +8,6 @@
 #include "cli/commands.hpp"
 #include "cli/simulation_runner.hpp"
 #include "lib/config/json_saver.hpp"
-#include "lib/scenario/embedded_scenarios.hpp"
 #include "lib/scenario/scenario_file.hpp"
 
 namespace sptune::cli {
@@ -25,9 +24,7 @@ struct StepArgs {
 };
 
 void run_step(const StepArgs& a, GlobalOptions& global) {
-  const std::string source =
-      a.scenario.empty() ? "<embedded " + std::string(embedded_scenario_file("simulate")) + ">" : a.scenario;
-  ScenarioSpec spec = a.scenario.empty() ? embedded_scenario("simulate") : load_scenario_file(a.scenario);
+  auto [spec, source] = load_scenario_input(a.scenario, "simulate");
   if (spec.cases.empty()) spec.cases.push_back(CaseSpec{.name = "no_load", .trajectory = {.type = "step"}});
   // The chosen case's conditions with a step trajectory instead of its own.
   std::size_t index = 0;

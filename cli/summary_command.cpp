@@ -51,9 +51,9 @@ void add_summary_command(CLI::App& app, GlobalOptions&) {
   auto* cmd = app.add_subcommand("summary", "print the platform and its kinematics at the home pose");
   auto path = std::make_shared<std::string>();
   cmd->add_option("scenario", *path, "scenario JSON (default: the embedded thesis platform)");
-  cmd->callback([path] { print_summary(load_scenario_or_default(*path)); });
+  cmd->callback([path] { print_summary(load_scenario_input(*path, "platform").spec); });
 }
 
-void run_default(GlobalOptions&) { print_summary(load_scenario_or_default("")); }
+void run_default(GlobalOptions&) { print_summary(load_scenario_input("", "platform").spec); }
 
 }  // namespace sptune::cli

@@ -65,8 +65,12 @@ ScenarioSpec load_scenario_file(const std::filesystem::path& path) {
 
 std::string_view default_scenario_text() { return embedded_scenario_text("platform"); }
 
+std::string embedded_scenario_source(std::string_view name) {
+  return "<embedded " + std::string(embedded_scenario_file(name)) + ">";
+}
+
 ScenarioSpec embedded_scenario(std::string_view name) {
-  const std::string source = "<embedded " + std::string(embedded_scenario_file(name)) + ">";
+  const std::string source = embedded_scenario_source(name);
   return load_scenario(parse_json_text(embedded_scenario_text(name), source), source);
 }
 

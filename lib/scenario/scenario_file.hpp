@@ -22,6 +22,8 @@ std::string_view default_scenario_text();
 ScenarioSpec default_scenario();
 // Any embedded scenario by name (lib/scenario/embedded_scenarios.hpp).
 ScenarioSpec embedded_scenario(std::string_view name);
+// The name an embedded scenario goes by in messages: "<embedded scenarios/...json>".
+std::string embedded_scenario_source(std::string_view name);
 
 // JSON Schema of the scenario format, generated from the field lists.
 nlohmann::json scenario_schema();

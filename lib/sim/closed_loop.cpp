@@ -31,9 +31,7 @@ ClosedLoopSimulator::ClosedLoopSimulator() = default;
 ClosedLoopSimulator::~ClosedLoopSimulator() = default;
 
 PlantIntegrator& ClosedLoopSimulator::integrator_for(const IntegratorSpec& spec) {
-  const bool same = integrator_ && spec.method == integrator_spec_.method && spec.rtol == integrator_spec_.rtol &&
-                    spec.atol == integrator_spec_.atol && spec.rk4_max_step == integrator_spec_.rk4_max_step;
-  if (!same) {
+  if (!integrator_ || !(spec == integrator_spec_)) {
     if (spec.method == "rk4") {
       integrator_ = std::make_unique<Rk4Integrator>(spec.rk4_max_step);
     } else {

@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "lib/config/did_you_mean.hpp"
+#include "lib/config/name_choice.hpp"
 
 namespace sptune {
 
@@ -14,10 +14,7 @@ std::optional<Dof> find_dof(std::string_view name) {
 
 std::string unknown_dof_message(std::string_view name) {
   const std::vector<std::string> names(std::begin(kDofNames), std::end(kDofNames));
-  std::string msg = "unknown DOF \"" + std::string(name) + "\"";
-  const std::string guess = closest_name(name, names);
-  if (!guess.empty()) msg += " (did you mean \"" + guess + "\"?)";
-  return msg + "; allowed: x, y, z, alpha, beta, gamma";
+  return unknown_name_message("DOF", name, names);
 }
 
 }  // namespace sptune

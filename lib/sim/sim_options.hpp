@@ -49,6 +49,7 @@ struct IntegratorSpec {
     v.field("atol", atol, {.description = "CVODE absolute tolerance", .bounds = Bounds::closed(1e-16, 1e-2), .required = false});
   }
   void check(const FieldChecker& c) const;
+  bool operator==(const IntegratorSpec&) const = default;
 };
 
 struct SimOptions {

@@ -2,7 +2,7 @@
 
 #include <sstream>
 
-#include "lib/config/did_you_mean.hpp"
+#include "lib/config/name_choice.hpp"
 #include "lib/config/json_loader.hpp"
 #include "lib/sim/dof_name.hpp"
 
@@ -91,10 +91,7 @@ void TrajectorySpec::check(const FieldChecker& c) const {
   const std::optional<Kind> kind = find_kind(type);
   const std::vector<std::string> types(std::begin(kTrajectoryTypes), std::end(kTrajectoryTypes));
   if (!kind) {
-    std::string msg = "unknown trajectory type \"" + type + "\"";
-    const std::string guess = closest_name(type, types);
-    if (!guess.empty()) msg += " (did you mean \"" + guess + "\"?)";
-    c.fail("type", msg + "; allowed: " + joined(types));
+    c.fail("type", unknown_name_message("trajectory type", type, types));
   }
   TrajectorySpec self = *this;  // visit_fields is one non-const list for all visitors
   BoundsChecker bounds(c);
