@@ -17,6 +17,7 @@ option(SPTUNE_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 
 include(GNUInstallDirs)
 include(cmake/Warnings.cmake)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)
@@ -24,6 +25,8 @@ find_package(NLopt REQUIRED)
 find_package(SUNDIALS REQUIRED COMPONENTS cvode)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(CLI11 REQUIRED)
+find_package(SLICOT REQUIRED)  # Riccati equations (LQR)
+find_package(SDPA REQUIRED)    # semidefinite programs (LMI designs)
 
 if(SPTUNE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -65,5 +68,6 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/sptuneConfigVersion
         COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sptuneConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/sptuneConfigVersion.cmake
+              cmake/FindSDPA.cmake cmake/FindSLICOT.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sptune)
 install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/sptune OPTIONAL)

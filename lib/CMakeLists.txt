@@ -39,6 +39,10 @@ add_library(sptune_core
   model/disturbance.cpp
   ${SPTUNE_SIM_SOURCES}
   ${SPTUNE_CONTROL_SOURCES}
+  siso/choi_plant.cpp
+  siso/siso_ismc.cpp
+  siso/siso_simulation.cpp
+  siso/ideal_sliding_motion.cpp
   scenario/scenario_file.cpp
   scenario/prepared_scenario.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenarios.cpp

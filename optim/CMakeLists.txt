@@ -6,13 +6,21 @@ add_library(sptune_optim
   gain_layout.cpp
   design_problem.cpp
   front_choice.cpp
+  local_search.cpp
   refinement.cpp
   design_run.cpp
   design_report.cpp
+  lqr.cpp
+  lmi/affine_matrix.cpp
+  lmi/lmi_problem.cpp
+  lmi/sdp_solver.cpp
+  siso/choi_lmi_design.cpp
+  siso/sliding_decay_rate.cpp
+  siso/siso_design_problems.cpp
 )
 add_library(sptune::optim ALIAS sptune_optim)
 set_target_properties(sptune_optim PROPERTIES EXPORT_NAME optim)
-target_link_libraries(sptune_optim PUBLIC sptune_core sptune_ga sptune_ga_openmp PRIVATE NLopt::nlopt)
+target_link_libraries(sptune_optim PUBLIC sptune_core sptune_ga sptune_ga_openmp PRIVATE NLopt::nlopt SLICOT::slicot SDPA::sdpa)
 sptune_warnings(sptune_optim)
 install(TARGETS sptune_optim EXPORT sptuneTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

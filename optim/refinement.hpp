@@ -22,6 +22,8 @@ struct RefineResult {
   double scalar_before = 0.0, scalar_after = 0.0;
 };
 
+double achievement(const FrontScale& scale, const std::vector<double>& weights, const std::vector<double>& objectives,
+                   double violation);
 double achievement(const FrontScale& scale, const std::vector<double>& weights, const CandidateResult& r);
 
 RefineResult refine_design(const DesignProblem& problem, const std::vector<double>& start,

@@ -6,18 +6,21 @@
 
 namespace sptune {
 
-Rk4Integrator::Rk4Integrator(double max_step) : max_step_(max_step) {
+template <int N>
+FixedStepRk4<N>::FixedStepRk4(double max_step) : max_step_(max_step) {
   if (!(max_step > 0.0) || !std::isfinite(max_step)) throw InputError("integrator: rk4_max_step", "must be > 0");
 }
 
-void Rk4Integrator::reset(OdeSystem& system, double t0, const double* y0) {
+template <int N>
+void FixedStepRk4<N>::reset(OdeSystem& system, double t0, const double* y0) {
   system_ = &system;
   t_ = t0;
   y_ = Eigen::Map<const State>(y0);
   error_.clear();
 }
 
-bool Rk4Integrator::eval(double t, const State& y, State& dy) {
+template <int N>
+bool FixedStepRk4<N>::eval(double t, const State& y, State& dy) {
   ++rhs_evals_;
   if (system_->rhs(t, y.data(), dy.data()) != 0) {
     error_ = "plant right-hand side failed";
@@ -26,7 +29,8 @@ bool Rk4Integrator::eval(double t, const State& y, State& dy) {
   return true;
 }
 
-bool Rk4Integrator::advance(double t_out, double* y) {
+template <int N>
+bool FixedStepRk4<N>::advance(double t_out, double* y) {
   const double span = t_out - t_;
   const int n = std::max(1, static_cast<int>(std::ceil(span / max_step_ - 1e-9)));
   const double h = span / n;
@@ -50,5 +54,8 @@ bool Rk4Integrator::advance(double t_out, double* y) {
   }
   return true;
 }
+
+template class FixedStepRk4<12>;
+template class FixedStepRk4<3>;
 
 }  // namespace sptune

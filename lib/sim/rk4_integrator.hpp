@@ -1,18 +1,20 @@
 #pragma once
-// Fixed-step classical Runge-Kutta for the 12-state plant: the fast
-// integrator of design runs. Steps are at most `max_step` long and evenly
-// divide each advance() interval, so sample instants are hit exactly.
-// Its deviation from tight-tolerance CVODE is bounded by a test.
+// Fixed-step classical Runge-Kutta for a plant of N states: the fast
+// integrator of design runs (N = 12, the platform) and of the SISO
+// benchmarks (N = 3). Steps are at most `max_step` long and evenly divide
+// each advance() interval, so sample instants are hit exactly. Its deviation
+// from tight-tolerance CVODE is bounded by tests.
 #include <Eigen/Core>
 
 #include "lib/sim/plant_integrator.hpp"
 
 namespace sptune {
 
-class Rk4Integrator final : public PlantIntegrator {
+template <int N>
+class FixedStepRk4 final : public PlantIntegrator {
  public:
-  static constexpr int kSize = 12;
-  explicit Rk4Integrator(double max_step);
+  static constexpr int kSize = N;
+  explicit FixedStepRk4(double max_step);
 
   void reset(OdeSystem& system, double t0, const double* y0) override;
   bool advance(double t_out, double* y) override;
@@ -20,7 +22,7 @@ class Rk4Integrator final : public PlantIntegrator {
   long rhs_evaluations() const override { return rhs_evals_; }
 
  private:
-  using State = Eigen::Matrix<double, kSize, 1>;
+  using State = Eigen::Matrix<double, N, 1>;
   bool eval(double t, const State& y, State& dy);
 
   double max_step_;
@@ -31,5 +33,11 @@ class Rk4Integrator final : public PlantIntegrator {
   long rhs_evals_ = 0;
   std::string error_;
 };
+
+// Instantiated in rk4_integrator.cpp for the sizes the project uses.
+extern template class FixedStepRk4<12>;
+extern template class FixedStepRk4<3>;
+
+using Rk4Integrator = FixedStepRk4<12>;
 
 }  // namespace sptune
