@@ -17,6 +17,7 @@ add_library(sptune_optim
   siso/choi_lmi_design.cpp
   siso/sliding_decay_rate.cpp
   siso/siso_design_problems.cpp
+  siso/lmi_comparison.cpp
 )
 add_library(sptune::optim ALIAS sptune_optim)
 set_target_properties(sptune_optim PROPERTIES EXPORT_NAME optim)

@@ -14,7 +14,7 @@ enum class SdpStatus { optimal, feasible, infeasible, unbounded, failed };
 const char* to_string(SdpStatus status);
 
 struct SdpSettings {
-  double epsilon = 1e-8;        // SDPA's relative duality-gap tolerance (epsilonStar)
+  double epsilon = 1e-7;        // SDPA's relative duality-gap tolerance (epsilonStar)
   int max_iterations = 200;
   double verify_tolerance = 1e-7;  // min eigenvalue accepted as >= 0, relative to the block's size
 };
