@@ -25,14 +25,27 @@ struct CompareArgs {
 
 std::string trace_csv(const ComparedDesign& d) {
   const std::size_t n = d.trace.t.size();
-  std::size_t step = std::max<std::size_t>(1, n / 5000);
+  std::size_t step = std::max<std::size_t>(1, n / 2000);  // about 2000 rows: plots stay light
   if (step % 2 == 0) ++step;  // odd, so a period-2 chatter is not aliased away
   std::ostringstream o;
-  o.precision(10);
+  o.precision(8);
   o << "t,x1,x2,x3,s,u\n";
   for (std::size_t k = 0; k < n; k += step)
     o << d.trace.t[k] << ',' << d.trace.x[k](0) << ',' << d.trace.x[k](1) << ',' << d.trace.x[k](2) << ','
       << d.trace.s[k] << ',' << d.trace.u[k] << '\n';
+  return o.str();
+}
+
+// sptune's final GA front: genes and objectives, one design per row.
+std::string front_csv(const LmiComparison& c) {
+  std::ostringstream o;
+  o.precision(10);
+  o << "g1,g2,K1" << (c.options.optimise_K ? ",k1,k2,k3" : "") << ",ise,tv_u,u_m\n";
+  for (const auto& p : c.sptune_front) {
+    for (std::size_t i = 0; i < p.x.size(); ++i) o << (i ? "," : "") << p.x[i];
+    for (double f : p.objectives) o << ',' << f;
+    o << '\n';
+  }
   return o.str();
 }
 
@@ -57,7 +70,9 @@ int plot_signals(const LmiComparison& c, const std::filesystem::path& dir, bool 
   for (const Signal& s : signals) {
     std::string plot = head + "set title '" + s.title + "'\nplot ";
     bool first = true;
-    for (const auto& d : c.designs) {
+    // Drawn in reverse, so the smooth LQR and LMI lines end on top of the chattering bands.
+    for (auto it = c.designs.rbegin(); it != c.designs.rend(); ++it) {
+      const ComparedDesign& d = *it;
       if (s.column == 5 && !d.has_surface) continue;
       plot += std::string(first ? "" : ", ") + "'" + (dir / ("trace_" + d.name + ".csv")).string() +
               "' using 1:" + std::to_string(s.column) + " with lines lw 1.1 title '" + d.name + "'";
@@ -88,6 +103,7 @@ void run_compare(CompareArgs a, GlobalOptions& global) {
   }
   for (const auto& d : c.designs) write_file_atomically(dir / ("trace_" + d.name + ".csv"), trace_csv(d));
   write_file_atomically(dir / "comparison.json", comparison_json(c).dump(2) + "\n");
+  write_file_atomically(dir / "sptune_ga_front.csv", front_csv(c));
   const std::string md = comparison_markdown(c);
   write_file_atomically(dir / "comparison.md", md);
   const int plots = plot_signals(c, dir, global.quiet);

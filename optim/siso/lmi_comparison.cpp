@@ -183,7 +183,9 @@ LmiComparison run_lmi_comparison(const LmiComparisonOptions& o) {
   std::vector<std::vector<double>> fobj;
   for (std::size_t i : front) {
     const auto f = sr.population.f(i);
+    const auto xi = sr.population.x(i);
     fobj.emplace_back(f.begin(), f.end());
+    c.sptune_front.push_back({{xi.begin(), xi.end()}, fobj.back()});
   }
   const std::size_t knee = front[choose_point(fobj, std::nullopt)];
   const auto kx = sr.population.x(knee);
@@ -367,38 +369,58 @@ std::string comparison_markdown(const LmiComparison& c) {
   const auto& re = c.design("thesis_ga_rerun");
   const auto& me = c.design("sptune_ga");
   const auto& lm = c.design("lmi");
+  const auto& lq = c.design("lqr");
   o << "\n## Reading\n\n"
-    << "Lowest ISE: " << best_of(c, [](const ComparedDesign& d) { return d.metrics.ise; }, false)
+    << "- **Best per metric.** Lowest ISE: " << best_of(c, [](const ComparedDesign& d) { return d.metrics.ise; }, false)
     << "; lowest IAE: " << best_of(c, [](const ComparedDesign& d) { return d.metrics.iae; }, false)
-    << "; smallest residual state after 1 s: "
+    << "; smallest state after 1 s: "
     << best_of(c, [](const ComparedDesign& d) { return d.metrics.max_abs_x_after_1s; }, false)
     << "; smoothest control (TV): " << best_of(c, [](const ComparedDesign& d) { return d.metrics.tv_u; }, false)
-    << "; smallest u_m: " << best_of(c, [](const ComparedDesign& d) { return d.u_m; }, true)
+    << " (among sliding designs "
+    << best_of(c, [](const ComparedDesign& d) { return d.metrics.tv_u; }, true)
+    << "); smallest u_m: " << best_of(c, [](const ComparedDesign& d) { return d.u_m; }, true)
     << "; largest certified decay rate: "
     << best_of(c, [](const ComparedDesign& d) { return d.decay.certified ? d.decay.alpha : NAN; }, false, true)
-    << ". "
-    << "The thesis' stated fitness rewards a small c_s = Σ|s_k|, but s is linear in G while u_m is invariant to "
-       "the scale of G, so the fitness is improved by shrinking G without changing the controller's behaviour: "
-       "the rerun ends at |G| = "
-    << fmt(re.params.G.norm(), 3) << " (published design " << fmt(th.params.G.norm(), 3) << ") with K1 = "
-    << fmt(re.params.K1, 3) << ", c_s = " << fmt(re.metrics.c_s, 3) << " against " << fmt(th.metrics.c_s, 3)
-    << ", and a fitness of " << fmt(re.thesis_fitness, 3) << " against " << fmt(th.thesis_fitness, 3)
-    << " — the fitness measures the surface's scale, not sliding quality. The published design's ISE is "
-    << fmt(th.metrics.ise) << " against the LQR loop's " << fmt(c.design("lqr").metrics.ise)
-    << " and the LMI design's " << fmt(lm.metrics.ise) << "; its TV(u) is " << fmt(th.metrics.tv_u)
-    << " against the LMI design's " << fmt(lm.metrics.tv_u)
-    << ", because a constant K1 = 6.91 is several times the switching gain (6.21) needs here (at most "
-    << fmt(th.metrics.max_rho_bound, 3)
-    << " along its run) and a sampled sign law chatters at that amplitude. sptune's design (normalised G B = 1, "
-       "ISE/TV(u)/u_m objectives, K1 >= (6.21) along the run, certified decay) reaches ISE "
-    << fmt(me.metrics.ise) << ", TV(u) " << fmt(me.metrics.tv_u) << " and u_m " << fmt(me.u_m)
-    << (c.options.optimise_K ? " with its nominal gain re-tuned to K = " + vec(me.params.K) +
-                                   " (most of its ISE gain comes from K, not from the surface)"
+    << ".\n"
+    << "- **Thesis claim: the states decay close to the desired response.** Checked: the published design "
+       "follows the nominal LQR response it was built on (ISE "
+    << fmt(th.metrics.ise) << " against " << fmt(lq.metrics.ise)
+    << " for the LQR loop), as an integral sliding mode should. But the LMI design decays faster (ISE "
+    << fmt(lm.metrics.ise) << ") because its nominal gain is a robust guaranteed-cost gain, and the published "
+       "surface's oblique projection (u_m "
+    << fmt(th.u_m, 3) << ") lowers the certified decay rate to " << fmt(th.decay.alpha, 3)
+    << " 1/s, below the LQR loop's own " << fmt(lq.decay.alpha, 3) << " and the LMI design's "
+    << fmt(lm.decay.alpha, 3) << ".\n"
+    << "- **Thesis claim: the control is smooth and chatter free.** Not reproduced: sampled at "
+    << fmt(c.options.sample_period * 1e3) << " ms, the sign law switches u by ±K1 = ±6.91 about every sample "
+    << "(TV(u) " << fmt(th.metrics.tv_u) << " against " << fmt(lm.metrics.tv_u)
+    << " for the LMI design's bound-based gain). K1 = 6.91 is several times what (6.21) needs along the run "
+       "(at most "
+    << fmt(th.metrics.max_rho_bound, 3) << ").\n"
+    << "- **The stated fitness is degenerate.** c_s = Σ|s_k| is linear in G while u_m is invariant to its scale "
+       "and u1 depends on sign(s) only, so shrinking G improves the fitness without changing the loop (a test "
+       "shows it). The rerun of the thesis GA ends at |G| = "
+    << fmt(re.params.G.norm(), 3) << " (published " << fmt(th.params.G.norm(), 3) << ") with K1 = "
+    << fmt(re.params.K1, 3) << " at its lower bound, c_s " << fmt(re.metrics.c_s, 3) << " against "
+    << fmt(th.metrics.c_s, 3) << ", fitness " << fmt(re.thesis_fitness, 3) << " against "
+    << fmt(th.thesis_fitness, 3)
+    << ": the published design is not an optimum of its own stated fitness, and the fitness measures the "
+       "surface's scale, not sliding quality.\n"
+    << "- **sptune's design** (G B = 1; ISE, TV(u), u_m; K1 above (6.21) along the run; certified decay >= "
+    << fmt(c.alpha_min, 3) << " 1/s) reaches ISE " << fmt(me.metrics.ise) << ", TV(u) " << fmt(me.metrics.tv_u)
+    << ", u_m " << fmt(me.u_m, 3) << " and a certified decay rate of "
+    << (me.decay.certified ? fmt(me.decay.alpha, 3) : std::string("none")) << " 1/s"
+    << (c.options.optimise_K ? ", with its nominal gain re-tuned to K = " + vec(me.params.K) +
+                                   ": most of its ISE gain comes from K, not from the surface, and it pays in "
+                                   "control amplitude (max |u| " +
+                                   fmt(me.metrics.max_abs_u, 3) + " against " + fmt(lm.metrics.max_abs_u, 3) +
+                                   " for the LMI design)"
                              : std::string(" with the LQR K"))
-    << " with a certified decay rate of " << (me.decay.certified ? fmt(me.decay.alpha) : std::string("none"))
-    << " 1/s. The LMI design is the only one whose robustness is proven for every admissible uncertainty "
-       "rather than shown on one simulated realisation; the decay rates α* put the GA designs under the same "
-       "certificate.\n";
+    << ".\n"
+    << "- **Certificates.** Only the LMI design comes with a guaranteed-cost bound for every admissible "
+       "uncertainty (trace W = "
+    << fmt(c.lmi.cost_bound, 4) << "); α* puts every design under the same decay-rate certificate, which a "
+       "simulation of one uncertainty realisation cannot give.\n";
   return o.str();
 }
 

@@ -64,6 +64,10 @@ struct LmiComparison {
     int refine_evaluations = 0;
     bool refined = false;
   } thesis_run, sptune_run;
+  struct FrontPoint {
+    std::vector<double> x, objectives;
+  };
+  std::vector<FrontPoint> sptune_front;  // sptune's final feasible first front
   double seconds = 0;
   const ComparedDesign& design(const std::string& name) const;
 };
