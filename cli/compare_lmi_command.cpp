@@ -135,6 +135,9 @@ void add_compare_lmi_command(CLI::App& app, GlobalOptions& global) {
       ->check(CLI::Range(1, 100000));
   cmd->add_option("--refine-evaluations", o.refine_evaluations, "BOBYQA evaluations after the GA (0 = none)")
       ->check(CLI::Range(0, 100000));
+  cmd->add_option("--prefer", o.prefer, "weights of ISE, TV(u), u_m for sptune's chosen design, e.g. 1,2,1 "
+                  "(default: the knee)")
+      ->delimiter(',');
   cmd->add_flag("--fixed-k{false}", o.optimise_K, "keep the LQR gain K in sptune's GA (default: tune K too)");
   cmd->callback([a, &global] { run_compare(*a, global); });
 }

@@ -84,6 +84,15 @@ void LmiComparisonOptions::validate() const {
   if (thesis_generations < 1 || generations < 1) throw InputError("--generations", "must be >= 1");
   if (!(alpha_fraction >= 0.0 && alpha_fraction <= 1.0)) throw InputError("alpha_fraction", "must be in [0, 1]");
   if (refine_evaluations < 0) throw InputError("--refine-evaluations", "must be >= 0");
+  if (!prefer.empty()) {
+    if (prefer.size() != 3) throw InputError("--prefer", "needs 3 weights: ISE, TV(u), u_m");
+    double sum = 0.0;
+    for (double w : prefer) {
+      if (!(w >= 0.0) || !std::isfinite(w)) throw InputError("--prefer", "weights must be finite and >= 0");
+      sum += w;
+    }
+    if (!(sum > 0.0)) throw InputError("--prefer", "at least one weight must be > 0");
+  }
   if (!(eta >= 0.0)) throw InputError("eta", "must be >= 0");
 }
 
@@ -187,14 +196,16 @@ LmiComparison run_lmi_comparison(const LmiComparisonOptions& o) {
     fobj.emplace_back(f.begin(), f.end());
     c.sptune_front.push_back({{xi.begin(), xi.end()}, fobj.back()});
   }
-  const std::size_t knee = front[choose_point(fobj, std::nullopt)];
+  const std::optional<std::vector<double>> prefer =
+      o.prefer.empty() ? std::nullopt : std::optional<std::vector<double>>(o.prefer);
+  const std::size_t knee = front[choose_point(fobj, prefer)];
   const auto kx = sr.population.x(knee);
   std::vector<double> x(kx.begin(), kx.end());
   c.sptune_run.evaluations = sr.summary.evaluations;
   c.sptune_run.front_size = front.size();
   if (o.refine_evaluations > 0) {
     const FrontScale scale = front_scale(fobj);
-    const std::vector<double> w(problem.num_objectives(), 1.0);
+    const std::vector<double> w = prefer ? *prefer : std::vector<double>(problem.num_objectives(), 1.0);
     const SisoCandidate start = problem.evaluate_candidate(x);
     const LocalScore score = [&](const std::vector<double>& y, bool& keep) {
       const SisoCandidate cand = problem.evaluate_candidate(y);
@@ -211,7 +222,8 @@ LmiComparison run_lmi_comparison(const LmiComparisonOptions& o) {
   c.sptune_run.seconds = since(t_sptune);
   ComparedDesign mine{"sptune_ga",
                       std::string("sptune's NSGA-II design: G = [g1 g2 1], objectives ISE, TV(u), u_m; K1 >= (6.21) "
-                                  "along the run; certified decay; knee") +
+                                  "along the run; certified decay; " +
+                                  std::string(o.prefer.empty() ? "knee" : "preference-weighted choice")) +
                           (c.sptune_run.refined ? " + BOBYQA" : ""),
                       {}};
   mine.params = problem.params_of(x);
@@ -274,6 +286,7 @@ nlohmann::json comparison_json(const LmiComparison& c) {
                    {"sptune_ga", {{"population", c.options.population},
                                   {"generations", c.options.generations},
                                   {"optimise_K", c.options.optimise_K},
+                                  {"prefer", c.options.prefer},
                                   {"refine_evaluations", c.options.refine_evaluations}}},
                    {"eta", c.options.eta}};
   j["thesis_fitness_weights"] = {{"w1", c.w1}, {"w2", c.w2},
@@ -317,7 +330,11 @@ std::string fmt(double v, int digits = 4) {
   return s.str();
 }
 
-std::string vec(const Eigen::RowVector3d& v) { return "[" + fmt(v(0)) + " " + fmt(v(1)) + " " + fmt(v(2)) + "]"; }
+std::string vec(const Eigen::RowVector3d& v) {
+  std::string out("[");  // appended piecewise: GCC 12 warns falsely (-Wrestrict) on "[" + std::string
+  for (int i = 0; i < 3; ++i) out.append(i ? " " : "").append(fmt(v(i)));
+  return out.append("]");
+}
 
 // Name of the design with the smallest (or largest) value of a metric.
 template <class F>

@@ -33,6 +33,9 @@ struct LmiComparisonOptions {
   // proven robustness (a surface can, by amplifying unmatched uncertainty).
   double alpha_fraction = 0.95;
   int refine_evaluations = 120;
+  // Weights of (ISE, TV(u), u_m) for the chosen point of sptune's front and
+  // its refinement; empty = the knee (front_choice.hpp).
+  std::vector<double> prefer;
   double eta = 0.1;             // reaching margin of the bound-based gains
   std::function<void(const std::string&)> progress;  // one line per stage
   void validate() const;       // throws InputError naming the option

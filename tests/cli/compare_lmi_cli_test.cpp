@@ -69,6 +69,10 @@ TEST_F(CompareLmiCli, BadOptionsFailWithExitStatusTwo) {
   const auto p = run_sptune("compare-lmi --population 7 --out " + (dir_ / "d").string());
   EXPECT_EQ(p.exit_status, 2);
   EXPECT_NE(p.err.find("population"), std::string::npos) << p.err;
+  const auto w = run_sptune("compare-lmi --prefer 1,2 --out " + (dir_ / "e").string());
+  EXPECT_EQ(w.exit_status, 2);
+  EXPECT_NE(w.err.find("--prefer"), std::string::npos) << w.err;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "e"));
 }
 
 }  // namespace

@@ -33,6 +33,18 @@ TEST(ChoiLmi, SolutionIsFeasibleAndVerified) {
   EXPECT_NEAR((d.G * ChoiPlant::B()).value(), 1.0, 1e-12);
 }
 
+TEST(ChoiLmi, InfeasibleLmiIsReportedNotTurnedIntoADesign) {
+  // A margin of 2 asks for Q^-1 - 2I >= 0 in the Schur block with Q = I:
+  // impossible, whatever X, L, Lambda.
+  ChoiLmiOptions o;
+  o.margin = 2.0;
+  const ChoiLmiDesign d = design_choi_lmi(o);
+  EXPECT_FALSE(d.feasible);
+  EXPECT_EQ(d.sdp.status, lmi::SdpStatus::infeasible) << d.sdp.solver_phase;
+  EXPECT_EQ(d.K, siso::Row3::Zero());
+  EXPECT_EQ(d.G, siso::Row3::Zero());
+}
+
 TEST(ChoiLmi, GuaranteedCostInequalityHoldsForSampledUncertainty) {
   const ChoiLmiDesign d = design_choi_lmi();
   ASSERT_TRUE(d.feasible);
