@@ -138,6 +138,7 @@ void add_compare_lmi_command(CLI::App& app, GlobalOptions& global) {
   cmd->add_option("--prefer", o.prefer, "weights of ISE, TV(u), u_m for sptune's chosen design, e.g. 1,2,1 "
                   "(default: the knee)")
       ->delimiter(',');
+  cmd->add_option("--u-max", o.u_max, "actuator limit: sptune's design keeps |u| <= this along the run (0 = none)");
   cmd->add_flag("--fixed-k{false}", o.optimise_K, "keep the LQR gain K in sptune's GA (default: tune K too)");
   cmd->callback([a, &global] { run_compare(*a, global); });
 }

@@ -94,6 +94,7 @@ void LmiComparisonOptions::validate() const {
     if (!(sum > 0.0)) throw InputError("--prefer", "at least one weight must be > 0");
   }
   if (!(eta >= 0.0)) throw InputError("eta", "must be >= 0");
+  if (!(u_max >= 0.0) || !std::isfinite(u_max)) throw InputError("--u-max", "must be a finite number >= 0 (0 = no limit)");
 }
 
 const ComparedDesign& LmiComparison::design(const std::string& name) const {
@@ -178,6 +179,7 @@ LmiComparison run_lmi_comparison(const LmiComparisonOptions& o) {
   ss.K = K_lqr;
   ss.optimise_K = o.optimise_K;
   ss.alpha_min = c.alpha_min;
+  ss.u_max = o.u_max;
   const SptuneSisoProblem problem(ss, sim);
   ga::Nsga2Options so;
   so.population = o.population;
@@ -287,6 +289,7 @@ nlohmann::json comparison_json(const LmiComparison& c) {
                                   {"generations", c.options.generations},
                                   {"optimise_K", c.options.optimise_K},
                                   {"prefer", c.options.prefer},
+                                  {"u_max", c.options.u_max > 0 ? nlohmann::json(c.options.u_max) : nlohmann::json(nullptr)},
                                   {"refine_evaluations", c.options.refine_evaluations}}},
                    {"eta", c.options.eta}};
   j["thesis_fitness_weights"] = {{"w1", c.w1}, {"w2", c.w2},
@@ -424,7 +427,8 @@ std::string comparison_markdown(const LmiComparison& c) {
     << ": the published design is not an optimum of its own stated fitness, and the fitness measures the "
        "surface's scale, not sliding quality.\n"
     << "- **sptune's design** (G B = 1; ISE, TV(u), u_m; K1 above (6.21) along the run; certified decay >= "
-    << fmt(c.alpha_min, 3) << " 1/s) reaches ISE " << fmt(me.metrics.ise) << ", TV(u) " << fmt(me.metrics.tv_u)
+    << fmt(c.alpha_min, 3) << " 1/s"
+    << (c.options.u_max > 0 ? "; |u| <= " + fmt(c.options.u_max) : std::string()) << ") reaches ISE " << fmt(me.metrics.ise) << ", TV(u) " << fmt(me.metrics.tv_u)
     << ", u_m " << fmt(me.u_m, 3) << " and a certified decay rate of "
     << (me.decay.certified ? fmt(me.decay.alpha, 3) : std::string("none")) << " 1/s"
     << (c.options.optimise_K ? ", with its nominal gain re-tuned to K = " + vec(me.params.K) +

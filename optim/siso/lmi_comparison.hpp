@@ -37,6 +37,7 @@ struct LmiComparisonOptions {
   // its refinement; empty = the knee (front_choice.hpp).
   std::vector<double> prefer;
   double eta = 0.1;             // reaching margin of the bound-based gains
+  double u_max = 0.0;           // actuator limit |u| <= u_max for sptune's design; 0 = none
   std::function<void(const std::string&)> progress;  // one line per stage
   void validate() const;       // throws InputError naming the option
 };

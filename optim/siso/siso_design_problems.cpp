@@ -81,10 +81,11 @@ SisoCandidate SptuneSisoProblem::evaluate_candidate(std::span<const double> x) c
   c.u_m = siso::projection_norm(c.params.G);
   c.u_m_printed = siso::projection_norm_as_printed(c.params.G);
   c.metrics = siso::simulate_siso(c.params, sim_).metrics;
-  c.constraints = {c.metrics.diverged ? 1.0 : 0.0, 0.0, 0.0};
+  c.constraints = {c.metrics.diverged ? 1.0 : 0.0, 0.0, 0.0, 0.0};
   c.objectives = {kBad, kBad, kBad};
   if (c.metrics.diverged) return c;
   c.constraints[1] = (c.metrics.max_rho_bound - c.params.K1) / c.params.K1;
+  if (s_.u_max > 0.0) c.constraints[3] = c.metrics.max_abs_u / s_.u_max - 1.0;
   c.constraints[2] = decay_rate_certified(c.params.K, c.params.G, s_.alpha_min) ? 0.0 : 1.0;
   c.objectives = {c.metrics.ise, c.metrics.tv_u, c.u_m};
   return c;

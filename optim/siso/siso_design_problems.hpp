@@ -12,7 +12,8 @@
 // scaled away), genes g1, g2, K1 (and optionally the nominal gain K);
 // objectives ISE, total variation of u and u_m (the projection of (6.9));
 // constraints: no divergence, K1 >= the bound-based gain (6.21) everywhere
-// along the run, and a certified robust decay rate >= alpha_min.
+// along the run, a certified robust decay rate >= alpha_min, and optionally
+// |u| <= u_max along the run (actuator limit).
 #include <cmath>
 #include <optional>
 
@@ -57,6 +58,7 @@ struct SptuneSisoSettings {
   double g_range = 3.0;               // g1, g2 in [-g_range, g_range]
   double K1_min = 0.05, K1_max = 20.0;  // log gene
   double alpha_min = 0.0;             // certified decay rate required (1/s)
+  double u_max = 0.0;                 // max |u| allowed along the run; 0 = no limit
 };
 
 class SptuneSisoProblem final : public ga::Problem {
@@ -66,7 +68,7 @@ class SptuneSisoProblem final : public ga::Problem {
   std::string name() const override { return "sptune-siso-ismc"; }
   std::vector<ga::Gene> genes() const override;
   std::size_t num_objectives() const override { return 3; }
-  std::size_t num_constraints() const override { return 3; }
+  std::size_t num_constraints() const override { return 4; }
 
   SisoCandidate evaluate_candidate(std::span<const double> x) const;
   siso::SisoIsmcParams params_of(std::span<const double> x) const;

@@ -49,6 +49,23 @@ TEST(SptuneSisoProblem, DecayConstraintSeparatesSurfaces) {
   // A switching gain below the bound-based gain along the run is infeasible.
   const SisoCandidate weak = p.evaluate_candidate(std::vector<double>{0.0, 0.0, 0.3});
   EXPECT_GT(weak.constraints[1], 0.0);
+  EXPECT_EQ(ortho.constraints[3], 0.0);  // no actuator limit set
+}
+
+TEST(SptuneSisoProblem, ActuatorLimitBindsOnTheControlAmplitude) {
+  SptuneSisoSettings s;
+  s.optimise_K = true;
+  s.u_max = 5.0;
+  const SptuneSisoProblem p(s, siso::SisoSimOptions{});
+  // |u0(0)| = K3 x3(0) = 10 already exceeds 5 (u1 = 0 at s = 0, the start) ...
+  const SisoCandidate hot = p.evaluate_candidate(std::vector<double>{0.0, 0.0, 1.5, 3.0, 9.0, 10.0});
+  EXPECT_GE(hot.metrics.max_abs_u, 10.0);
+  EXPECT_NEAR(hot.constraints[3], hot.metrics.max_abs_u / 5.0 - 1.0, 1e-12);
+  EXPECT_GT(hot.violation(), 0.0);
+  // ... and the LQR gain with a small K1 stays inside it.
+  const SisoCandidate mild =
+      p.evaluate_candidate(std::vector<double>{0.0, 0.0, 1.5, kLqr(0), kLqr(1), kLqr(2)});
+  EXPECT_LT(mild.constraints[3], 0.0);
 }
 
 }  // namespace
