@@ -10,8 +10,7 @@ constexpr double pi = std::numbers::pi;
 }
 
 Mat3 ChoiPlant::A() {
-  Mat3 a;
-  a << -1, 1, 0, 0, 0, 1, 0, 0, 0;
+  static const Mat3 a = (Mat3() << -1, 1, 0, 0, 0, 1, 0, 0, 0).finished();  // built once: the RHS asks often
   return a;
 }
 Vec3 ChoiPlant::B() { return Vec3(0, 0, 1); }
@@ -28,6 +27,10 @@ Mat3 ChoiPlant::E_A() {
   return e;
 }
 Vec3 ChoiPlant::E_B() { return Vec3(0, 0, 1); }
+
+Vec3 ChoiPlant::uncertainty_bound(const Vec3& x, double u) {
+  return Vec3(p1_max * std::abs(x(1)), p2_max * std::abs(x(0)) + p3_max * (std::abs(u) + h_max), h_max);
+}
 
 Mat3 ChoiPlant::delta_A(double t, const Vec3& x) const {
   Mat3 d = Mat3::Zero();

@@ -32,6 +32,11 @@ struct ChoiPlant {
   // Bounds of the time-varying parameters, used by the bound-based gain.
   static constexpr double p1_max = 0.2, p2_max = 0.2, p3_max = 0.1, h_max = 0.6;
 
+  // Componentwise bound of the lumped uncertainty d = dA x + dB (u + h) + B h
+  // at state x and input u, from the parameter bounds:
+  //   [p1m |x2|,  p2m |x1| + p3m (|u| + hm),  hm].
+  static Vec3 uncertainty_bound(const Vec3& x, double u);
+
   Mat3 delta_A(double t, const Vec3& x) const;
   Vec3 delta_B(double t, const Vec3& x) const;
   double h(double t) const;

@@ -42,11 +42,9 @@ void SisoIsmc::reset(const Vec3& x0) {
 }
 
 double SisoIsmc::bound_gain(const Row3& G, const Vec3& x, double u0, double eta) {
-  using P = ChoiPlant;
-  const double num = std::abs(G(0)) * P::p1_max * std::abs(x(1)) +
-                     std::abs(G(1)) * (P::p2_max * std::abs(x(0)) + P::p3_max * (std::abs(u0) + P::h_max)) +
-                     P::h_max * std::abs(G(2)) + eta;
-  return num / (std::abs(G(2)) - P::p3_max * std::abs(G(1)));
+  const Vec3 d = ChoiPlant::uncertainty_bound(x, u0);
+  const double num = std::abs(G(0)) * d(0) + std::abs(G(1)) * d(1) + std::abs(G(2)) * d(2) + eta;
+  return num / (std::abs(G(2)) - ChoiPlant::p3_max * std::abs(G(1)));
 }
 
 SisoIsmc::Output SisoIsmc::compute(const Vec3& x) {

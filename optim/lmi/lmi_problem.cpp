@@ -53,8 +53,13 @@ void LmiProblem::require_psd(std::string name, const AffineMatrix& F) {
 
 void LmiProblem::minimise(const AffineMatrix& objective) {
   if (objective.rows() != 1 || objective.cols() != 1) throw std::invalid_argument("lmi objective: not a scalar");
-  objective_ = Eigen::VectorXd::Zero(num_variables_);
-  for (const auto& [k, m] : objective.terms()) objective_(k) = m(0, 0);
+  objective_ = objective;
+}
+
+Eigen::VectorXd LmiProblem::objective() const {
+  Eigen::VectorXd c = Eigen::VectorXd::Zero(num_variables_);
+  for (const auto& [k, m] : objective_.terms()) c(k) = m(0, 0);
+  return c;
 }
 
 }  // namespace sptune::lmi

@@ -32,13 +32,15 @@ class LmiProblem {
 
   int num_variables() const { return num_variables_; }
   const std::vector<LmiConstraint>& constraints() const { return constraints_; }
-  const Eigen::VectorXd& objective() const { return objective_; }
+  // c of min c'x, one entry per variable (variables declared after
+  // minimise() get 0).
+  Eigen::VectorXd objective() const;
 
  private:
   int add_variable();
   int num_variables_ = 0;
   std::vector<LmiConstraint> constraints_;
-  Eigen::VectorXd objective_;
+  AffineMatrix objective_ = AffineMatrix::zero(1, 1);
 };
 
 }  // namespace sptune::lmi

@@ -101,8 +101,8 @@ SdpResult solve_sdp(const LmiProblem& problem, const SdpSettings& settings) {
       sdpa.inputBlockType(static_cast<int>(l + 1), SDPA::SDP);
     }
     sdpa.initializeUpperTriangleSpace();
-    const Eigen::VectorXd& c = problem.objective();
-    for (int k = 0; k < m; ++k) sdpa.inputCVec(k + 1, c.size() == m ? c(k) : 0.0);
+    const Eigen::VectorXd c = problem.objective();
+    for (int k = 0; k < m; ++k) sdpa.inputCVec(k + 1, c(k));
     for (std::size_t l = 0; l < cons.size(); ++l) {
       const int block = static_cast<int>(l + 1);
       auto put = [&](int k, const Eigen::MatrixXd& M, double sign) {

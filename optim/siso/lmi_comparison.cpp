@@ -38,18 +38,17 @@ siso::SisoSimOptions sim_options(const LmiComparisonOptions& o) {
 // Largest |d| of the lumped uncertainty d = dA x + dB (u + h) + B h over a
 // trace, from the parameter bounds: the d_m of (6.21).
 double lumped_uncertainty_bound(const siso::SisoTrace& tr) {
-  using P = siso::ChoiPlant;
   double d = 0.0;
   for (std::size_t k = 0; k < tr.t.size(); ++k) {
-    const siso::Vec3& x = tr.x[k];
-    const double d1 = P::p1_max * std::abs(x(1));
-    const double d2 = P::p2_max * std::abs(x(0)) + P::p3_max * (std::abs(tr.u[k]) + P::h_max);
-    d = std::max(d, std::sqrt(d1 * d1 + d2 * d2 + P::h_max * P::h_max));
+    const siso::Vec3 b = siso::ChoiPlant::uncertainty_bound(tr.x[k], tr.u[k]);
+    d = std::max(d, std::sqrt(b(0) * b(0) + b(1) * b(1) + b(2) * b(2)));
   }
   return d;
 }
 
-void finish(ComparedDesign& d, const siso::SisoSimOptions& sim, double w1, double w2) {
+// Simulates a design (with its trace) and certifies it; the thesis fitness
+// is scored once the weights are known (score_thesis_fitness).
+void finish(ComparedDesign& d, const siso::SisoSimOptions& sim) {
   siso::SisoSimOptions s = sim;
   s.record = true;
   siso::SisoRun run = siso::simulate_siso(d.params, s);
@@ -58,8 +57,6 @@ void finish(ComparedDesign& d, const siso::SisoSimOptions& sim, double w1, doubl
   if (d.has_surface) {
     d.u_m = siso::projection_norm(d.params.G);
     d.u_m_printed = siso::projection_norm_as_printed(d.params.G);
-    d.thesis_neg_log_fitness = std::pow(d.metrics.c_s / w1, 2) + std::pow(d.u_m_printed / w2, 2);
-    d.thesis_fitness = std::exp(-d.thesis_neg_log_fitness);
     d.decay = certified_decay_rate(d.params.K, d.params.G);
   } else {
     d.decay = certified_decay_rate(d.params.K, std::nullopt);
@@ -140,15 +137,12 @@ LmiComparison run_lmi_comparison(const LmiComparisonOptions& o) {
   thesis.params.K1 = kThesisK1;
 
   // The weights and d_m come from runs that are part of the table anyway.
-  finish(lqr, sim, 1.0, 1.0);
+  finish(lqr, sim);
   c.d_max = lumped_uncertainty_bound(lqr.trace);
-  {
-    const siso::SisoMetrics m = siso::simulate_siso(thesis.params, sim).metrics;
-    c.w1 = m.c_s;
-    c.w2 = siso::projection_norm_as_printed(kThesisG);
-  }
-  finish(lmi, sim, c.w1, c.w2);
-  finish(thesis, sim, c.w1, c.w2);
+  finish(thesis, sim);
+  c.w1 = thesis.metrics.c_s;
+  c.w2 = thesis.u_m_printed;
+  finish(lmi, sim);
 
   ga::OpenMpEvaluator evaluator(o.threads);
 
@@ -168,7 +162,7 @@ LmiComparison run_lmi_comparison(const LmiComparisonOptions& o) {
   c.thesis_run.evaluations = tr.summary.evaluations;
   c.thesis_run.seconds = since(t_thesis);
   c.thesis_run.front_size = 1;
-  finish(rerun, sim, c.w1, c.w2);
+  finish(rerun, sim);
 
   // sptune's GA: well-posed objectives, certified decay as a constraint.
   c.alpha_min = o.alpha_fraction * lqr.decay.alpha;
@@ -200,7 +194,8 @@ LmiComparison run_lmi_comparison(const LmiComparisonOptions& o) {
   }
   const std::optional<std::vector<double>> prefer =
       o.prefer.empty() ? std::nullopt : std::optional<std::vector<double>>(o.prefer);
-  const std::size_t knee = front[choose_point(fobj, prefer)];
+  const std::size_t chosen = choose_point(fobj, prefer);
+  const std::size_t knee = front[chosen];
   const auto kx = sr.population.x(knee);
   std::vector<double> x(kx.begin(), kx.end());
   c.sptune_run.evaluations = sr.summary.evaluations;
@@ -208,13 +203,12 @@ LmiComparison run_lmi_comparison(const LmiComparisonOptions& o) {
   if (o.refine_evaluations > 0) {
     const FrontScale scale = front_scale(fobj);
     const std::vector<double> w = prefer ? *prefer : std::vector<double>(problem.num_objectives(), 1.0);
-    const SisoCandidate start = problem.evaluate_candidate(x);
     const LocalScore score = [&](const std::vector<double>& y, bool& keep) {
       const SisoCandidate cand = problem.evaluate_candidate(y);
       keep = cand.violation() == 0.0;
       return achievement(scale, w, cand.objectives, cand.violation());
     };
-    const LocalSearchResult ls = local_search(problem.genes(), x, achievement(scale, w, start.objectives, 0.0),
+    const LocalSearchResult ls = local_search(problem.genes(), x, achievement(scale, w, fobj[chosen], 0.0),
                                               score, "bobyqa", o.refine_evaluations);
     c.sptune_run.refined = ls.improved;
     c.sptune_run.refine_status = ls.status;
@@ -229,9 +223,14 @@ LmiComparison run_lmi_comparison(const LmiComparisonOptions& o) {
                           (c.sptune_run.refined ? " + BOBYQA" : ""),
                       {}};
   mine.params = problem.params_of(x);
-  finish(mine, sim, c.w1, c.w2);
+  finish(mine, sim);
 
   c.designs = {std::move(lqr), std::move(lmi), std::move(thesis), std::move(rerun), std::move(mine)};
+  for (ComparedDesign& d : c.designs) {
+    if (!d.has_surface) continue;
+    d.thesis_neg_log_fitness = thesis_neg_log_fitness(d.metrics.c_s, d.u_m_printed, c.w1, c.w2);
+    d.thesis_fitness = std::exp(-d.thesis_neg_log_fitness);
+  }
   c.seconds = since(t0);
   return c;
 }

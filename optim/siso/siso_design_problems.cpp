@@ -11,7 +11,16 @@ namespace {
 // A finite "very bad" value: such candidates lose every comparison without
 // being counted as numerical failures by the engine.
 constexpr double kBad = 1e30;
+
+void write_candidate(const SisoCandidate& c, std::span<double> objectives, std::span<double> constraints) {
+  std::copy(c.objectives.begin(), c.objectives.end(), objectives.begin());
+  std::copy(c.constraints.begin(), c.constraints.end(), constraints.begin());
+}
 }  // namespace
+
+double thesis_neg_log_fitness(double c_s, double u_m_printed, double w1, double w2) {
+  return std::pow(c_s / w1, 2) + std::pow(u_m_printed / w2, 2);
+}
 
 double SisoCandidate::violation() const {
   double v = 0.0;
@@ -41,15 +50,13 @@ SisoCandidate ThesisSisoFitness::evaluate_candidate(std::span<const double> x) c
   c.u_m = siso::projection_norm(c.params.G);
   c.u_m_printed = siso::projection_norm_as_printed(c.params.G);
   c.metrics = siso::simulate_siso(c.params, sim_).metrics;
-  if (!c.metrics.diverged) c.objectives[0] = std::pow(c.metrics.c_s / w1_, 2) + std::pow(c.u_m_printed / w2_, 2);
+  if (!c.metrics.diverged) c.objectives[0] = thesis_neg_log_fitness(c.metrics.c_s, c.u_m_printed, w1_, w2_);
   return c;
 }
 
 void ThesisSisoFitness::do_evaluate(std::span<const double> x, const ga::EvaluationContext&,
                                     std::span<double> objectives, std::span<double> constraints) const {
-  const SisoCandidate c = evaluate_candidate(x);
-  std::copy(c.objectives.begin(), c.objectives.end(), objectives.begin());
-  std::copy(c.constraints.begin(), c.constraints.end(), constraints.begin());
+  write_candidate(evaluate_candidate(x), objectives, constraints);
 }
 
 SptuneSisoProblem::SptuneSisoProblem(SptuneSisoSettings settings, siso::SisoSimOptions sim)
@@ -93,9 +100,7 @@ SisoCandidate SptuneSisoProblem::evaluate_candidate(std::span<const double> x) c
 
 void SptuneSisoProblem::do_evaluate(std::span<const double> x, const ga::EvaluationContext&,
                                     std::span<double> objectives, std::span<double> constraints) const {
-  const SisoCandidate c = evaluate_candidate(x);
-  std::copy(c.objectives.begin(), c.objectives.end(), objectives.begin());
-  std::copy(c.constraints.begin(), c.constraints.end(), constraints.begin());
+  write_candidate(evaluate_candidate(x), objectives, constraints);
 }
 
 }  // namespace sptune

@@ -14,7 +14,6 @@
 // constraints: no divergence, K1 >= the bound-based gain (6.21) everywhere
 // along the run, a certified robust decay rate >= alpha_min, and optionally
 // |u| <= u_max along the run (actuator limit).
-#include <cmath>
 #include <optional>
 
 #include "ga/problem.hpp"
@@ -30,6 +29,9 @@ struct SisoCandidate {
   double violation() const;
 };
 
+// -ln f of the thesis fitness (6.11): (c_s / w1)^2 + (u_m / w2)^2.
+double thesis_neg_log_fitness(double c_s, double u_m_printed, double w1, double w2);
+
 class ThesisSisoFitness final : public ga::Problem {
  public:
   // w1, w2: the fitness weights (the thesis gives none; docs/siso-lmi.md).
@@ -42,7 +44,6 @@ class ThesisSisoFitness final : public ga::Problem {
   std::size_t num_constraints() const override { return 2; }
 
   SisoCandidate evaluate_candidate(std::span<const double> x) const;
-  static double fitness(double neg_log_f) { return std::exp(-neg_log_f); }
 
  private:
   void do_evaluate(std::span<const double> x, const ga::EvaluationContext& context, std::span<double> objectives,
