@@ -8,4 +8,5 @@ set(SPTUNE_CONTROL_SOURCES
   control/task_ismc.cpp
   control/joint_ismc.cpp
   control/computed_torque_pd.cpp
+  control/hybrid_sync_smc.cpp
 )

@@ -8,6 +8,7 @@
 #include "lib/config/json_saver.hpp"
 #include "lib/config/json_schema.hpp"
 #include "lib/control/computed_torque_pd.hpp"
+#include "lib/control/hybrid_sync_smc.hpp"
 #include "lib/control/independent_pid.hpp"
 #include "lib/control/joint_ismc.hpp"
 #include "lib/control/task_ismc.hpp"
@@ -38,6 +39,7 @@ Entry entry() {
 const std::vector<Entry>& registry() {
   static const std::vector<Entry> entries = {
       entry<IndependentPid>(), entry<TaskSmc>(), entry<TaskIsmc>(), entry<JointIsmc>(), entry<ComputedTorquePd>(),
+      entry<HybridSyncSmc>(),
   };
   return entries;
 }

@@ -26,7 +26,8 @@ TEST(ControllerRegistry, BuildsEveryTypeFromItsParameters) {
       {"task_smc", {{"lambda", 200}, {"k", 1000}}},
       {"task_ismc", {{"g1", 117}, {"k", 7983}, {"kp", 4e4}, {"kd", 200}}},
       {"joint_ismc", {{"gs1", 500}, {"kp", 4e4}, {"kd", 400}, {"k", 6000}}},
-      {"computed_torque_pd", {{"kp", 100}, {"kd", 20}}}};
+      {"computed_torque_pd", {{"kp", 100}, {"kd", 20}}},
+      {"hybrid_sync_smc", {{"lambda1", 1000}, {"lambda3", 500}, {"k", 1000}}}};
   EXPECT_EQ(controller_types().size(), specs.size());
   for (const auto& [type, params] : specs) {
     auto c = make_controller({type, params}, p, {});
