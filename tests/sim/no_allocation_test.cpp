@@ -1,11 +1,15 @@
-// The per-sample calls of the metrics and the trace recorder must not touch
-// the heap (STYLE §2): this binary counts every operator new.
+// The per-sample calls of the metrics, the trace recorder and a controller
+// must not touch the heap (STYLE §2): this binary counts every operator new.
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <cstdlib>
 #include <new>
 
+#include "lib/control/controller_registry.hpp"
+#include "lib/model/leg_kinematics.hpp"
+#include "lib/model/platform.hpp"
+#include "lib/scenario/scenario_file.hpp"
 #include "lib/sim/metrics_accumulator.hpp"
 #include "lib/sim/trace_recorder.hpp"
 
@@ -64,6 +68,28 @@ TEST(NoAllocation, MetricsAndTracePerSample) {
   const long before_reset = g_allocations.load();
   acc.reset(home, 1e-3);
   EXPECT_EQ(g_allocations.load() - before_reset, 0);
+}
+
+TEST(NoAllocation, HybridSyncSmcCompute) {
+  // The joint-space law with model feed-forward and the synchronisation integral.
+  const Platform nominal = Platform::from_spec(default_scenario().platform);
+  auto c = make_controller({"hybrid_sync_smc", {{"lambda1", 1000}, {"lambda3", 500}, {"k", 1000}, {"mu", 2}}},
+                           nominal, {});
+  ControllerInput in;
+  in.ts = 1e-4;
+  in.ref.pose = nominal.home_pose();
+  in.legs_ref = leg_lengths(nominal, in.ref.pose);
+  ControllerOutput out;
+
+  const long before = g_allocations.load();
+  ASSERT_EQ(c->reset(in), ControlStatus::ok);
+  for (int k = 0; k < 100; ++k) {
+    in.t = k * in.ts;
+    in.ref.pose(kX) = 0.01 * std::sin(in.t);
+    in.legs = in.legs_ref - 1e-4 * Vec6::LinSpaced(-1, 1);
+    ASSERT_EQ(c->compute(in, out), ControlStatus::ok);
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
 }
 
 }  // namespace
