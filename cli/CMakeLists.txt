@@ -16,6 +16,7 @@ add_executable(sptune
   gnuplot_svg.cpp
   ga_bench_command.cpp
   compare_lmi_command.cpp
+  reproduce_command.cpp
 )
 target_link_libraries(sptune PRIVATE sptune_optim sptune_core sptune_ga_openmp CLI11::CLI11)
 sptune_warnings(sptune)

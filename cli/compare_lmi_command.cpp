@@ -6,14 +6,13 @@
 #include <cmath>
 #include <iostream>
 #include <stdexcept>
-#include <sstream>
 
 #include "cli/commands.hpp"
 #include "cli/gnuplot_svg.hpp"
 #include "cli/run_folder.hpp"
 #include "lib/config/atomic_file.hpp"
 #include "lib/config/input_error.hpp"
-#include "optim/siso/lmi_comparison.hpp"
+#include "optim/siso/lmi_comparison_files.hpp"
 
 namespace sptune::cli {
 namespace {
@@ -23,66 +22,18 @@ struct CompareArgs {
   std::string out;
 };
 
-std::string trace_csv(const ComparedDesign& d) {
-  const std::size_t n = d.trace.t.size();
-  std::size_t step = std::max<std::size_t>(1, n / 2000);  // about 2000 rows: plots stay light
-  if (step % 2 == 0) ++step;  // odd, so a period-2 chatter is not aliased away
-  std::ostringstream o;
-  o.precision(8);
-  o << "t,x1,x2,x3,s,u\n";
-  for (std::size_t k = 0; k < n; k += step)
-    o << d.trace.t[k] << ',' << d.trace.x[k](0) << ',' << d.trace.x[k](1) << ',' << d.trace.x[k](2) << ','
-      << d.trace.s[k] << ',' << d.trace.u[k] << '\n';
-  return o.str();
-}
-
-// sptune's final GA front: genes and objectives, one design per row.
-std::string front_csv(const LmiComparison& c) {
-  std::ostringstream o;
-  o.precision(10);
-  o << "g1,g2,K1" << (c.options.optimise_K ? ",k1,k2,k3" : "") << ",ise,tv_u,u_m\n";
-  for (const auto& p : c.sptune_front) {
-    for (std::size_t i = 0; i < p.x.size(); ++i) o << (i ? "," : "") << p.x[i];
-    for (double f : p.objectives) o << ',' << f;
-    o << '\n';
-  }
-  return o.str();
-}
-
 int plot_signals(const LmiComparison& c, const std::filesystem::path& dir, bool quiet) {
   if (!gnuplot_available()) {
     if (!quiet) std::cerr << "sptune: note: gnuplot not found, no SVG plots (apt-get install gnuplot-nox)\n";
     return 0;
   }
-  const std::string head = "set terminal svg size 900,520 dynamic font 'sans,11' noenhanced\nset output '@OUT@'\n"
-                           "set datafile separator ','\nset key outside right\nset grid\nset xlabel 't (s)'\n";
-  struct Signal {
-    const char* name;
-    int column;
-    const char* title;
-  };
-  const Signal signals[] = {{"x1", 2, "state x1 (thesis Fig. 6.3)"},
-                            {"x2", 3, "state x2 (thesis Fig. 6.4)"},
-                            {"x3", 4, "state x3 (thesis Fig. 6.5)"},
-                            {"s", 5, "sliding variable s (thesis Fig. 6.6)"},
-                            {"u", 6, "control u (thesis Fig. 6.7)"}};
   int written = 0;
-  for (const Signal& s : signals) {
-    std::string plot = head + "set title '" + s.title + "'\nplot ";
-    bool first = true;
-    // Drawn in reverse, so the smooth LQR and LMI lines end on top of the chattering bands.
-    for (auto it = c.designs.rbegin(); it != c.designs.rend(); ++it) {
-      const ComparedDesign& d = *it;
-      if (s.column == 5 && !d.has_surface) continue;
-      plot += std::string(first ? "" : ", ") + "'" + (dir / ("trace_" + d.name + ".csv")).string() +
-              "' using 1:" + std::to_string(s.column) + " with lines lw 1.1 title '" + d.name + "'";
-      first = false;
-    }
+  for (const auto& [name, script] : lmi_plot_scripts(c, dir)) {
     std::string error;
-    if (render_svg(plot + "\n", dir / (std::string(s.name) + ".svg"), error))
+    if (render_svg(script, dir / name, error))
       ++written;
     else if (!quiet)
-      std::cerr << "sptune: warning: plot " << s.name << ".svg failed: " << error << "\n";
+      std::cerr << "sptune: warning: plot " << name << " failed: " << error << "\n";
   }
   return written;
 }
@@ -101,9 +52,9 @@ void run_compare(CompareArgs a, GlobalOptions& global) {
     global.exit_status = 1;
     return;
   }
-  for (const auto& d : c.designs) write_file_atomically(dir / ("trace_" + d.name + ".csv"), trace_csv(d));
+  for (const auto& d : c.designs) write_file_atomically(dir / lmi_trace_file(d), lmi_trace_csv(d));
   write_file_atomically(dir / "comparison.json", comparison_json(c).dump(2) + "\n");
-  write_file_atomically(dir / "sptune_ga_front.csv", front_csv(c));
+  write_file_atomically(dir / "sptune_ga_front.csv", lmi_front_csv(c));
   const std::string md = comparison_markdown(c);
   write_file_atomically(dir / "comparison.md", md);
   const int plots = plot_signals(c, dir, global.quiet);

@@ -8,6 +8,16 @@ set(SPTUNE_EMBEDDED_SCENARIOS
   "platform=thesis/platform.json"
   "simulate=thesis/ch5_fast_loaded.json"
   "design=examples/robust_task_ismc.json")
+# Every thesis preset too, named by its path ("thesis/ch5_fast_cases",
+# "thesis/controllers/task_smc"): the studies of `sptune reproduce` run from
+# any folder with the scenarios they were committed with.
+file(GLOB_RECURSE SPTUNE_THESIS_FILES RELATIVE ${PROJECT_SOURCE_DIR}/scenarios CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/scenarios/thesis/*.json)
+list(SORT SPTUNE_THESIS_FILES)
+foreach(file IN LISTS SPTUNE_THESIS_FILES)
+  string(REGEX REPLACE "\\.json$" "" key "${file}")
+  list(APPEND SPTUNE_EMBEDDED_SCENARIOS "${key}=${file}")
+endforeach()
 set(SPTUNE_EMBEDDED_ENTRIES "")
 foreach(entry IN LISTS SPTUNE_EMBEDDED_SCENARIOS)
   string(REPLACE "=" ";" parts "${entry}")

@@ -18,10 +18,26 @@ add_library(sptune_optim
   siso/sliding_decay_rate.cpp
   siso/siso_design_problems.cpp
   siso/lmi_comparison.cpp
+  siso/lmi_comparison_files.cpp
+  studies/study_context.cpp
+  studies/study_record.cpp
+  studies/study_plot.cpp
+  studies/thesis_presets.cpp
+  studies/simulation_batch.cpp
+  studies/controller_comparison.cpp
+  studies/reproduction_report.cpp
+  studies/study_registry.cpp
+  studies/ch5_step_study.cpp
+  studies/ch5_controllers_study.cpp
+  studies/ch5_hybrid_study.cpp
+  studies/ch6_tables_study.cpp
+  studies/ch6_siso_study.cpp
+  studies/ch6_moga_study.cpp
+  studies/ch6_joint_vs_task_study.cpp
 )
 add_library(sptune::optim ALIAS sptune_optim)
 set_target_properties(sptune_optim PROPERTIES EXPORT_NAME optim)
-target_link_libraries(sptune_optim PUBLIC sptune_core sptune_ga sptune_ga_openmp PRIVATE NLopt::nlopt SLICOT::slicot SDPA::sdpa)
+target_link_libraries(sptune_optim PUBLIC sptune_core sptune_ga sptune_ga_openmp PRIVATE NLopt::nlopt SLICOT::slicot SDPA::sdpa OpenMP::OpenMP_CXX)
 sptune_warnings(sptune_optim)
 install(TARGETS sptune_optim EXPORT sptuneTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

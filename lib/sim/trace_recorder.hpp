@@ -37,7 +37,14 @@ class TraceRecorder {
   // Same arguments as MetricsAccumulator::add_sample.
   void add_sample(double t, const Reference& ref, const Vec6& pose, const Vec6& leg_forces, const Vec6* sliding);
 
+  struct Row {
+    double t = 0.0;
+    Vec6 ref = Vec6::Zero(), pose = Vec6::Zero(), forces = Vec6::Zero(), sliding = Vec6::Zero();
+    bool has_sliding = false;
+  };
+
   std::size_t size() const { return rows_.size(); }
+  const std::vector<Row>& rows() const { return rows_; }
   std::size_t capacity() const { return rows_.capacity(); }
 
   // Header `t,x_ref..gamma_ref,x..gamma,e_x..e_gamma,f1..f6[,s_x..s_gamma]`;
@@ -47,11 +54,6 @@ class TraceRecorder {
   void write_csv(const std::filesystem::path& path) const;  // atomic; throws InputError
 
  private:
-  struct Row {
-    double t = 0.0;
-    Vec6 ref = Vec6::Zero(), pose = Vec6::Zero(), forces = Vec6::Zero(), sliding = Vec6::Zero();
-    bool has_sliding = false;
-  };
   TraceOptions options_;
   std::size_t seen_ = 0;  // samples offered since reset()
   std::vector<Row> rows_;

@@ -1,0 +1,129 @@
+// `sptune reproduce [STUDY ...] [--quick] [--out DIR] [--threads N] [--list]
+// [--report]`: regenerates the thesis studies (optim/studies/) into
+// <out>/<study>/ and <out>/REPRODUCTION.md from their study.json files.
+#include <chrono>
+#include <cstdlib>
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "cli/gnuplot_svg.hpp"
+#include "cli/run_folder.hpp"
+#include "lib/config/atomic_file.hpp"
+#include "lib/config/input_error.hpp"
+#include "lib/scenario/scenario_file.hpp"
+#include "optim/studies/reproduction_report.hpp"
+#include "optim/studies/study_record.hpp"
+#include "optim/studies/study_registry.hpp"
+
+namespace sptune::cli {
+namespace {
+
+struct ReproduceArgs {
+  std::vector<std::string> studies;
+  std::string out;
+  bool quick = false, list = false, report_only = false;
+  int threads = 0;
+  std::uint64_t seed = 1;
+};
+
+// Files of an earlier run of the study, so a rerun leaves no stale plot.
+void remove_previous_outputs(const std::filesystem::path& dir) {
+  const auto record = dir / "study.json";
+  if (!std::filesystem::exists(record)) return;
+  try {
+    const nlohmann::json doc = read_json_file(record);
+    for (const auto& f : doc.value("files", nlohmann::json::array()))
+      if (f.is_string() && f.get<std::string>().find("..") == std::string::npos)
+        std::filesystem::remove(dir / f.get<std::string>());
+  } catch (const InputError&) {
+    // Not a study record: leave the folder's files alone, overwrite ours.
+  }
+  std::filesystem::remove(record);
+  std::filesystem::remove(dir / "timing.json");
+}
+
+void write_report(const std::filesystem::path& out, bool quiet) {
+  write_file_atomically(out / "REPRODUCTION.md", reproduction_report(thesis_studies(), out));
+  for (const auto& problem : unexplained_differences(thesis_studies(), out))
+    std::cerr << "sptune: warning: " << problem << "\n";
+  if (!quiet) std::cerr << "sptune: wrote " << (out / "REPRODUCTION.md").string() << "\n";
+}
+
+void run_reproduce(const ReproduceArgs& a, GlobalOptions& global) {
+  if (a.list) {
+    for (const auto& s : thesis_studies())
+      std::printf("%-20s %-50s %s\n", s.name.c_str(), s.section.c_str(), s.title.c_str());
+    return;
+  }
+  // Every name is checked before anything runs.
+  std::vector<const StudyDefinition*> chosen;
+  for (const auto& name : a.studies) chosen.push_back(&find_study(name));
+  if (chosen.empty())
+    for (const auto& s : thesis_studies()) chosen.push_back(&s);
+
+  std::string out = a.out;
+  if (out.empty() && a.quick) {
+    std::string pattern = (std::filesystem::temp_directory_path() / "sptune-reproduce-XXXXXX").string();
+    if (::mkdtemp(pattern.data()) == nullptr) throw InputError(pattern, "cannot create a temporary folder");
+    out = pattern;
+  }
+  if (out.empty()) out = "results";
+  const std::filesystem::path root = prepare_run_folder(out, "reproduce", "all");
+  if (a.report_only) {
+    write_report(root, global.quiet);
+    return;
+  }
+  const bool plots = gnuplot_available();
+  if (!plots && !global.quiet)
+    std::cerr << "sptune: note: gnuplot not found, no SVG plots (apt-get install gnuplot-nox)\n";
+  const auto t_all = std::chrono::steady_clock::now();
+  for (const StudyDefinition* s : chosen) {
+    const std::filesystem::path dir = prepare_run_folder((root / s->name).string(), "reproduce", s->name);
+    remove_previous_outputs(dir);
+    StudyContext ctx;
+    ctx.dir = dir;
+    ctx.quick = a.quick;
+    ctx.seed = a.seed;
+    ctx.threads = a.threads;
+    const std::string name = s->name;
+    if (!global.quiet) ctx.progress = [name](const std::string& line) { std::cerr << "sptune: " << name << ": " << line << "\n"; };
+    if (plots)
+      ctx.plot = [dir, quiet = global.quiet](const std::string& script, const std::string& file) {
+        std::string error;
+        if (render_svg(script, dir / file, error)) return true;
+        if (!quiet) std::cerr << "sptune: warning: plot " << file << " failed: " << error << "\n";
+        return false;
+      };
+    const auto t0 = std::chrono::steady_clock::now();
+    const StudyResult r = s->run(ctx);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    write_file_atomically(dir / "study.json", study_record(*s, r, ctx).dump(2) + "\n");
+    write_file_atomically(dir / "timing.json",
+                          nlohmann::json{{"wall_seconds", seconds}, {"threads", a.threads}, {"quick", a.quick}}.dump(2) +
+                              "\n");
+    if (!global.quiet) std::cerr << "sptune: " << name << ": done in " << std::lround(seconds * 10) / 10.0 << " s\n";
+  }
+  write_report(root, global.quiet);
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_all).count();
+  std::cout << root.string() << "\n";
+  if (!global.quiet) std::cerr << "sptune: " << chosen.size() << " studies in " << std::lround(total) << " s\n";
+}
+
+}  // namespace
+
+void add_reproduce_command(CLI::App& app, GlobalOptions& global) {
+  auto* cmd = app.add_subcommand("reproduce", "regenerate the thesis studies and results/REPRODUCTION.md");
+  auto a = std::make_shared<ReproduceArgs>();
+  cmd->add_option("study", a->studies, "studies to run (default: all; see --list)");
+  cmd->add_flag("--list", a->list, "list the studies with the thesis section each reproduces");
+  cmd->add_flag("--quick", a->quick, "short horizons and small populations (CI); output in a temporary folder "
+                                     "unless --out is given");
+  cmd->add_option("-o,--out", a->out, "output root: <out>/<study>/ and <out>/REPRODUCTION.md (default: results)");
+  cmd->add_option("-t,--threads", a->threads, "worker threads (0 = all cores); results do not depend on it")
+      ->check(CLI::Range(0, 1024));
+  cmd->add_option("--seed", a->seed, "seed of every study's disturbances and GA runs");
+  cmd->add_flag("--report", a->report_only, "only regenerate REPRODUCTION.md from the study.json files in --out");
+  cmd->callback([a, &global] { run_reproduce(*a, global); });
+}
+
+}  // namespace sptune::cli

@@ -1,0 +1,139 @@
+// ch5-controllers — thesis Figs. 5.6-5.8 (5.1.4.2): the task-space SMC
+// against a joint-space SMC and the GA-tuned PID, no load and 200 kg, on the
+// trajectory of 5.1.4 and on the fast trajectory of 5.3.3.
+#include <algorithm>
+
+#include "optim/studies/controller_comparison.hpp"
+#include "optim/studies/figure_format.hpp"
+#include "optim/studies/study_plot.hpp"
+#include "optim/studies/study_registry.hpp"
+#include "optim/studies/thesis_presets.hpp"
+
+namespace sptune {
+namespace {
+
+const std::vector<ComparedController> kControllers = {
+    {"tsmc", "task_smc", {}},
+    {"jsmc", "joint_smc_ch5", {}},
+    {"pid_ga", "pid_ga", {}},
+};
+const char* kCases[] = {"circle_no_load", "circle_loaded_200kg", "fast_no_load", "fast_loaded_200kg"};
+
+// Largest translational error bound (mm) of a run: max over x, y, z.
+double translation_mm(const SimSummary& s) {
+  const auto& e = s.metrics.max_abs_error;
+  return 1e3 * std::max({e[0], e[1], e[2]});
+}
+
+const char* kTsmc =
+    "K of (5.22) with Ψ = 0.05 makes the sampled switching loop unstable in its boundary layer (Ts·K/(Ψ·m) > 2): "
+    "the leg forces chatter at the sample rate with peaks near 1e6 N, and the error is the chatter's amplitude, "
+    "larger with no load (the lighter platform has the larger loop gain) than with 200 kg. The thesis ran the "
+    "fuzzy SMC in Simulink and read the bound off its figures.";
+const char* kJsmc =
+    "The thesis gives its joint-space SMC only as 'gains and slope the same as the task-space one'; sptune's is the "
+    "hybrid SMC with Λ3 = 0, whose nominal-model feed-forward is exact with no load, so little error is left (with "
+    "200 kg the feed-forward misses the payload and the error grows to centimetres: see the table).";
+const char* kPid = "";
+
+StudyResult run(const StudyContext& ctx) {
+  StudyResult result;
+  const ScenarioSpec spec = thesis_scenario("thesis/ch5_controllers");
+  const PreparedScenario scenario = prepare_scenario(spec, thesis_preset_file("thesis/ch5_controllers"));
+  const ControllerComparison c = compare_controllers(ctx, result, scenario, kControllers, true, ctx.quick ? 1.0 : 0.0);
+  result.measured["pid.no_load"] = translation_mm(c.run("pid_ga", "circle_no_load").summary);
+  result.measured["jsmc.no_load"] = translation_mm(c.run("jsmc", "circle_no_load").summary);
+  result.measured["tsmc.no_load"] = translation_mm(c.run("tsmc", "circle_no_load").summary);
+  result.measured["tsmc.loaded"] = translation_mm(c.run("tsmc", "circle_loaded_200kg").summary);
+
+  // The ordering TSMC < JSMC < PID, per case.
+  std::string ev;
+  int ordered = 0;
+  for (const char* k : kCases) {
+    const double t = translation_mm(c.run("tsmc", k).summary), j = translation_mm(c.run("jsmc", k).summary),
+                 p = translation_mm(c.run("pid_ga", k).summary);
+    ordered += (t < j && j < p) ? 1 : 0;
+    ev += std::string(ev.empty() ? "" : "; ") + k + ": TSMC " + sig(t) + ", JSMC " + sig(j) + ", PID " + sig(p) + " mm";
+  }
+  result.verdicts["ordering"] = {ordered == 4 ? "holds" : (ordered > 0 ? "partly" : "not reproduced"),
+                                 std::to_string(ordered) + " of 4 cases ordered TSMC < JSMC < PID. " + ev};
+  // Fig. 5.8: smooth, not excessive leg forces of the TSMC. "Smooth" here: the
+  // forces' total variation per second is below 100 times their peak (no
+  // full-amplitude swing faster than about 16 Hz).
+  const auto& f = c.run("tsmc", "circle_no_load").summary.metrics.effort;
+  const auto& fp = c.run("pid_ga", "circle_no_load").summary.metrics.effort;
+  const double ratio = f.chattering / std::max(f.peak_force, 1e-9);
+  result.verdicts["smooth_forces"] = {
+      ratio < 100 ? "holds" : "not reproduced",
+      "TSMC, circle no load: peak |f| " + sig(f.peak_force) + " N, chattering " + sig(f.chattering, 2) +
+          " N/s (" + sig(ratio, 2) + " per second of the peak; PID: peak " + sig(fp.peak_force) + " N, chattering " +
+          sig(fp.chattering, 2) + " N/s)"};
+
+  result.tables.push_back(max_error_table(c, "Max tracking error after 0.2 s, all runs"));
+  result.details["runs"] = comparison_details(c);
+
+  // Figures in the style of 5.6a-f (no load, each DOF), 5.7a-b (200 kg, x and y) and 5.8 (TSMC leg forces).
+  const char* dofs[] = {"x", "y", "z", "alpha", "beta", "gamma"};
+  const auto series = [&](const char* case_name, const std::string& column, const std::string& scale) {
+    std::vector<PlotSeries> s;
+    for (const auto& cc : kControllers)
+      s.push_back({ctx.dir / c.run(cc.label, case_name).trace_file, "1",
+                   "($" + std::to_string(trace_column(column)) + scale + ")", cc.label});
+    return s;
+  };
+  for (int i = 0; i < 6; ++i) {
+    const bool angle = i >= 3;
+    PlotSpec p{std::string("tracking error ") + dofs[i] + ", no load, 5.1.4 trajectory (thesis Fig. 5.6" +
+                   static_cast<char>('a' + i) + ")",
+               "t (s)", angle ? "mrad" : "mm", series("circle_no_load", std::string("e_") + dofs[i], "*1e3")};
+    ctx.render(result, std::string("error-") + dofs[i] + "-no_load.svg", plot_script(p));
+  }
+  for (int i = 0; i < 2; ++i) {
+    PlotSpec p{std::string("tracking error ") + dofs[i] + ", 200 kg (thesis Fig. 5.7" + static_cast<char>('a' + i) +
+                   ")",
+               "t (s)", "mm", series("circle_loaded_200kg", std::string("e_") + dofs[i], "*1e3")};
+    ctx.render(result, std::string("error-") + dofs[i] + "-loaded.svg", plot_script(p));
+  }
+  PlotSpec forces{"TSMC leg forces, no load (thesis Fig. 5.8)", "t (s)", "kN", {}};
+  for (int leg = 1; leg <= 6; ++leg)
+    forces.series.push_back({ctx.dir / c.run("tsmc", "circle_no_load").trace_file, "1",
+                             "($" + std::to_string(trace_column("f" + std::to_string(leg))) + "*1e-3)",
+                             "f" + std::to_string(leg)});
+  ctx.render(result, "forces-tsmc-no_load.svg", plot_script(forces));
+  return result;
+}
+
+}  // namespace
+
+StudyDefinition ch5_controllers_study() {
+  return {
+      .name = "ch5-controllers",
+      .section = "5.1.4.2, Figs. 5.6-5.8",
+      .title = "Task-space SMC vs joint-space SMC vs GA-tuned PID",
+      .conditions =
+          "Scenario `scenarios/thesis/ch5_controllers.json`, 5 s, Ts = 0.1 ms, ideal measurement, seed 1. The "
+          "figures of 5.1.4 use the first (5.16) (`ch5_circle`, β0 = γ0 = 10°, no friction): the thesis figures are "
+          "compared on it. The same controllers also run on `ch5_fast` (5.3.3; 200 kg with friction and a 50 N "
+          "disturbance). Controllers: `task_smc` (Λ = 200, K of (5.22), Ψ = 0.05), `joint_smc_ch5` (hybrid SMC with "
+          "Λ3 = 0: s = Λ1 e + ė on leg lengths, Λ1 = 200 as the TSMC, K = 1000 N per leg, Ψ = 0.05, nominal-model "
+          "feed-forward from the reference) and `pid_ga` ((5.23)-(5.24)). Errors: max over x, y, z of max |e| after "
+          "0.2 s.",
+      .figures = {{"pid.no_load", "PID error bound, no load", "5.1.4.2 text, Fig. 5.6", 15.0, "mm", kPid},
+                  {"jsmc.no_load", "joint-space SMC error bound, no load", "5.1.4.2 text, Fig. 5.6", 5.0, "mm", kJsmc},
+                  {"tsmc.no_load", "TSMC error bound, no load", "5.1.4.2 text, Fig. 5.6", 0.1, "mm", kTsmc},
+                  {"tsmc.loaded", "TSMC error bound, 200 kg", "5.1.4.2 text, Fig. 5.7", 1.0, "mm", kTsmc}},
+      .claims = {{"ordering", "5.1.4.2 text, Figs. 5.6-5.7",
+                  "The TSMC tracks better than the joint-space SMC, which tracks better than PID.",
+                  "With 200 kg the thesis' order holds. With no load sptune's joint-space SMC beats the TSMC: its "
+                  "feed-forward is exact and its switching gain small, while the TSMC chatters in its boundary "
+                  "layer at this sample rate."},
+                 {"smooth_forces", "5.1.4.2 text, Fig. 5.8",
+                  "The TSMC's leg forces are not excessive and are smooth, without chattering.",
+                  "With K of (5.22) (3e5 on x and z) and Ψ = 0.05, the sampled switching loop has a loop gain "
+                  "Ts·K/(Ψ·m) above the discrete stability limit, so the forces chatter at the sample rate "
+                  "(docs/simulation.md); the thesis' fuzzy switching in Simulink does not show it."}},
+      .run = run,
+  };
+}
+
+}  // namespace sptune

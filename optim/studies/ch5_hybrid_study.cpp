@@ -1,0 +1,215 @@
+// ch5-hybrid — thesis 5.3.3, Tables 5.2 and 5.3: PID vs the simple
+// joint-space SMC vs the new hybrid SMC with the synchronisation surface,
+// no load and 200 kg + friction + disturbance; leg forces like Figs.
+// 5.29-5.34 and the synchronisation error of the legs over time.
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "lib/model/leg_kinematics.hpp"
+#include "optim/studies/controller_comparison.hpp"
+#include "optim/studies/figure_format.hpp"
+#include "optim/studies/study_plot.hpp"
+#include "optim/studies/study_registry.hpp"
+#include "optim/studies/thesis_presets.hpp"
+
+namespace sptune {
+namespace {
+
+const std::vector<ComparedController> kControllers = {
+    {"pid", "pid_table_5_2", {}},
+    {"simple_smc", "joint_smc_simple", {}},
+    {"new_smc", "hybrid_sync_smc", {}},
+};
+
+// Tables 5.2 and 5.3, typed once: percent errors, yaw absolute (rad). The
+// PID yaw of Table 5.2 ("1.2 %" beside "yaw is absolute") is ambiguous and
+// left out; pitch is left out because ch5_fast has β ≡ 0.
+struct TableRow {
+  const char* label;
+  const char* case_name;
+  const char* table;
+  double x, y, z, roll, yaw;  // yaw < 0: not compared
+};
+constexpr TableRow kThesis[] = {
+    {"pid", "no_load", "Table 5.2", 4.0, 4.0, 0.4, 1.0, -1},
+    {"simple_smc", "no_load", "Table 5.2", 0.5, 0.5, 0.05, 0.133, 1.2e-3},
+    {"new_smc", "no_load", "Table 5.2", 0.25, 0.25, 0.05, 0.067, 2e-4},
+    {"pid", "loaded_200kg", "Table 5.3", 25.0, 25.0, 2.0, 6.0, 5e-3},
+    {"simple_smc", "loaded_200kg", "Table 5.3", 5.0, 5.0, 0.267, 1.0, 1e-3},
+    {"new_smc", "loaded_200kg", "Table 5.3", 3.5, 4.5, 0.133, 3.0, 5e-4},
+};
+
+const char* kPid =
+    "The thesis does not say how it normalises z and the angles (SPEC §12) and measured the task-space errors "
+    "through a numerical FK estimate; x and y, normalised alike, agree.";
+const char* kSmcNoLoad =
+    "With no load and no friction the nominal-model feed-forward of sptune's hybrid SMC is exact, so only sampling "
+    "error remains; the thesis' Table 5.2 SMC rows are also identical to its Table 6.1 rows, which suggests they "
+    "were not measured separately.";
+const char* kSmcLoaded =
+    "x, y and roll agree within 2x; z and yaw are larger in sptune. The thesis gives no boundary layer (sptune's "
+    "presets use Ψ = 0.05) and measured through numerical FK; the feed-forward misses the 200 kg payload, which the "
+    "K = 1000 N switching term then carries inside its boundary layer.";
+
+std::string fig_id(const TableRow& r, const char* dof) { return std::string(r.label) + "." + r.case_name + "." + dof; }
+
+std::vector<ThesisFigure> figures() {
+  std::vector<ThesisFigure> out;
+  const char* names[] = {"x", "y", "z", "alpha", "gamma"};
+  const char* shown[] = {"Ex", "Ey", "Ez", "roll (α)", "yaw (γ), absolute"};
+  for (const TableRow& r : kThesis) {
+    const double v[] = {r.x, r.y, r.z, r.roll, r.yaw};
+    const std::string label = r.label;
+    const std::string who = label == "pid" ? "PID" : (label == "simple_smc" ? "simple SMC" : "new SMC");
+    for (int i = 0; i < 5; ++i) {
+      if (v[i] < 0) continue;
+      const std::string why =
+          label == "pid" ? (i >= 2 ? kPid : "") : (std::string(r.case_name) == "no_load" ? kSmcNoLoad : kSmcLoaded);
+      out.push_back({fig_id(r, names[i]), who + ", " + r.case_name + ", " + shown[i], r.table, v[i],
+                     i == 4 ? "rad" : "%", why});
+    }
+  }
+  return out;
+}
+
+// Synchronisation errors ε_i = c_i e_i − c_{i+1} e_{i+1} (c = 1, leg 6's
+// neighbour is leg 1) of the leg errors e = q(X_d) − q(X) along a trace.
+std::vector<std::pair<double, Vec6>> sync_errors(const TraceRecorder& trace, const Platform& platform) {
+  std::vector<std::pair<double, Vec6>> out;
+  for (const auto& row : trace.rows()) {
+    const Vec6 e = leg_lengths(platform, row.ref) - leg_lengths(platform, row.pose);
+    Vec6 eps;
+    for (int i = 0; i < 6; ++i) eps[i] = e[i] - e[(i + 1) % 6];
+    out.emplace_back(row.t, eps);
+  }
+  return out;
+}
+
+double rms_between(const std::vector<std::pair<double, Vec6>>& eps, double t0, double t1) {
+  double sum = 0;
+  long n = 0;
+  for (const auto& [t, v] : eps)
+    if (t >= t0 && t <= t1) {
+      sum += v.squaredNorm() / 6.0;
+      ++n;
+    }
+  return n ? std::sqrt(sum / static_cast<double>(n)) : 0.0;
+}
+
+StudyResult run(const StudyContext& ctx) {
+  StudyResult result;
+  const ScenarioSpec spec = thesis_scenario("thesis/ch6_tables");
+  const PreparedScenario scenario = prepare_scenario(spec, thesis_preset_file("thesis/ch6_tables"));
+  const ControllerComparison c = compare_controllers(ctx, result, scenario, kControllers, true, ctx.quick ? 1.0 : 0.0);
+  const char* names[] = {"x", "y", "z", "alpha", "gamma"};
+  const int dofs[] = {0, 1, 2, 3, 5};
+  for (const TableRow& r : kThesis) {
+    const auto& m = c.run(r.label, r.case_name).summary.metrics;
+    for (int i = 0; i < 5; ++i) result.measured[fig_id(r, names[i])] = m.thesis_error[dofs[i]];
+  }
+
+  // Ordering PID > simple SMC > new SMC (max translational percent error), per case.
+  const auto trans = [&](const char* label, const char* case_name) {
+    const auto& e = c.run(label, case_name).summary.metrics.thesis_error;
+    return std::max({e[0], e[1], e[2]});
+  };
+  std::string ev;
+  int ordered = 0;
+  double gain[2] = {};
+  const char* cases[] = {"no_load", "loaded_200kg"};
+  for (int k = 0; k < 2; ++k) {
+    const double p = trans("pid", cases[k]), s = trans("simple_smc", cases[k]), n = trans("new_smc", cases[k]);
+    ordered += (p > s && s > n) ? 1 : 0;
+    gain[k] = 1.0 - n / s;
+    ev += std::string(k ? "; " : "") + cases[k] + ": PID " + sig(p) + " %, simple SMC " + sig(s) + " %, new SMC " +
+          sig(n) + " %";
+  }
+  result.verdicts["ordering"] = {ordered == 2 ? "holds" : (ordered ? "partly" : "not reproduced"),
+                                 std::to_string(ordered) + " of 2 cases ordered PID > simple > new. " + ev};
+  result.verdicts["ten_percent"] = {
+      gain[0] > 0.1 && gain[1] > 0.1 ? "holds" : (gain[0] > 0.1 || gain[1] > 0.1 ? "partly" : "not reproduced"),
+      "new SMC's max translational error below the simple SMC's by " + sig(gain[0] * 100) + " % (no load) and " +
+          sig(gain[1] * 100) + " % (200 kg)"};
+
+  // Synchronisation error over time, simple vs new SMC, loaded.
+  std::ostringstream csv;
+  csv.precision(8);
+  csv << "t";
+  for (const char* who : {"simple", "new"})
+    for (int i = 1; i <= 6; ++i) csv << ",eps" << i << "_" << who;
+  csv << "\n";
+  const auto es = sync_errors(*c.run("simple_smc", "loaded_200kg").trace, scenario.nominal);
+  const auto en = sync_errors(*c.run("new_smc", "loaded_200kg").trace, scenario.nominal);
+  for (std::size_t k = 0; k < std::min(es.size(), en.size()); ++k) {
+    csv << es[k].first;
+    for (int i = 0; i < 6; ++i) csv << "," << es[k].second[i];
+    for (int i = 0; i < 6; ++i) csv << "," << en[k].second[i];
+    csv << "\n";
+  }
+  ctx.write(result, "sync-error-loaded_200kg.csv", csv.str());
+  const double horizon = c.run("new_smc", "loaded_200kg").summary.stop_time;
+  const double s_early = rms_between(es, 0.2, 1.0), s_late = rms_between(es, horizon - 1.0, horizon);
+  const double n_early = rms_between(en, 0.2, 1.0), n_late = rms_between(en, horizon - 1.0, horizon);
+  const bool smaller = n_early < s_early && n_late < s_late, to_zero = n_late < 0.1 * n_early;
+  result.verdicts["sync_to_zero"] = {
+      smaller && to_zero ? "holds" : (smaller ? "partly" : "not reproduced"),
+      "RMS synchronisation error, 200 kg: simple SMC " + sig(s_early * 1e6) + " µm (0.2-1 s) → " +
+          sig(s_late * 1e6) + " µm (last second); new SMC " + sig(n_early * 1e6) + " → " + sig(n_late * 1e6) + " µm"};
+  result.details["sync_error_rms"] = {{"simple", {s_early, s_late}}, {"new", {n_early, n_late}}};
+  result.tables.push_back(max_error_table(c, "Max tracking error after 0.2 s, the three controllers"));
+  result.details["runs"] = comparison_details(c);
+
+  PlotSpec sync{"synchronisation error ε1 = e1 − e2 of the legs, 200 kg + friction", "t (s)", "µm", {}};
+  sync.series = {{ctx.dir / "sync-error-loaded_200kg.csv", "1", "($2*1e6)", "simple SMC"},
+                 {ctx.dir / "sync-error-loaded_200kg.csv", "1", "($8*1e6)", "new SMC"}};
+  ctx.render(result, "sync-error-loaded_200kg.svg", plot_script(sync));
+  for (const auto& cc : kControllers) {
+    PlotSpec f{"leg forces, " + cc.label + ", 200 kg + friction (thesis Figs. 5.29-5.34)", "t (s)", "kN", {}};
+    for (int leg = 1; leg <= 6; ++leg)
+      f.series.push_back({ctx.dir / c.run(cc.label, "loaded_200kg").trace_file, "1",
+                          "($" + std::to_string(trace_column("f" + std::to_string(leg))) + "*1e-3)",
+                          "f" + std::to_string(leg)});
+    ctx.render(result, "forces-" + cc.label + "-loaded_200kg.svg", plot_script(f));
+  }
+  PlotSpec ex{"tracking error x, 200 kg + friction (thesis Fig. 5.23)", "t (s)", "mm", {}};
+  for (const auto& cc : kControllers)
+    ex.series.push_back({ctx.dir / c.run(cc.label, "loaded_200kg").trace_file, "1",
+                         "($" + std::to_string(trace_column("e_x")) + "*1e3)", cc.label});
+  ctx.render(result, "error-x-loaded_200kg.svg", plot_script(ex));
+  return result;
+}
+
+}  // namespace
+
+StudyDefinition ch5_hybrid_study() {
+  return {
+      .name = "ch5-hybrid",
+      .section = "5.3.3, Tables 5.2 and 5.3, Figs. 5.17-5.34",
+      .title = "PID vs simple SMC vs the hybrid SMC with the synchronisation surface",
+      .conditions =
+          "Scenario `scenarios/thesis/ch6_tables.json` (the conditions of 5.3.3): `ch5_fast`, 5 s, Ts = 0.1 ms, "
+          "ideal measurement of the true pose; no load without friction, and 200 kg with friction (5.64) k_v = 50, "
+          "k_c = 20 and a 50 N uniform leg disturbance, seed 1. Presets: PID `pid_table_5_2` (Kp 1e6, Kd 1e4, "
+          "Ki 1e3), simple SMC `joint_smc_simple` (Λ1 = 1000, Λ3 = 0, K = 1000, Ψ = 0.05), new SMC "
+          "`hybrid_sync_smc` (Λ1 = 1000, Λ3 = 500, K = 1000, c = 1, μ = 1, Ψ = 0.05). Percent errors as Tables "
+          "5.2/5.3 (yaw absolute); pitch is not compared (β ≡ 0). The synchronisation error ε_i = e_i − e_{i+1} is "
+          "computed from the leg errors of the trace.",
+      .figures = figures(),
+      .claims = {{"ordering", "5.3.3 text, Tables 5.2-5.3",
+                  "The new SMC tracks better than the simple SMC, which tracks better than PID.",
+                  "With 200 kg the thesis' order holds. With no load both SMCs track to micrometres (their shared "
+                  "feed-forward is exact), and the new SMC's extra Λ3 term makes it slightly worse."},
+                 {"ten_percent", "5.3.3 text",
+                  "In both cases the new sliding mode controller is more than 10 % better in tracking error.",
+                  "True with 200 kg; with no load both errors are micrometres and the simple SMC's is the smaller."},
+                 {"sync_to_zero", "5.3.1 text, (5.43)",
+                  "The new sliding surface drives the synchronisation error to zero.",
+                  "The synchronisation error is smaller than with the simple SMC but does not go to zero: friction, "
+                  "the disturbance and the payload the feed-forward misses keep acting on the legs ((5.45) shows "
+                  "the friction term), and with c = 1, μ = 1 the surface is mostly a steeper Λ1 (docs/simulation.md)."}},
+      .run = run,
+  };
+}
+
+}  // namespace sptune

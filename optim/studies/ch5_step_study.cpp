@@ -1,0 +1,209 @@
+// ch5-step — thesis Table 5.1 and Fig. 5.5: step responses in x of the
+// task-space SMC for Λ = 200, 250, 300 with K of (5.22), no load and 200 kg:
+// overshoot, steady-state error, settling time, and whether the chattering
+// the thesis reports for the largest Λ is sustained.
+#include <algorithm>
+#include <cmath>
+
+#include "lib/config/json_saver.hpp"
+#include "optim/studies/figure_format.hpp"
+#include "optim/studies/simulation_batch.hpp"
+#include "optim/studies/study_plot.hpp"
+#include "optim/studies/study_registry.hpp"
+#include "optim/studies/thesis_presets.hpp"
+
+namespace sptune {
+namespace {
+
+constexpr double kLambdas[] = {200, 250, 300};
+const char* kCases[] = {"no_load", "loaded_200kg"};
+
+// Table 5.1, typed once: overshoot %, ess, settling time (s).
+struct Row {
+  double overshoot, ess, settling;
+};
+constexpr Row kTable[2][3] = {{{0.166, 1.61e-3, 0.124}, {0.114, 1.14e-3, 0.104}, {0.1026, 1.3e-3, 0.118}},
+                              {{0.1683, 1.4e-3, 0.122}, {0.158, 1.37e-3, 0.11}, {0.1532, 1.32e-3, 0.124}}};
+
+std::string id(const char* what, int c, int l) {
+  return std::string(what) + "." + kCases[c] + ".lambda" + std::to_string(static_cast<int>(kLambdas[l]));
+}
+
+const char* kOvershoot =
+    "The thesis ran the fuzzy SMC (5.9) in Simulink; sptune samples the boundary-layer SMC at 0.1 ms with K of "
+    "(5.22), whose switching loop is unstable in the boundary layer (loop gain Ts·K/(Ψ·m) > 2): the leg forces "
+    "chatter at the sample rate for every Λ (see the chattering columns) and the step rides on that chatter, which "
+    "the overshoot then measures.";
+const char* kEss =
+    "The thesis gives neither the unit of ess nor the step size; sptune reports the mean |e| over the last 0.1 s "
+    "divided by the 10 mm step, and with no load that mean is the amplitude of the sustained chatter.";
+const char* kSettling =
+    "With no load the chatter keeps the error outside the 2 % band to the end, so no settling time exists; with "
+    "200 kg the error settles on the surface s = Λe + ė in about ln(50)/Λ (14-20 ms), faster than the thesis' "
+    "0.1-0.12 s.";
+
+std::vector<ThesisFigure> figures() {
+  std::vector<ThesisFigure> out;
+  for (int c = 0; c < 2; ++c)
+    for (int l = 0; l < 3; ++l) {
+      const std::string who =
+          std::string(c ? "200 kg" : "no load") + ", Λ = " + std::to_string(static_cast<int>(kLambdas[l]));
+      out.push_back({id("overshoot", c, l), "overshoot, " + who, "Table 5.1", kTable[c][l].overshoot, "%", kOvershoot});
+      out.push_back({id("ess", c, l), "steady-state error, " + who, "Table 5.1", kTable[c][l].ess, "", kEss});
+      out.push_back({id("settling", c, l), "settling time (2 %), " + who, "Table 5.1", kTable[c][l].settling, "s",
+                     kSettling});
+    }
+  return out;
+}
+
+// Total variation of the leg forces per second over [t0, t1] of a trace.
+double chattering_between(const TraceRecorder& trace, double t0, double t1) {
+  double tv = 0.0, first = -1, last = 0;
+  const auto& rows = trace.rows();
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    if (rows[k - 1].t < t0 || rows[k].t > t1) continue;
+    tv += (rows[k].forces - rows[k - 1].forces).cwiseAbs().sum();
+    if (first < 0) first = rows[k - 1].t;
+    last = rows[k].t;
+  }
+  return last > first ? tv / (last - first) : 0.0;
+}
+
+StudyResult run(const StudyContext& ctx) {
+  StudyResult result;
+  const ScenarioSpec spec = thesis_scenario("thesis/ch5_step");
+  const PreparedScenario scenario = prepare_scenario(spec, thesis_preset_file("thesis/ch5_step"));
+  std::vector<SimulationJob> jobs;
+  for (int c = 0; c < 2; ++c)
+    for (double lambda : kLambdas) {
+      ControllerSpec smc = thesis_controller("task_smc");
+      smc.params["lambda"] = lambda;
+      SimulationJob j{.scenario = &scenario, .case_index = static_cast<std::size_t>(c), .controller = smc,
+                      .seed = case_seed(ctx.seed, static_cast<std::size_t>(c))};
+      j.trace = TraceOptions{};  // every sample: the chattering window needs them
+      if (ctx.quick) j.horizon = 0.25;
+      jobs.push_back(std::move(j));
+    }
+  ctx.say("simulating " + std::to_string(jobs.size()) + " step responses");
+  const auto out = run_simulations(jobs, ctx.threads);
+
+  StudyTable table{"Step responses of the task-space SMC in x (10 mm step, K of (5.22), Ψ = 0.05)",
+                   {"case", "Λ", "status", "overshoot (%)", "rise time (ms)", "settling time (ms)",
+                    "ess / step", "chattering, first 0.1 s (N/s)", "chattering, last 0.1 s (N/s)"},
+                   {}};
+  nlohmann::json runs = nlohmann::json::array();
+  double late_ratio[2][3] = {};
+  for (int c = 0; c < 2; ++c)
+    for (int l = 0; l < 3; ++l) {
+      const SimulationOutcome& o = out[static_cast<std::size_t>(c * 3 + l)];
+      const auto& step = o.summary.metrics.step;
+      const double horizon = o.summary.stop_time;
+      const double early = chattering_between(*o.trace, 0.0, 0.1);
+      const double late = chattering_between(*o.trace, horizon - 0.1, horizon);
+      late_ratio[c][l] = early > 0 ? late / early : 0.0;
+      if (step) {
+        result.measured[id("overshoot", c, l)] = step->overshoot_percent;
+        result.measured[id("ess", c, l)] = step->steady_state_error / 0.01;
+        if (step->settling_time) result.measured[id("settling", c, l)] = *step->settling_time;
+      }
+      const auto ms = [](const std::optional<double>& v) { return v ? sig(*v * 1e3) : std::string("—"); };
+      table.rows.push_back({kCases[c], sig(kLambdas[l]), std::string(to_string(o.summary.status)),
+                            step ? sig(step->overshoot_percent) : "—", step ? ms(step->rise_time) : "—",
+                            step ? ms(step->settling_time) : "—", step ? sig(step->steady_state_error / 0.01) : "—",
+                            sig(early, 2), sig(late, 2)});
+      const std::string file = "trace-" + std::string(kCases[c]) + "-lambda" +
+                               std::to_string(static_cast<int>(kLambdas[l])) + ".csv";
+      ctx.write(result, file, o.trace->csv());
+      runs.push_back({{"case", kCases[c]}, {"lambda", kLambdas[l]},
+                      {"status", std::string(to_string(o.summary.status))},
+                      {"chattering_first_0.1s", early}, {"chattering_last_0.1s", late},
+                      {"metrics", save_value(o.summary.metrics)}});
+    }
+  result.tables.push_back(table);
+  result.details["runs"] = runs;
+
+  // Claims of 5.1.4.1.
+  const auto get = [&](const char* what, int c, int l) {
+    const auto it = result.measured.find(id(what, c, l));
+    return it == result.measured.end() ? std::nan("") : it->second;
+  };
+  // Per case: both overshoot and settling time fall as Λ grows.
+  int trend_cases = 0;
+  std::string ev;
+  for (int c = 0; c < 2; ++c) {
+    bool falls = true;
+    for (int l = 1; l < 3; ++l)
+      falls = falls && get("overshoot", c, l) <= get("overshoot", c, l - 1) &&
+              get("settling", c, l) <= get("settling", c, l - 1);  // false when a settling time is missing
+    trend_cases += falls ? 1 : 0;
+    const auto ms = [&](int l) {
+      const double v = get("settling", c, l);
+      return std::isfinite(v) ? sig(v * 1e3) : std::string("none");
+    };
+    ev += std::string(c ? "; 200 kg" : "no load") + ": overshoot " + sig(get("overshoot", c, 0)) + " → " +
+          sig(get("overshoot", c, 1)) + " → " + sig(get("overshoot", c, 2)) + " %, settling " + ms(0) + " → " + ms(1) +
+          " → " + ms(2) + " ms";
+  }
+  result.verdicts["lambda_trend"] = {trend_cases == 2 ? "holds" : (trend_cases == 1 ? "partly" : "not reproduced"),
+                                     ev};
+  const bool sustained_no_load = late_ratio[0][2] > 0.1, sustained_loaded = late_ratio[1][2] > 0.1;
+  result.verdicts["chatter_lambda3"] = {
+      sustained_no_load && !sustained_loaded ? "holds" : (sustained_no_load ? "partly" : "not reproduced"),
+      "Λ = 300, chattering of the last 0.1 s / first 0.1 s: no load " + sig(late_ratio[0][2], 2) + ", 200 kg " +
+          sig(late_ratio[1][2], 2) + " (sustained when > 0.1)"};
+  const auto& s200 = out[0].summary.metrics.step;
+  const bool fast = s200 && s200->rise_time && *s200->rise_time < 0.05 && s200->overshoot_percent < 1.0;
+  result.verdicts["rise_time"] = {fast ? "holds" : "not reproduced",
+                                  s200 && s200->rise_time ? "Λ = 200, no load: rise time " +
+                                                                sig(*s200->rise_time * 1e3) + " ms, overshoot " +
+                                                                sig(s200->overshoot_percent) + " %"
+                                                          : "no rise time measured"};
+
+  PlotSpec fig{"step response error e_x, 10 mm step in x (thesis Fig. 5.5)", "t (s)", "e_x (mm)", {}};
+  for (int c = 0; c < 2; ++c)
+    for (int l = 0; l < 3; ++l)
+      fig.series.push_back({ctx.dir / ("trace-" + std::string(kCases[c]) + "-lambda" +
+                                       std::to_string(static_cast<int>(kLambdas[l])) + ".csv"),
+                            "1", "($" + std::to_string(trace_column("e_x")) + "*1e3)",
+                            std::string(kCases[c]) + ", Λ = " + sig(kLambdas[l])});
+  ctx.render(result, "step-error-x.svg", plot_script(fig));
+  PlotSpec forces{"leg force f2 during the step, Λ = 300 (the chattering of 5.1.4.1)", "t (s)", "f2 (kN)", {}};
+  for (int c = 0; c < 2; ++c)
+    forces.series.push_back({ctx.dir / ("trace-" + std::string(kCases[c]) + "-lambda300.csv"), "1",
+                             "($" + std::to_string(trace_column("f2")) + "*1e-3)", kCases[c]});
+  ctx.render(result, "step-force-lambda300.svg", plot_script(forces));
+  return result;
+}
+
+}  // namespace
+
+StudyDefinition ch5_step_study() {
+  return {
+      .name = "ch5-step",
+      .section = "5.1.4.1, Table 5.1, Fig. 5.5",
+      .title = "Step responses of the task-space SMC for three surface slopes",
+      .conditions =
+          "Scenario `scenarios/thesis/ch5_step.json`: a 10 mm step in x from the home pose at t = 0 (the thesis "
+          "gives no size), 0.5 s, Ts = 0.1 ms, no friction or disturbance, no load and 200 kg (uniform disc). "
+          "Controller `task_smc` (5.19)-(5.22): Λ = 200, 250, 300, K = 3e5·diag(1, 0.03, 1, 0.03, 0.03, 0.03), "
+          "boundary layer Ψ = 0.05 in place of the thesis' fuzzy switching. Overshoot in % of the step, settling "
+          "time in the 2 % band, steady-state error = mean |e| over the last 0.1 s / step size. Chattering is the "
+          "total variation of the six leg forces per second, over the first and the last 0.1 s.",
+      .figures = figures(),
+      .claims = {{"lambda_trend", "5.1.4.1 text",
+                  "As Λ increases, overshoot and settling time decrease.",
+                  "It holds where the loop settles on its surface (200 kg); with no load the chatter of the "
+                  "unstable boundary layer dominates and grows with Λ."},
+                 {"chatter_lambda3", "5.1.4.1 text",
+                  "For Λ3 = 300 the chattering in the control signal is sustained with no load but vanishes after "
+                  "some time with 200 kg.",
+                  "Sampled at 0.1 ms with K of (5.22) and Ψ = 0.05, the switching loop's gain Ts·K/(Ψ·m) is above "
+                  "the discrete stability limit with and without the load (docs/simulation.md), so the chatter is "
+                  "sustained in both cases; a smooth fuzzy switching or a wider layer would change that."},
+                 {"rise_time", "Fig. 5.5 caption and text",
+                  "Λ = 200 gives a rise time below 50 ms with no overshoot.", ""}},
+      .run = run,
+  };
+}
+
+}  // namespace sptune

@@ -1,0 +1,106 @@
+// ch6-joint-vs-task — thesis section 6.6: the joint-space ISMC of 6.5.1 and
+// the task-space ISMC of 6.5.2 under the same conditions, with ideal sensing
+// and with leg-length sensors (forward kinematics in the task-space loop).
+#include <algorithm>
+
+#include "optim/studies/controller_comparison.hpp"
+#include "optim/studies/figure_format.hpp"
+#include "optim/studies/study_plot.hpp"
+#include "optim/studies/study_registry.hpp"
+#include "optim/studies/thesis_presets.hpp"
+
+namespace sptune {
+namespace {
+
+const std::vector<ComparedController> kControllers = {
+    {"jismc", "joint_ismc", {"no_load", "no_load_legs"}},
+    {"jismc", "joint_ismc_loaded", {"loaded_200kg", "loaded_200kg_legs"}},
+    {"tismc", "task_ismc", {}},
+};
+const char* kCases[] = {"no_load", "loaded_200kg", "no_load_legs", "loaded_200kg_legs"};
+
+double translation_mm(const SimSummary& s) {
+  const auto& e = s.metrics.max_abs_error;
+  return 1e3 * std::max({e[0], e[1], e[2]});
+}
+
+StudyResult run(const StudyContext& ctx) {
+  StudyResult result;
+  const ScenarioSpec spec = thesis_scenario("thesis/ch6_joint_vs_task");
+  const PreparedScenario scenario = prepare_scenario(spec, thesis_preset_file("thesis/ch6_joint_vs_task"));
+  const ControllerComparison c = compare_controllers(ctx, result, scenario, kControllers, true, ctx.quick ? 1.0 : 0.0);
+
+  std::string ev_track, ev_force;
+  int task_better = 0, joint_smaller = 0;
+  double worst_um = 0.0;
+  for (const char* k : kCases) {
+    const SimSummary& j = c.run("jismc", k).summary;
+    const SimSummary& t = c.run("tismc", k).summary;
+    const double ej = translation_mm(j), et = translation_mm(t);
+    task_better += et < ej ? 1 : 0;
+    worst_um = std::max({worst_um, ej * 1e3, et * 1e3});
+    ev_track += std::string(ev_track.empty() ? "" : "; ") + k + ": task " + sig(et) + " mm, joint " + sig(ej) + " mm";
+    const auto& fj = j.metrics.effort;
+    const auto& ft = t.metrics.effort;
+    joint_smaller += (fj.peak_force < ft.peak_force && fj.chattering < ft.chattering) ? 1 : 0;
+    ev_force += std::string(ev_force.empty() ? "" : "; ") + k + ": peak |f| joint " + sig(fj.peak_force) +
+                " N vs task " + sig(ft.peak_force) + " N, chattering " + sig(fj.chattering, 2) + " vs " +
+                sig(ft.chattering, 2) + " N/s";
+  }
+  const auto verdict = [](int n, int of) { return n == of ? "holds" : (n > 0 ? "partly" : "not reproduced"); };
+  result.verdicts["task_tracks_better"] = {verdict(task_better, 4),
+                                           std::to_string(task_better) + " of 4 cases. " + ev_track};
+  result.verdicts["joint_forces_smaller"] = {verdict(joint_smaller, 4),
+                                             std::to_string(joint_smaller) + " of 4 cases. " + ev_force};
+  result.verdicts["micro_errors"] = {worst_um < 100 ? "holds" : "not reproduced",
+                                     "largest translational error of both controllers, all four cases: " +
+                                         sig(worst_um) + " µm"};
+  result.tables.push_back(max_error_table(c, "Max tracking error after 0.2 s, both ISMCs, ideal and leg sensing"));
+  result.details["runs"] = comparison_details(c);
+
+  for (const char* k : {"loaded_200kg", "loaded_200kg_legs"}) {
+    PlotSpec p{std::string("tracking error x, ") + k + ": joint vs task ISMC", "t (s)", "µm", {}};
+    for (const char* label : {"jismc", "tismc"})
+      p.series.push_back({ctx.dir / c.run(label, k).trace_file, "1", "($" + std::to_string(trace_column("e_x")) + "*1e6)",
+                          label});
+    ctx.render(result, std::string("error-x-") + k + ".svg", plot_script(p));
+    PlotSpec f{std::string("leg force f1, ") + k + ": joint vs task ISMC", "t (s)", "kN", {}};
+    for (const char* label : {"jismc", "tismc"})
+      f.series.push_back({ctx.dir / c.run(label, k).trace_file, "1", "($" + std::to_string(trace_column("f1")) + "*1e-3)",
+                          label});
+    ctx.render(result, std::string("force-f1-") + k + ".svg", plot_script(f));
+  }
+  return result;
+}
+
+}  // namespace
+
+StudyDefinition ch6_joint_vs_task_study() {
+  return {
+      .name = "ch6-joint-vs-task",
+      .section = "6.6",
+      .title = "Joint-space vs task-space ISMC under the same conditions",
+      .conditions =
+          "Scenario `scenarios/thesis/ch6_joint_vs_task.json`: `ch5_fast`, 5 s, Ts = 0.1 ms, seed 1; no load without "
+          "friction and 200 kg with friction (5.64) and a 50 N leg disturbance; each with ideal sensing and with "
+          "leg-length sensors (`legs`: 1 µm resolution, warm-started Newton-Raphson FK in the loop, rates by "
+          "differences low-passed at 0.5 ms). Presets: `joint_ismc` (Gs1 500; `joint_ismc_loaded`, Gs1 1000, with "
+          "the load, as in Tables 6.1/6.2) and `task_ismc` ((6.59)-(6.62), φ = 0.01).",
+      .figures = {},
+      .claims = {{"task_tracks_better", "6.6 text",
+                  "The task-space ISMC generally tracks better than the joint-space ISMC.",
+                  "Where the joint-space ISMC tracks better, its nominal-model feed-forward already cancels most of "
+                  "the dynamics and its switching acts per leg; with leg sensors the task-space law also carries "
+                  "the FK and differentiation error."},
+                 {"joint_forces_smaller", "6.6 text",
+                  "The joint-space control forces are very small compared with the task-space ones.",
+                  "The peak forces of both are set by the same feed-forward of the fast trajectory; what differs is "
+                  "the chattering of the switching term."},
+                 {"micro_errors", "6.6 text", "The tracking errors are of the order of micrometres.",
+                  "With leg sensors, quantisation and filtered differentiation raise the errors above the ideal-"
+                  "sensing values."}},
+      .run = run,
+  };
+}
+
+}  // namespace sptune

@@ -1,0 +1,260 @@
+// ch6-moga — thesis 6.5.2: the multi-objective GA design of the task-space
+// ISMC run as published (population 20, 20 generations, pc 0.8, pm 0.01,
+// objectives Σ|s|·Ts and Σ|ṡ|·Ts, Ts = 0.1 ms), its front next to the thesis'
+// chosen point (6.59)-(6.62); the same search space re-posed at Ts = 1 ms
+// with practical objectives; and the sensitivity of the results to G1 over
+// Ts = 1, 0.5, 0.25 ms (SPEC §6: G1 acts only through discretisation).
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "lib/config/json_loader.hpp"
+#include "optim/design_report.hpp"
+#include "optim/design_run.hpp"
+#include "optim/studies/figure_format.hpp"
+#include "optim/studies/simulation_batch.hpp"
+#include "optim/studies/study_plot.hpp"
+#include "optim/studies/study_registry.hpp"
+#include "optim/studies/thesis_presets.hpp"
+
+namespace sptune {
+namespace {
+
+// The scenario with every case at sample period `ts` and horizon `horizon`.
+ScenarioSpec retimed(ScenarioSpec spec, double ts, double horizon) {
+  spec.simulation.sample_period = ts;
+  spec.simulation.horizon = horizon;
+  for (auto& c : spec.cases) {
+    c.sample_period.reset();
+    c.horizon.reset();
+  }
+  return spec;
+}
+
+struct DesignOutcome {
+  std::vector<std::vector<double>> front;  // objective vectors of the feasible first front
+  std::vector<double> thesis_point;        // the thesis' gains on the same objectives
+  std::vector<double> chosen;              // objectives of the knee
+  nlohmann::json chosen_params;
+  std::size_t dominating = 0;              // front points that dominate the thesis point
+  std::size_t evaluations = 0;
+  std::vector<std::string> labels;
+};
+
+bool dominates(const std::vector<double>& a, const std::vector<double>& b) {
+  bool strictly = false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i] > b[i]) return false;
+    strictly = strictly || a[i] < b[i];
+  }
+  return strictly;
+}
+
+DesignOutcome run_design_problem(const StudyContext& ctx, StudyResult& result, const std::string& preset,
+                                 const std::string& folder, double quick_horizon) {
+  ScenarioSpec spec = thesis_scenario(preset);
+  const std::string source = thesis_preset_file(preset);
+  DesignSpec design = load_from_json<DesignSpec>(*spec.design, JsonPath{source, "/design"});
+  if (ctx.quick) {
+    design.ga.population = 8;
+    design.ga.generations = 2;
+    spec = retimed(spec, spec.simulation.sample_period, quick_horizon);
+  }
+  const PreparedScenario prepared = prepare_scenario(spec, source);
+  std::vector<std::size_t> cases(prepared.cases.size());
+  for (std::size_t i = 0; i < cases.size(); ++i) cases[i] = i;
+  const DesignProblem problem(design, prepared, cases, ctx.seed, spec.name);
+  DesignRunOptions opt;
+  opt.seed = ctx.seed;
+  opt.threads = ctx.threads;
+  ctx.say(folder + ": GA, population " + std::to_string(design.ga.population) + ", " +
+          std::to_string(design.ga.generations) + " generations");
+  const DesignResult r = run_design(problem, opt);
+  std::filesystem::create_directories(ctx.dir / folder);
+  write_pareto_csv(ctx.dir / folder / "pareto.csv", problem, r);
+  result.files.push_back(folder + "/pareto.csv");
+
+  DesignOutcome out;
+  out.labels = problem.objective_labels();
+  out.evaluations = r.ga.summary.evaluations;
+  for (std::size_t i : r.front) {
+    const auto f = r.ga.population.f(i);
+    out.front.emplace_back(f.begin(), f.end());
+  }
+  std::sort(out.front.begin(), out.front.end());
+  ClosedLoopSimulator sim;
+  const CandidateResult thesis = problem.evaluate_params(design.params, sim);
+  out.thesis_point = thesis.objectives;
+  if (!r.front.empty()) {
+    out.chosen = r.chosen_result.objectives;
+    out.chosen_params = r.chosen_result.params;
+  }
+  for (const auto& f : out.front) out.dominating += dominates(f, out.thesis_point) ? 1 : 0;
+
+  // The front and the thesis' point, in objective space.
+  std::ostringstream front, point;
+  front.precision(10);
+  point.precision(10);
+  front << out.labels[0] << "," << out.labels[1] << "\n";
+  for (const auto& f : out.front) front << f[0] << "," << f[1] << "\n";
+  point << out.labels[0] << "," << out.labels[1] << "\n" << out.thesis_point[0] << "," << out.thesis_point[1] << "\n";
+  ctx.write(result, folder + "/front.csv", front.str());
+  ctx.write(result, folder + "/thesis_point.csv", point.str());
+  PlotSpec p{folder + ": final first front and the thesis' design (6.59)-(6.62)", out.labels[0], out.labels[1], {}};
+  p.points = true;
+  p.log_y = true;
+  p.series = {{ctx.dir / folder / "front.csv", "1", "2", "sptune front"},
+              {ctx.dir / folder / "thesis_point.csv", "1", "2", "thesis (6.59)-(6.62)"}};
+  ctx.render(result, folder + "/front.svg", plot_script(p));
+  return out;
+}
+
+nlohmann::json outcome_json(const DesignOutcome& o) {
+  return {{"objectives", o.labels},     {"front", o.front},           {"thesis_point", o.thesis_point},
+          {"knee", o.chosen},           {"knee_params", o.chosen_params}, {"front_points_dominating_thesis", o.dominating},
+          {"evaluations", o.evaluations}};
+}
+
+StudyResult run(const StudyContext& ctx) {
+  StudyResult result;
+  const DesignOutcome thesis = run_design_problem(ctx, result, "thesis/design_task_ismc", "thesis-moga", 0.5);
+  const DesignOutcome reposed = run_design_problem(ctx, result, "thesis/ch6_moga_reposed", "reposed-1ms", 0.5);
+  result.details["thesis_moga"] = outcome_json(thesis);
+  result.details["reposed_1ms"] = outcome_json(reposed);
+
+  StudyTable fronts{"The two design problems: size of the final front and where the thesis' design lies",
+                    {"problem", "objectives", "front points", "thesis design", "knee of the front",
+                     "front points dominating the thesis design"},
+                    {}};
+  const auto vec = [](const std::vector<double>& v) {
+    std::string s;
+    for (double x : v) s += (s.empty() ? "" : ", ") + sig(x);
+    return s.empty() ? std::string("—") : s;
+  };
+  for (const auto* o : {&thesis, &reposed})
+    fronts.rows.push_back({o == &thesis ? "as published (Ts = 0.1 ms, no load)" : "re-posed (Ts = 1 ms, both loads)",
+                           o->labels[0] + "; " + o->labels[1], std::to_string(o->front.size()), vec(o->thesis_point),
+                           vec(o->chosen), std::to_string(o->dominating)});
+  result.tables.push_back(fronts);
+  result.verdicts["thesis_point_optimal"] = {
+      thesis.dominating == 0 ? "holds" : "not reproduced",
+      std::to_string(thesis.dominating) + " of " + std::to_string(thesis.front.size()) +
+          " points of sptune's final front (same problem, same GA settings) dominate the thesis' design" +
+          (thesis.front.size() == 1 ? "; the two objectives do not conflict here, so the front is a single design"
+                                    : "")};
+  result.verdicts["reposed_dominates"] = {
+      reposed.dominating > 0 ? "holds" : "not reproduced",
+      std::to_string(reposed.dominating) + " of " + std::to_string(reposed.front.size()) +
+          " front points at Ts = 1 ms dominate the thesis' design (worst RMS error " + sig(reposed.thesis_point[0] * 1e3) +
+          " mm, chattering " + sig(reposed.thesis_point[1], 2) + " N/s)"};
+
+  // The thesis' error bounds for its design, at its own Ts = 0.1 ms.
+  const ScenarioSpec base = thesis_scenario("thesis/ch6_moga_reposed");
+  const std::string source = thesis_preset_file("thesis/ch6_moga_reposed");
+  const PreparedScenario at_thesis_ts = prepare_scenario(retimed(base, 1e-4, ctx.quick ? 0.5 : 5.0), source);
+  const ControllerSpec gains = thesis_controller("task_ismc");
+  std::vector<SimulationJob> jobs;
+  for (std::size_t k = 0; k < at_thesis_ts.cases.size(); ++k)
+    jobs.push_back({.scenario = &at_thesis_ts, .case_index = k, .controller = gains, .seed = case_seed(ctx.seed, k)});
+  // G1 sensitivity: the thesis' gains with every G1 = 100, 200, 400 and (6.59), at three sample periods.
+  const double kTs[] = {1e-3, 5e-4, 2.5e-4};
+  const double kG1[] = {100, 200, 400};
+  std::vector<PreparedScenario> retimed_scenarios;
+  retimed_scenarios.reserve(3);
+  for (double ts : kTs) retimed_scenarios.push_back(prepare_scenario(retimed(base, ts, ctx.quick ? 0.5 : 3.0), source));
+  for (std::size_t t = 0; t < 3; ++t)
+    for (int g = 0; g < 4; ++g) {
+      ControllerSpec c = gains;
+      if (g < 3) c.params["g1"] = kG1[g];
+      for (std::size_t k = 0; k < 2; ++k)
+        jobs.push_back({.scenario = &retimed_scenarios[t], .case_index = k, .controller = c,
+                        .seed = case_seed(ctx.seed, k)});
+    }
+  ctx.say("simulating " + std::to_string(jobs.size()) + " runs (thesis error bounds, G1 sensitivity)");
+  const auto out = run_simulations(jobs, ctx.threads);
+  const auto translation = [](const SimSummary& s) {
+    const auto& e = s.metrics.max_abs_error;
+    return 1e3 * std::max({e[0], e[1], e[2]});
+  };
+  result.measured["error.no_load"] = translation(out[0].summary);
+  result.measured["error.loaded"] = translation(out[1].summary);
+
+  StudyTable g1{"G1 sensitivity of the thesis design (K, Kp, Kd, φ of (6.60)-(6.62)), ch5_fast 3 s, worst case over "
+                "no load and 200 kg: RMS error (µm) / chattering (N/s)",
+                {"Ts (ms)", "G1 = 100", "G1 = 200", "G1 = 400", "G1 of (6.59)", "spread of RMS error (max/min)"},
+                {}};
+  std::vector<double> spreads;
+  nlohmann::json sens = nlohmann::json::array();
+  for (std::size_t t = 0; t < 3; ++t) {
+    std::vector<std::string> row = {sig(kTs[t] * 1e3)};
+    double lo = INFINITY, hi = 0;
+    for (int g = 0; g < 4; ++g) {
+      const SimSummary& a = out[2 + (t * 4 + static_cast<std::size_t>(g)) * 2].summary;
+      const SimSummary& b = out[3 + (t * 4 + static_cast<std::size_t>(g)) * 2].summary;
+      double rms = 0;
+      for (int i = 0; i < 3; ++i) rms = std::max({rms, a.metrics.rms_error[i], b.metrics.rms_error[i]});
+      const double chat = std::max(a.metrics.effort.chattering, b.metrics.effort.chattering);
+      const bool ok = a.ok() && b.ok();
+      row.push_back(ok ? sig(rms * 1e6) + " / " + sig(chat, 2) : "stopped early");
+      lo = std::min(lo, rms);
+      hi = std::max(hi, rms);
+      sens.push_back({{"ts", kTs[t]}, {"g1", g < 3 ? nlohmann::json(kG1[g]) : nlohmann::json("(6.59)")},
+                      {"worst_rms_error", rms}, {"worst_chattering", chat}, {"completed", ok}});
+    }
+    spreads.push_back(hi / lo);
+    row.push_back(sig(hi / lo));
+    g1.rows.push_back(row);
+  }
+  result.tables.push_back(g1);
+  result.details["g1_sensitivity"] = sens;
+  const bool shrinks = spreads[1] <= spreads[0] && spreads[2] <= spreads[1];
+  result.verdicts["g1_discretisation"] = {
+      shrinks ? "holds" : "partly",
+      "spread of the worst RMS error over G1 = 100 ... 400: " + sig(spreads[0]) + " at 1 ms, " + sig(spreads[1]) +
+          " at 0.5 ms, " + sig(spreads[2]) + " at 0.25 ms"};
+  return result;
+}
+
+}  // namespace
+
+StudyDefinition ch6_moga_study() {
+  const std::string why_error =
+      "sptune measures the true pose at the samples with ideal sensing; the thesis measured through a numerical FK "
+      "estimate whose error it mentions. The sub-micrometre errors come with leg-force chattering at the sample "
+      "rate (φ = 0.01 is far inside the discrete stability limit of the switching loop, docs/simulation.md).";
+  return {
+      .name = "ch6-moga",
+      .section = "6.5.2, (6.57)-(6.62), Figs. 6.26-6.40",
+      .title = "The thesis' multi-objective GA design of the task-space ISMC, as published and re-posed",
+      .conditions =
+          "As published: `scenarios/thesis/design_task_ismc.json` — task ISMC, G1 ∈ [100, 400] and K ∈ [5000, "
+          "15000] per axis, Kp = 4e4, Kd = 200, φ = 0.01; ch5_fast with no load, Ts = 0.1 ms, 5 s; population 20, "
+          "20 generations, pc 0.8, pm 0.01; objectives Σ|s|·Ts and Σ|ṡ|·Ts (max over the six axes; SPEC §6: the "
+          "exp(−(Σ/w)²) fitness is monotone in the sums). Re-posed: `scenarios/thesis/ch6_moga_reposed.json` — the "
+          "same search space at Ts = 1 ms, worst case over no load and 200 kg + friction + 50 N (ch5_fast, 3 s), "
+          "objectives worst RMS error (x, y, z) and worst chattering index, population 40, 30 generations. The "
+          "thesis' error bounds are checked with its gains (6.59)-(6.62) at Ts = 0.1 ms, 5 s, on both loads "
+          "(max over x, y, z of max |e| after 0.2 s). The G1 sensitivity runs the thesis gains with G1 replaced "
+          "at Ts = 1, 0.5, 0.25 ms.",
+      .figures = {{"error.no_load", "task ISMC (6.59)-(6.62), error bound, no load", "6.5.2.2 text", 0.05, "mm",
+                   why_error},
+                  {"error.loaded", "task ISMC (6.59)-(6.62), error bound, 200 kg + friction", "6.5.2.2 text", 0.1,
+                   "mm", why_error}},
+      .claims = {{"thesis_point_optimal", "6.5.2.1 text, (6.59)-(6.62)",
+                  "(6.59)-(6.62) is one of the Pareto-optimal solutions of the multi-objective GA.",
+                  "With G1 acting only through discretisation, Σ|s| and Σ|ṡ| are set mostly by K and the sampled "
+                  "switching; rerun with the same settings, the GA finds designs that dominate the published one."},
+                 {"reposed_dominates", "SPEC §6 (sptune's re-posed problem)",
+                  "Re-posed at Ts = 1 ms with practical objectives, the GA finds designs better than the thesis' on "
+                  "both error and chattering.",
+                  "No front point dominates the thesis' design in this run."},
+                 {"g1_discretisation", "SPEC §6, (6.57)",
+                  "G1 multiplies e − e(0) − ∫ė dt, which is zero in continuous time, so it acts only through "
+                  "discretisation: its effect shrinks as Ts decreases.",
+                  "The spread does not shrink monotonically over these three sample periods: at 1 ms the thesis' "
+                  "boundary layer makes the switching loop unstable and the limit cycle, not G1, sets the error."}},
+      .run = run,
+  };
+}
+
+}  // namespace sptune

@@ -1,0 +1,126 @@
+// ch6-tables — thesis Tables 6.1 and 6.2: task-space percent tracking errors
+// of PID and the joint-space ISMC on the fast trajectory, no load without
+// friction and 200 kg with friction and disturbance; the other thesis
+// presets run alongside for sptune's own table.
+#include <cmath>
+
+#include "optim/studies/controller_comparison.hpp"
+#include "optim/studies/figure_format.hpp"
+#include "optim/studies/study_registry.hpp"
+#include "optim/studies/thesis_presets.hpp"
+
+namespace sptune {
+namespace {
+
+// The thesis' percent errors (yaw absolute, rad), typed once. Pitch is left
+// out: ch5_fast has β ≡ 0, so a percent of its range does not exist.
+struct TableRow {
+  const char* label;   // controller label in this study
+  const char* case_name;
+  const char* table;
+  double x, y, z, roll, yaw;
+};
+constexpr TableRow kThesis[] = {
+    {"pid", "no_load", "Table 6.1", 3.5, 3.65, 2.0, 1.0, 1e-3},
+    {"jismc", "no_load", "Table 6.1", 0.25, 0.25, 0.05, 0.067, 2e-4},
+    {"pid", "loaded_200kg", "Table 6.2", 26.8, 27.7, 21.33, 21.2, 0.007},
+    {"jismc", "loaded_200kg", "Table 6.2", 0.31, 0.31, 0.0978, 0.202, 1.78e-4},
+};
+
+const char* kPidZ =
+    "The thesis does not say how it normalises z and the angles (its heave amplitude '400 mm' fits none of its "
+    "formulas; SPEC §12), and it measured task-space errors through a numerical FK estimate whose own error it "
+    "mentions for the angles; x and y, normalised the same way by both, agree.";
+const char* kIsmc =
+    "sptune measures the true pose at the samples with ideal sensing at Ts = 0.1 ms; the thesis measured through "
+    "numerical FK and differentiated rates in Simulink. The sampled ISMC with φ = 0.01 keeps the errors far smaller "
+    "here, at the price of leg-force chattering (see the chattering column).";
+
+std::string fig_id(const TableRow& r, const char* dof) {
+  return std::string(r.label) + "." + r.case_name + "." + dof;
+}
+
+std::vector<ThesisFigure> figures() {
+  std::vector<ThesisFigure> out;
+  const char* names[] = {"x", "y", "z", "alpha", "gamma"};
+  const char* shown[] = {"Ex", "Ey", "Ez", "roll (α)", "yaw (γ), absolute"};
+  for (const TableRow& r : kThesis) {
+    const double v[] = {r.x, r.y, r.z, r.roll, r.yaw};
+    const std::string who = std::string(r.label) == "pid" ? "PID" : "joint ISMC";
+    for (int i = 0; i < 5; ++i) {
+      const bool pid = std::string(r.label) == "pid";
+      std::string why = pid ? (i >= 2 ? kPidZ : "") : kIsmc;
+      out.push_back({fig_id(r, names[i]), who + ", " + r.case_name + ", " + shown[i], r.table, v[i],
+                     i == 4 ? "rad" : "%", why});
+    }
+  }
+  return out;
+}
+
+const std::vector<ComparedController> kControllers = {
+    {"pid", "pid_table_6_1", {"no_load"}},
+    {"pid", "pid_table_5_2", {"loaded_200kg"}},
+    {"jismc", "joint_ismc", {"no_load"}},
+    {"jismc", "joint_ismc_loaded", {"loaded_200kg"}},
+    {"tismc", "task_ismc", {}},
+    {"tsmc", "task_smc", {}},
+    {"pid_ga", "pid_ga", {}},
+};
+
+StudyResult run(const StudyContext& ctx) {
+  StudyResult result;
+  const ScenarioSpec spec = thesis_scenario("thesis/ch6_tables");
+  const PreparedScenario scenario = prepare_scenario(spec, thesis_preset_file("thesis/ch6_tables"));
+  const ControllerComparison c = compare_controllers(ctx, result, scenario, kControllers, false, ctx.quick ? 1.0 : 0.0);
+  const char* names[] = {"x", "y", "z", "alpha", "gamma"};
+  const int dofs[] = {0, 1, 2, 3, 5};
+  for (const TableRow& r : kThesis) {
+    const auto& m = c.run(r.label, r.case_name).summary.metrics;
+    for (int i = 0; i < 5; ++i) result.measured[fig_id(r, names[i])] = m.thesis_error[dofs[i]];
+  }
+  // Claims of 6.4's text.
+  const auto ex = [&](const char* label, const char* case_name) {
+    return c.run(label, case_name).summary.metrics.thesis_error[0];
+  };
+  const double gain_pid = ex("pid", "no_load") / ex("jismc", "no_load");
+  result.verdicts["ismc_15x_pid"] = {gain_pid > 15 ? "holds" : "not reproduced",
+                                     "x error PID / joint ISMC, no load = " + sig(gain_pid)};
+  const double pid_growth = ex("pid", "loaded_200kg") / ex("pid", "no_load");
+  const double ismc_growth = ex("jismc", "loaded_200kg") / ex("jismc", "no_load");
+  const bool pid_ok = pid_growth > 4.5 && pid_growth < 18, ismc_ok = ismc_growth < 2.5;
+  result.verdicts["load_growth"] = {pid_ok && ismc_ok ? "holds" : (pid_ok || ismc_ok ? "partly" : "not reproduced"),
+                                    "x error loaded / no load: PID " + sig(pid_growth) + "x (thesis 9x), joint ISMC " +
+                                        sig(ismc_growth) + "x (thesis 1.24x)"};
+  result.tables.push_back(max_error_table(c, "Max tracking error after 0.2 s, every preset, both cases"));
+  result.details["runs"] = comparison_details(c);
+  return result;
+}
+
+}  // namespace
+
+StudyDefinition ch6_tables_study() {
+  return {
+      .name = "ch6-tables",
+      .section = "6.4 (joint-space ISMC), Tables 6.1 and 6.2",
+      .title = "Percent tracking errors of PID and the joint-space ISMC, no load and full load",
+      .conditions =
+          "Scenario `scenarios/thesis/ch6_tables.json`: trajectory `ch5_fast` ((5.16) as in 5.3.3), 5 s, Ts = 0.1 ms, "
+          "RK4 plant, ideal measurement, errors from the true pose at the samples, max over t ≥ 0.2 s, in percent of "
+          "max |reference − home| (yaw absolute, as the thesis tables give it). `no_load`: no payload, no friction. "
+          "`loaded_200kg`: 200 kg (uniform disc), friction (5.64) k_v = 50, k_c = 20, 50 N uniform leg disturbance, "
+          "seed 1. Presets: PID `pid_table_6_1` (Kd 5e3) no load and `pid_table_5_2` (Kd 1e4) loaded, as the tables "
+          "give them; joint ISMC `joint_ismc` (Gs1 500) and `joint_ismc_loaded` (Gs1 1000). Pitch is not compared: "
+          "ch5_fast has β ≡ 0.",
+      .figures = figures(),
+      .claims = {{"ismc_15x_pid", "6.4 text",
+                  "No-load tracking error improves by more than 15 times with the ISMC compared with PID.",
+                  "The ISMC is far better than 15x here for the reason given for its errors above."},
+                 {"load_growth", "6.4 text",
+                  "With full load and friction the PID error grows about 9 times and the ISMC error only 1.24 times.",
+                  "The direction holds, but sptune's no-load ISMC error is tiny (ideal sensing, no friction), so the "
+                  "ratio of two very small errors is not comparable with the thesis' 1.24."}},
+      .run = run,
+  };
+}
+
+}  // namespace sptune

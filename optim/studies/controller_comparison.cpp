@@ -1,0 +1,84 @@
+#include "optim/studies/controller_comparison.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "lib/config/json_saver.hpp"
+#include "optim/studies/figure_format.hpp"
+#include "optim/studies/thesis_presets.hpp"
+
+namespace sptune {
+
+const ComparisonRun& ControllerComparison::run(const std::string& label, const std::string& case_name) const {
+  for (const auto& r : runs)
+    if (r.label == label && r.case_name == case_name) return r;
+  throw std::logic_error("no comparison run " + label + " / " + case_name);
+}
+
+ControllerComparison compare_controllers(const StudyContext& context, StudyResult& result,
+                                         const PreparedScenario& scenario,
+                                         const std::vector<ComparedController>& controllers, bool traces,
+                                         double horizon) {
+  std::vector<SimulationJob> jobs;
+  ControllerComparison out;
+  for (const auto& c : controllers) {
+    const ControllerSpec spec = thesis_controller(c.preset);
+    for (std::size_t k = 0; k < scenario.cases.size(); ++k) {
+      const PreparedCase& pc = scenario.cases[k];
+      if (!c.cases.empty() && std::find(c.cases.begin(), c.cases.end(), pc.name) == c.cases.end()) continue;
+      SimulationJob j{.scenario = &scenario, .case_index = k, .controller = spec, .seed = case_seed(context.seed, k)};
+      j.horizon = horizon;
+      if (traces) {
+        const double h = horizon > 0 ? std::min(horizon, pc.options.horizon) : pc.options.horizon;
+        TraceOptions t;
+        t.decimation = static_cast<int>(std::max<long>(1, std::lround(h / pc.options.sample_period) / 5000)) | 1;
+        j.trace = t;
+      }
+      jobs.push_back(std::move(j));
+      out.runs.push_back({c.label, c.preset, pc.name, {}, {}, {}});
+    }
+  }
+  context.say("simulating " + std::to_string(jobs.size()) + " runs");
+  auto outcomes = run_simulations(jobs, context.threads);
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    out.runs[i].summary = outcomes[i].summary;
+    if (outcomes[i].trace) {
+      out.runs[i].trace_file = "trace-" + out.runs[i].label + "-" + out.runs[i].case_name + ".csv";
+      context.write(result, out.runs[i].trace_file, outcomes[i].trace->csv());
+      out.runs[i].trace = std::move(outcomes[i].trace);
+    }
+  }
+  return out;
+}
+
+nlohmann::json comparison_details(const ControllerComparison& c) {
+  nlohmann::json runs = nlohmann::json::array();
+  for (const auto& r : c.runs)
+    runs.push_back({{"controller", r.label},
+                    {"preset", "scenarios/thesis/controllers/" + r.preset + ".json"},
+                    {"case", r.case_name},
+                    {"status", std::string(to_string(r.summary.status))},
+                    {"reason", r.summary.reason},
+                    {"stop_time", r.summary.stop_time},
+                    {"metrics", save_value(r.summary.metrics)}});
+  return runs;
+}
+
+StudyTable max_error_table(const ControllerComparison& c, const std::string& title) {
+  StudyTable t{title,
+               {"controller", "case", "status", "x (mm)", "y (mm)", "z (mm)", "α (mrad)", "β (mrad)", "γ (mrad)",
+                "peak |f| (N)", "chattering (N/s)"},
+               {}};
+  for (const auto& r : c.runs) {
+    const auto& m = r.summary.metrics;
+    std::vector<std::string> row = {r.label, r.case_name, std::string(to_string(r.summary.status))};
+    for (int i = 0; i < 6; ++i) row.push_back(sig(m.max_abs_error[i] * 1e3));
+    row.push_back(sig(m.effort.peak_force));
+    row.push_back(sig(m.effort.chattering, 2));
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
+}  // namespace sptune

@@ -1,0 +1,48 @@
+#pragma once
+// The common core of the controller studies: thesis controller presets run
+// on the cases of one thesis scenario (in parallel, seeds fixed per case),
+// their metrics kept as JSON and their traces as CSV for the figures.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lib/scenario/prepared_scenario.hpp"
+#include "optim/studies/simulation_batch.hpp"
+#include "optim/studies/study.hpp"
+
+namespace sptune {
+
+struct ComparedController {
+  std::string label;   // short, used in file names: "tsmc"
+  std::string preset;  // scenarios/thesis/controllers/<preset>.json
+  std::vector<std::string> cases;  // case names to run it on (empty = all)
+};
+
+struct ComparisonRun {
+  std::string label, preset, case_name;
+  SimSummary summary;
+  std::string trace_file;  // relative to the study folder; empty without a trace
+  std::optional<TraceRecorder> trace;
+};
+
+struct ControllerComparison {
+  std::vector<ComparisonRun> runs;
+  const ComparisonRun& run(const std::string& label, const std::string& case_name) const;
+};
+
+// Runs every controller on its cases. With `traces`, writes
+// trace-<label>-<case>.csv (about 5000 rows) for each run. `horizon`, when
+// positive, shortens every case (quick runs).
+ControllerComparison compare_controllers(const StudyContext& context, StudyResult& result,
+                                         const PreparedScenario& scenario,
+                                         const std::vector<ComparedController>& controllers, bool traces,
+                                         double horizon = 0.0);
+
+// Per run: status and the metrics that the tables use, for study.json.
+nlohmann::json comparison_details(const ControllerComparison& c);
+
+// Max |e| after the settling window per DOF (mm, mrad), peak force and
+// chattering: one row per run.
+StudyTable max_error_table(const ControllerComparison& c, const std::string& title);
+
+}  // namespace sptune

@@ -1,0 +1,99 @@
+// `sptune reproduce` end to end: the list, every study's quick run, results
+// that do not depend on the run or the thread count, and bad input that is
+// refused before anything runs.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "tests/cli/run_command.hpp"
+
+namespace sptune::test {
+namespace {
+
+const char* kStudies[] = {"ch5-step", "ch5-controllers", "ch5-hybrid", "ch6-tables", "ch6-siso", "ch6-moga", "ch6-joint-vs-task"};
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class ReproduceCli : public ::testing::Test {
+ protected:
+  void SetUp() override { dir_ = make_temp_dir("reproduce"); }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::filesystem::path dir_;
+};
+
+TEST_F(ReproduceCli, ListsEveryStudyWithItsThesisSection) {
+  const auto r = run_sptune("reproduce --list");
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  for (const char* s : kStudies) EXPECT_NE(r.out.find(s), std::string::npos) << s;
+  EXPECT_NE(r.out.find("Table 5.1"), std::string::npos);
+  EXPECT_NE(r.out.find("6.6"), std::string::npos);
+}
+
+TEST_F(ReproduceCli, QuickRunOfEveryStudyWritesItsRecordAndTheReport) {
+  const auto r = run_sptune("-q reproduce --quick --threads 2 --out " + dir_.string());
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  for (const char* s : kStudies) {
+    const auto record = dir_ / s / "study.json";
+    ASSERT_TRUE(std::filesystem::exists(record)) << s;
+    const auto doc = nlohmann::json::parse(slurp(record));
+    EXPECT_TRUE(doc["quick"].get<bool>()) << s;
+    for (const auto& f : doc["files"]) EXPECT_TRUE(std::filesystem::exists(dir_ / s / f.get<std::string>())) << f;
+  }
+  const std::string report = slurp(dir_ / "REPRODUCTION.md");
+  EXPECT_EQ(report.find("Not run yet"), std::string::npos);
+  EXPECT_NE(report.find("--quick"), std::string::npos);  // a quick run says so
+}
+
+// Same seed => byte-identical study.json, for 1 and 2 threads; a GA study and
+// a simulation study.
+TEST_F(ReproduceCli, StudyRecordIsTheSameForAnyRunAndThreadCount) {
+  for (const char* s : {"ch5-step", "ch6-moga"}) {
+    const auto a = run_sptune(std::string("-q reproduce ") + s + " --quick --threads 1 --out " + (dir_ / "a").string());
+    const auto b = run_sptune(std::string("-q reproduce ") + s + " --quick --threads 2 --out " + (dir_ / "b").string());
+    const auto c = run_sptune(std::string("-q reproduce ") + s + " --quick --threads 2 --out " + (dir_ / "c").string());
+    ASSERT_EQ(a.exit_status, 0) << a.err;
+    ASSERT_EQ(b.exit_status, 0) << b.err;
+    ASSERT_EQ(c.exit_status, 0) << c.err;
+    const std::string ja = slurp(dir_ / "a" / s / "study.json");
+    EXPECT_FALSE(ja.empty());
+    EXPECT_EQ(ja, slurp(dir_ / "b" / s / "study.json")) << s;
+    EXPECT_EQ(ja, slurp(dir_ / "c" / s / "study.json")) << s;
+  }
+  // Another seed changes the disturbances and the GA: the comparison can fail.
+  const auto d = run_sptune("-q reproduce ch6-moga --quick --seed 7 --out " + (dir_ / "d").string());
+  ASSERT_EQ(d.exit_status, 0) << d.err;
+  EXPECT_NE(slurp(dir_ / "a" / "ch6-moga" / "study.json"), slurp(dir_ / "d" / "ch6-moga" / "study.json"));
+}
+
+TEST_F(ReproduceCli, UnknownStudyIsRefusedWithASuggestionBeforeAnythingRuns) {
+  const auto r = run_sptune("reproduce ch5-step ch6-tabels --quick --out " + (dir_ / "x").string());
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.err.find("did you mean \"ch6-tables\""), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "x"));
+}
+
+TEST_F(ReproduceCli, UnwritableOutputIsRefusedBeforeAnythingRuns) {
+  write_file(dir_ / "file", "not a folder");
+  const auto r = run_sptune("reproduce ch5-step --quick --out " + (dir_ / "file").string());
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.err.find((dir_ / "file").string()), std::string::npos) << r.err;
+  if (::geteuid() != 0) {  // root writes anywhere
+    std::filesystem::create_directories(dir_ / "ro");
+    ::chmod((dir_ / "ro").c_str(), 0555);
+    const auto q = run_sptune("reproduce ch5-step --quick --out " + (dir_ / "ro").string());
+    EXPECT_EQ(q.exit_status, 2);
+    EXPECT_FALSE(std::filesystem::exists(dir_ / "ro" / "ch5-step"));
+  }
+}
+
+}  // namespace
+}  // namespace sptune::test
