@@ -12,6 +12,7 @@
 #include "cli/gnuplot_svg.hpp"
 #include "cli/run_folder.hpp"
 #include "lib/config/atomic_file.hpp"
+#include "lib/config/csv_field.hpp"
 #include "lib/config/input_error.hpp"
 #include "optim/siso/lmi_comparison.hpp"
 
@@ -29,7 +30,7 @@ std::string trace_csv(const ComparedDesign& d) {
   if (step % 2 == 0) ++step;  // odd, so a period-2 chatter is not aliased away
   std::ostringstream o;
   o.precision(8);
-  o << "t,x1,x2,x3,s,u\n";
+  o << csv_line({"t", "x1", "x2", "x3", "s", "u"});  // numbers only below: never quoted
   for (std::size_t k = 0; k < n; k += step)
     o << d.trace.t[k] << ',' << d.trace.x[k](0) << ',' << d.trace.x[k](1) << ',' << d.trace.x[k](2) << ','
       << d.trace.s[k] << ',' << d.trace.u[k] << '\n';
@@ -40,7 +41,10 @@ std::string trace_csv(const ComparedDesign& d) {
 std::string front_csv(const LmiComparison& c) {
   std::ostringstream o;
   o.precision(10);
-  o << "g1,g2,K1" << (c.options.optimise_K ? ",k1,k2,k3" : "") << ",ise,tv_u,u_m\n";
+  std::vector<std::string> header{"g1", "g2", "K1"};
+  if (c.options.optimise_K) header.insert(header.end(), {"k1", "k2", "k3"});
+  header.insert(header.end(), {"ise", "tv_u", "u_m"});
+  o << csv_line(header);  // numbers only below: never quoted
   for (const auto& p : c.sptune_front) {
     for (std::size_t i = 0; i < p.x.size(); ++i) o << (i ? "," : "") << p.x[i];
     for (double f : p.objectives) o << ',' << f;

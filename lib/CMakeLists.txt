@@ -30,6 +30,7 @@ add_library(sptune_core
   config/name_choice.cpp
   config/json_loader.cpp
   config/atomic_file.cpp
+  config/csv_field.cpp
   model/rotation.cpp
   model/platform_spec.cpp
   model/platform.cpp

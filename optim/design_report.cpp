@@ -2,9 +2,11 @@
 
 #include <charconv>
 #include <cstdio>
-#include <sstream>
+#include <string>
+#include <vector>
 
 #include "lib/config/atomic_file.hpp"
+#include "lib/config/csv_field.hpp"
 #include "lib/control/controller_registry.hpp"
 #include "optim/front_choice.hpp"
 
@@ -39,17 +41,19 @@ std::string fnv1a_hex(std::string_view text) {
 }
 
 void write_pareto_csv(const std::filesystem::path& path, const DesignProblem& problem, const DesignResult& r) {
-  std::ostringstream s;
-  for (const auto& n : problem.layout().gene_names()) s << n << ",";
-  for (const auto& o : problem.objective_labels()) s << o << ",";
-  s << "violation,chosen\n";
+  std::vector<std::string> header = problem.layout().gene_names();
+  for (const auto& o : problem.objective_labels()) header.push_back(o);  // e.g. "worst rms_error[x,y,z]"
+  header.insert(header.end(), {"violation", "chosen"});
+  std::string s = csv_line(header);
   const auto& pop = r.ga.population;
   for (std::size_t i : r.front) {
-    for (double x : pop.x(i)) s << num(x) << ",";
-    for (double f : pop.f(i)) s << num(f) << ",";
-    s << num(pop.violation[i]) << "," << (i == r.chosen ? 1 : 0) << "\n";
+    std::vector<std::string> row;
+    for (double x : pop.x(i)) row.push_back(num(x));
+    for (double f : pop.f(i)) row.push_back(num(f));
+    row.insert(row.end(), {num(pop.violation[i]), i == r.chosen ? "1" : "0"});
+    s += csv_line(row);
   }
-  write_file_atomically(path, s.str());
+  write_file_atomically(path, s);
 }
 
 nlohmann::json pareto_json(const DesignProblem& problem, const DesignResult& r) {
@@ -116,12 +120,11 @@ nlohmann::json gains_json(const DesignProblem& problem, const DesignResult& r, c
 }
 
 void write_history_csv(const std::filesystem::path& path, const DesignResult& r) {
-  std::ostringstream s;
-  s << "generation,evaluations,hypervolume,front_size,wall_seconds,engine_seconds\n";
+  std::string s = csv_line({"generation", "evaluations", "hypervolume", "front_size", "wall_seconds", "engine_seconds"});
   for (const auto& h : r.ga.summary.history)
-    s << h.generation << "," << h.evaluations << "," << num(h.hypervolume) << "," << h.front_size << ","
-      << num(h.wall_seconds) << "," << num(h.engine_seconds) << "\n";
-  write_file_atomically(path, s.str());
+    s += csv_line({std::to_string(h.generation), std::to_string(h.evaluations), num(h.hypervolume),
+                   std::to_string(h.front_size), num(h.wall_seconds), num(h.engine_seconds)});
+  write_file_atomically(path, s);
 }
 
 }  // namespace sptune

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <charconv>
+#include <string_view>
 
 #include "lib/config/atomic_file.hpp"
+#include "lib/config/csv_field.hpp"
 #include "lib/config/json_loader.hpp"
 
 namespace sptune {
@@ -58,14 +60,19 @@ void TraceRecorder::add_sample(double t, const Reference& ref, const Vec6& pose,
 
 std::string TraceRecorder::csv() const {
   const bool with_sliding = std::any_of(rows_.begin(), rows_.end(), [](const Row& r) { return r.has_sliding; });
-  std::string out = "t";
-  for (const char* n : kDofNames) out += std::string(",") + n + "_ref";
-  for (const char* n : kDofNames) out += std::string(",") + n;
-  for (const char* n : kDofNames) out += std::string(",e_") + n;
-  for (int i = 1; i <= 6; ++i) out += ",f" + std::to_string(i);
+  std::vector<std::string> header{"t"};
+  auto add = [&header](std::string_view prefix, std::string_view name, std::string_view suffix) {
+    std::string& h = header.emplace_back(prefix);
+    h.append(name).append(suffix);
+  };
+  for (const char* n : kDofNames) add("", n, "_ref");
+  for (const char* n : kDofNames) add("", n, "");
+  for (const char* n : kDofNames) add("e_", n, "");
+  for (const char* n : {"1", "2", "3", "4", "5", "6"}) add("f", n, "");
   if (with_sliding)
-    for (const char* n : kDofNames) out += std::string(",s_") + n;
-  out += '\n';
+    for (const char* n : kDofNames) add("s_", n, "");
+  // The rows are numbers only (never quoted), so they are appended directly.
+  std::string out = csv_line(header);
   out.reserve(out.size() + rows_.size() * 24 * (with_sliding ? 31 : 25));
   for (const Row& r : rows_) {
     append_number(out, r.t);
