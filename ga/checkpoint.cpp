@@ -39,7 +39,7 @@ class Reader {
   explicit Reader(std::string file) : file_(std::move(file)) {}
 
   [[noreturn]] void fail(const std::string& where, const std::string& what) const {
-    throw ConfigError("checkpoint '" + file_ + "': " + (where.empty() ? "/" : where) + ": " + what);
+    throw CheckpointError(file_, (where.empty() ? "/" : where) + ": " + what);
   }
   const json& at(const json& j, const std::string& key, const std::string& where) const {
     if (!j.is_object()) fail(where, "expected an object");
@@ -81,10 +81,19 @@ class Reader {
   std::string file_;
 };
 
-void mismatch(const std::string& field, const std::string& in_file, const std::string& now) {
-  throw ConfigError("checkpoint does not match this run: " + field + " is " + in_file + " in the checkpoint but " +
-                    now + " now");
-}
+// A checkpoint of another scenario, design or GA setting: continuing it would
+// mix two runs.
+class Mismatch {
+ public:
+  explicit Mismatch(std::string file) : file_(std::move(file)) {}
+  [[noreturn]] void operator()(const std::string& field, const std::string& in_file, const std::string& now) const {
+    throw CheckpointError(file_, "written by another run: " + field + " is " + in_file + " in the checkpoint but " +
+                                     now + " now");
+  }
+
+ private:
+  std::string file_;
+};
 
 }  // namespace
 
@@ -135,19 +144,20 @@ void save_checkpoint(const std::string& path, const Checkpoint& c) {
 Checkpoint load_checkpoint(const std::string& path) {
   const Reader r(path);
   std::ifstream in(path);
-  if (!in) throw ConfigError("resume_from '" + path + "': cannot open the checkpoint file");
+  if (!in) throw CheckpointError(path, "cannot open the file");
   std::stringstream buffer;
   buffer << in.rdbuf();
   json doc;
   try {
     doc = json::parse(buffer.str());
   } catch (const json::exception& e) {
-    r.fail("(file)", std::string("not valid JSON: ") + e.what());
+    throw CheckpointError(path, std::string("truncated or not valid JSON: ") + e.what());
   }
-  if (r.text(r.at(doc, "format", ""), "/format") != kFormat) r.fail("/format", std::string("expected \"") + kFormat + "\"");
+  if (!doc.is_object() || doc.value("format", json()) != kFormat)
+    throw CheckpointError(path, std::string("not an sptune GA checkpoint (no \"format\": \"") + kFormat + "\")");
   const auto version = r.count(r.at(doc, "version", ""), "/version");
   if (version != kCheckpointVersion)
-    r.fail("/version", std::to_string(version) + " is not supported (this build reads version " +
+    r.fail("/version", "version " + std::to_string(version) + " is not supported (this build reads version " +
                            std::to_string(kCheckpointVersion) + ")");
 
   Checkpoint c;
@@ -224,6 +234,7 @@ Checkpoint load_checkpoint(const std::string& path) {
 void check_checkpoint_matches(const Checkpoint& c, const Problem& problem, const Nsga2Options& options) {
   auto num = [](double v) { return format_number(v); };
   auto cnt = [](std::size_t v) { return std::to_string(v); };
+  const Mismatch mismatch(options.resume_from);
   if (c.problem_name != problem.name()) mismatch("problem name", c.problem_name, problem.name());
   const auto genes = problem.genes();
   if (c.genes.size() != genes.size()) mismatch("problem dimension (genes)", cnt(c.genes.size()), cnt(genes.size()));

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "ga/checkpoint_error.hpp"
 #include "ga/gene.hpp"
 #include "ga/nsga2_summary.hpp"
 #include "ga/population.hpp"
@@ -53,11 +54,12 @@ struct Checkpoint {
 
 // Throws ConfigError when the file cannot be written.
 void save_checkpoint(const std::string& path, const Checkpoint& checkpoint);
-// Throws ConfigError for a missing, unreadable, corrupt or unsupported file,
-// naming the JSON field at fault.
+// Throws CheckpointError for a missing, unreadable, truncated, foreign or
+// unsupported file, naming the JSON field at fault.
 Checkpoint load_checkpoint(const std::string& path);
-// Throws ConfigError naming the first field where the checkpoint and this
-// problem/options differ (dimensions, genes, operator settings, seed, ...).
+// Throws CheckpointError (on options.resume_from) naming the first field where
+// the checkpoint and this problem/options differ (problem name, dimensions,
+// genes, operator settings, seed, ...).
 void check_checkpoint_matches(const Checkpoint& checkpoint, const Problem& problem, const Nsga2Options& options);
 
 }  // namespace sptune::ga

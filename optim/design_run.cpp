@@ -2,7 +2,9 @@
 
 #include <cmath>
 
+#include "ga/checkpoint_error.hpp"
 #include "ga/openmp_evaluator.hpp"
+#include "lib/config/input_error.hpp"
 #include "optim/front_choice.hpp"
 
 namespace sptune {
@@ -55,7 +57,11 @@ DesignResult run_design(const DesignProblem& problem, const DesignRunOptions& o)
   opt.stop_flag = o.stop_flag;
   opt.on_generation = o.on_generation;
   ga::OpenMpEvaluator evaluator(o.threads);
-  out.ga = ga::run_nsga2(problem, evaluator, opt);
+  try {
+    out.ga = ga::run_nsga2(problem, evaluator, opt);
+  } catch (const ga::CheckpointError& e) {  // the user's --resume file: bad input, not a crash
+    throw InputError(e.file(), e.reason());
+  }
 
   out.front = out.ga.population.front();
   out.weights = spec.prefer ? *spec.prefer : std::vector<double>(spec.objectives.size(), 1.0);

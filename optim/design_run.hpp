@@ -34,8 +34,9 @@ struct DesignResult {
   std::vector<double> weights;          // of the choice and the scalarisation
 };
 
-// Throws InputError / ga::ConfigError on bad settings; the result has an
-// empty front when no candidate was feasible.
+// Throws InputError / ga::ConfigError on bad settings, InputError naming the
+// file for a checkpoint that cannot be resumed; the result has an empty front
+// when no candidate was feasible.
 DesignResult run_design(const DesignProblem& problem, const DesignRunOptions& options);
 
 }  // namespace sptune

@@ -141,6 +141,35 @@ TEST_F(DesignCli, BadDesignsFailBeforeSimulating) {
   EXPECT_NE(r.err.find("output folder"), std::string::npos) << r.err;
 }
 
+TEST_F(DesignCli, BadCheckpointIsBadInputNamingTheFile) {
+  auto expect_refused = [&](const std::filesystem::path& checkpoint, const std::string& needle) {
+    const CommandResult r = design("bad", "--no-refine --resume " + checkpoint.string());
+    EXPECT_EQ(r.exit_status, 2) << r.err;
+    EXPECT_NE(r.err.find(checkpoint.string()), std::string::npos) << "message does not name the file: " << r.err;
+    EXPECT_NE(r.err.find(needle), std::string::npos) << "missing \"" << needle << "\" in: " << r.err;
+    EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
+  };
+  // A checkpoint of a 1-generation run of another scenario (another name).
+  json other = small_design();
+  other["name"] = "other";
+  other["design"]["ga"]["generations"] = 1;
+  write_file(dir_ / "other.json", other.dump());
+  ASSERT_EQ(run_sptune("design " + (dir_ / "other.json").string() + " -q --no-refine --out " + (dir_ / "o").string())
+                .exit_status,
+            0);
+  const std::string good = slurp(dir_ / "o/checkpoint.json");
+  expect_refused(dir_ / "o/checkpoint.json", "another run");
+
+  write_file(dir_ / "truncated.json", good.substr(0, good.size() / 2));
+  expect_refused(dir_ / "truncated.json", "truncated or not valid JSON");
+  expect_refused(dir_ / "small.json", "not an sptune GA checkpoint");  // a scenario, not a checkpoint
+  json future = json::parse(good);
+  future["version"] = 99;
+  write_file(dir_ / "future.json", future.dump());
+  expect_refused(dir_ / "future.json", "version 99");
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "bad/pareto.csv"));
+}
+
 TEST_F(DesignCli, ThesisPresetRunsWithTheThesisGaSettings) {
   // The thesis preset with its GA settings (population 20, 20 generations,
   // pc 0.8, pm 0.01) on a shortened horizon.

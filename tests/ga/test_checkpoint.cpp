@@ -130,9 +130,12 @@ TEST_F(GaCheckpoint, CorruptFilesAreRejectedWithTheReason) {
     return error_of(problem, o);
   };
   EXPECT_NE(write("{ not json").find("not valid JSON"), std::string::npos);
-  EXPECT_NE(write("[1,2]").find("/: expected an object"), std::string::npos);
-  EXPECT_NE(write(R"({"format":"other"})").find("/format: expected \"sptune-ga-checkpoint\""), std::string::npos);
-  EXPECT_NE(write(R"({"format":"sptune-ga-checkpoint","version":99})").find("99 is not supported"), std::string::npos);
+  EXPECT_NE(write("{\"format\": \"sptune-ga-").find("truncated or not valid JSON"), std::string::npos);
+  EXPECT_NE(write("[1,2]").find("not an sptune GA checkpoint"), std::string::npos);
+  EXPECT_NE(write(R"({"format":"other"})").find("not an sptune GA checkpoint"), std::string::npos);
+  EXPECT_NE(write(R"({"name":"a scenario"})").find("not an sptune GA checkpoint"), std::string::npos);
+  EXPECT_NE(write(R"({"format":"sptune-ga-checkpoint","version":99})").find("version 99 is not supported"),
+            std::string::npos);
 
   // A good file with one field removed names that field.
   auto good = options(2);
@@ -165,6 +168,15 @@ TEST_F(GaCheckpoint, MismatchedProblemOrSettingsAreRejectedNamingTheField) {
   EXPECT_NE(error_of(Zdt(1, 6), resume).find("problem dimension (genes) is 5 in the checkpoint but 6 now"),
             std::string::npos);
   EXPECT_NE(error_of(Zdt(2, 5), resume).find("problem name"), std::string::npos);
+  EXPECT_NE(error_of(Zdt(2, 5), resume).find("checkpoint '" + path("m.json") + "': written by another run"),
+            std::string::npos);
+  try {  // a caller above ga/ reports it as bad input naming the file
+    run_nsga2(Zdt(2, 5), evaluator, resume);
+    ADD_FAILURE() << "resumed a checkpoint of another problem";
+  } catch (const CheckpointError& e) {
+    EXPECT_EQ(e.file(), path("m.json"));
+    EXPECT_EQ(e.reason().rfind("written by another run: problem name", 0), 0u) << e.reason();
+  }
   auto bad = resume;
   bad.population = 20;
   EXPECT_NE(error_of(Zdt(1, 5), bad).find("population is 16 in the checkpoint but 20"), std::string::npos);
