@@ -1,7 +1,9 @@
 // `sptune fk [REQUEST] [--scenario FILE]`: leg lengths -> pose by damped
 // Newton-Raphson. REQUEST is {"lengths":[6], "start":[6]} (start defaults to
-// the home pose). Prints the pose, status, iterations and residual; exit 1 when
-// the solve did not converge to a plausible pose.
+// the home pose). Prints converged, status, iterations, residual and, when
+// converged, the pose. Otherwise there is no "pose" (a reader must not take
+// the start pose of a stalled solve for an answer): "last_iterate" and a
+// message instead, and exit 1.
 #include "cli/cli_input.hpp"
 #include "cli/commands.hpp"
 #include "lib/config/json_loader.hpp"
@@ -28,6 +30,18 @@ struct FkRequest {
   }
 };
 
+std::string not_converged_message(FkStatus s) {
+  switch (s) {
+    case FkStatus::max_iterations: return "no pose: the residual was still above the tolerance after max_iterations";
+    case FkStatus::stalled: return "no pose: no step reduced the residual (unreachable lengths, or try another start)";
+    case FkStatus::implausible:
+      return "no pose: the lengths are met only outside the plausible box (another assembly mode)";
+    case FkStatus::degenerate: return "no pose: degenerate geometry (a zero-length leg)";
+    case FkStatus::converged: break;
+  }
+  return "no pose";
+}
+
 void run_fk(const std::string& request_path, const std::string& scenario_path, GlobalOptions& global) {
   const ScenarioSpec s = load_scenario_input(scenario_path, "platform").spec;
   const Platform platform = Platform::from_spec(s.platform, s.payload);
@@ -41,11 +55,17 @@ void run_fk(const std::string& request_path, const std::string& scenario_path, G
   const FkResult r = solve_forward_kinematics(platform, req.lengths, req.start.value_or(platform.home_pose()), opt,
                                               scratch);
   nlohmann::json out;
+  out["converged"] = r.ok();
   out["status"] = std::string(to_string(r.status));
-  out["pose"] = save_value(r.pose);
+  if (r.ok()) {
+    out["pose"] = save_value(r.pose);
+    out["in_workspace"] = platform.workspace().contains(r.pose);
+  } else {
+    out["message"] = not_converged_message(r.status);
+    out["last_iterate"] = save_value(r.pose);
+  }
   out["iterations"] = r.iterations;
   out["residual"] = r.residual;
-  out["in_workspace"] = platform.workspace().contains(r.pose);
   print_json(out);
   if (!r.ok()) global.exit_status = 1;
 }

@@ -230,6 +230,8 @@ TEST_F(CliTest, FkRoundTripThroughModel) {
   ASSERT_EQ(f.exit_status, 0) << f.err;
   const json out = json::parse(f.out);
   EXPECT_EQ(out["status"], "converged");
+  EXPECT_EQ(out["converged"], true);
+  EXPECT_EQ(out["in_workspace"], true);
   const double expected[6] = {0.05, -0.03, 1.7, 0.1, -0.05, 0.08};
   for (int i = 0; i < 6; ++i) EXPECT_NEAR(out["pose"][i].get<double>(), expected[i], 1e-9);
   EXPECT_LE(out["residual"].get<double>(), 1e-12);
@@ -240,6 +242,36 @@ TEST_F(CliTest, FkReportsFailureWithStatus1) {
   EXPECT_EQ(f.exit_status, 1) << f.err;
   const json out = json::parse(f.out);
   EXPECT_NE(out["status"], "converged");
+  EXPECT_EQ(out["converged"], false);
+}
+
+TEST_F(CliTest, FkThatDidNotConvergePresentsNoPose) {
+  // Impossible lengths stall at the start pose; that pose must not read as the answer.
+  for (const char* lengths : {"[1e308,1.6,1.6,1.6,1.6,1.6]", "[1.6,1.6,1.6,1.6,1.6,3.5]"}) {
+    const CommandResult f = run_sptune("fk", std::string(R"({"lengths":)") + lengths + "}");
+    EXPECT_EQ(f.exit_status, 1) << f.err;
+    const json out = json::parse(f.out);
+    EXPECT_EQ(out["converged"], false) << out.dump();
+    EXPECT_NE(out["status"], "converged") << out.dump();
+    EXPECT_FALSE(out.contains("pose")) << out.dump();
+    EXPECT_FALSE(out.contains("in_workspace")) << out.dump();
+    EXPECT_EQ(out["last_iterate"].size(), 6u) << out.dump();
+    EXPECT_NE(out["message"].get<std::string>().find("no pose"), std::string::npos) << out.dump();
+  }
+}
+
+TEST_F(CliTest, FkRejectsNonPositiveOrNonFiniteLengthsAsBadInput) {
+  for (const char* lengths : {"[-1.6,1.6,1.6,1.6,1.6,1.6]", "[0,1.6,1.6,1.6,1.6,1.6]"}) {
+    const CommandResult f = run_sptune("fk", std::string(R"({"lengths":)") + lengths + "}");
+    EXPECT_EQ(f.exit_status, 2) << lengths << ": " << f.out;
+    EXPECT_NE(f.err.find("<stdin>: /lengths/0"), std::string::npos) << f.err;
+    EXPECT_TRUE(f.out.empty()) << f.out;
+  }
+  // An overflowing number is refused by the JSON reader already.
+  const CommandResult f = run_sptune("fk", R"({"lengths":[1e999,1.6,1.6,1.6,1.6,1.6]})");
+  EXPECT_EQ(f.exit_status, 2) << f.out;
+  EXPECT_NE(f.err.find("<stdin>: invalid JSON value (numbers must be finite"), std::string::npos) << f.err;
+  EXPECT_TRUE(f.out.empty()) << f.out;
 }
 
 
