@@ -8,6 +8,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "lib/config/csv_field.hpp"
 #include "lib/config/json_loader.hpp"
 #include "optim/design_report.hpp"
 #include "optim/design_run.hpp"
@@ -95,9 +96,9 @@ DesignOutcome run_design_problem(const StudyContext& ctx, StudyResult& result, c
   std::ostringstream front, point;
   front.precision(10);
   point.precision(10);
-  front << out.labels[0] << "," << out.labels[1] << "\n";
+  front << csv_line(out.labels);
   for (const auto& f : out.front) front << f[0] << "," << f[1] << "\n";
-  point << out.labels[0] << "," << out.labels[1] << "\n" << out.thesis_point[0] << "," << out.thesis_point[1] << "\n";
+  point << csv_line(out.labels) << out.thesis_point[0] << "," << out.thesis_point[1] << "\n";
   ctx.write(result, folder + "/front.csv", front.str());
   ctx.write(result, folder + "/thesis_point.csv", point.str());
   PlotSpec p{folder + ": final first front and the thesis' design (6.59)-(6.62)", out.labels[0], out.labels[1], {}};
