@@ -305,6 +305,41 @@ TEST_F(CliTest, SimulateBadInputFailsBeforeRunning) {
   EXPECT_NE(r.err.find("/cases/0/trajectory"), std::string::npos) << r.err;
 }
 
+TEST_F(CliTest, SimulateRejectsBadHybridSmcParameters) {
+  // Each bad value of the hybrid SMC's parameters stops `simulate` before it
+  // runs, naming the key (the bounds are in HybridSyncSmcParams).
+  const std::string base = R"("lambda1":1000,"lambda3":500,"k":1000)";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {R"("c":0)", "/params/c: value 0 out of range: must be > 0"},
+      {R"("c":-1)", "/params/c: value -1 out of range"},
+      {R"("c":[1,1,0,1,1,1])", "/params/c/2: value 0 out of range"},
+      {R"("mu":-0.1)", "/params/mu: value -0.1 out of range: must be >= 0"},
+      {R"("psi":0)", "/params/psi: value 0 out of range: must be > 0"},
+      {R"("psi":-0.05)", "/params/psi: value -0.05 out of range"},
+      {R"("c":[1,1,1])", "/params/c: expected a number or an array of 6 numbers, got an array of 3 items"},
+      {R"("lambda3":[500,500,500])", "/params/lambda3: expected a number or an array of 6"},
+      {R"("lambda1":-5)", "/params/lambda1: value -5 out of range"},
+      {R"("k":-1)", "/params/k: value -1 out of range"},
+      // JSON has no NaN/Inf: an overflowing literal is rejected by the parser,
+      // which names the literal (it has not reached a key yet).
+      {R"("c":1e999)", "number overflow parsing '1e999'"},
+  };
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const auto& [value, needle] = cases[i];
+    std::string p = base;
+    const std::string key = value.substr(0, value.find(':'));
+    if (const auto at = p.find(key + ":"); at != std::string::npos)  // replace, never duplicate a key
+      p.erase(at, p.find(',', at) == std::string::npos ? std::string::npos : p.find(',', at) - at + 1);
+    if (!p.empty() && p.back() == ',') p.pop_back();
+    const std::string ctrl = write("h" + std::to_string(i) + ".json",
+                                   R"({"type":"hybrid_sync_smc","params":{)" + p + "," + value + "}}");
+    const CommandResult r = run_sptune("simulate -q --horizon 0.01 -c " + ctrl + " --out " + (dir_ / "h").string());
+    EXPECT_EQ(r.exit_status, 2) << value << ": " << r.err;
+    EXPECT_NE(r.err.find(needle), std::string::npos) << value << ": " << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir_ / "h" / "metrics.json")) << value;
+  }
+}
+
 TEST_F(CliTest, StepReportsStepMetrics) {
   const CommandResult r = run_sptune("step " + std::string(SPTUNE_SOURCE_DIR) +
                                      "/scenarios/thesis/ch5_fast_cases.json --case no_load --dof z --size 0.01 "
