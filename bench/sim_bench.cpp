@@ -64,6 +64,40 @@ BENCHMARK(BM_Ch5FastTaskIsmc)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(2);
 
+// Leg sensors only (`legs` mode), 5 s ch5_fast at Ts = 0.1 ms, 200 kg +
+// friction + 50 N: the hybrid SMC (reference-only model, no pose needed)
+// against the task-space ISMC (model at the FK estimate). The loop runs the
+// sensor's FK for both, so the ratio is the controllers' difference within
+// the whole sample. Both in one run, so the ratio is not skewed by load.
+void BM_LegSensorsHybridVsTaskIsmc(benchmark::State& state) {
+  ScenarioSpec spec = embedded_scenario("simulate");
+  spec.simulation.measurement.mode = "legs";
+  spec.cases[0].sample_period = 1e-4;
+  const PreparedScenario prepared = prepare_scenario(spec, "bench");
+  const PreparedCase& c = prepared.cases[0];
+  const ControllerSpec hybrid{"hybrid_sync_smc",
+                              {{"lambda1", 1000}, {"lambda3", 500}, {"k", 1000}, {"psi", 0.05}, {"c", 1}, {"mu", 1}}};
+  ClosedLoopSimulator sim;
+  double wall[2] = {0.0, 0.0};
+  long samples[2] = {0, 0};
+  for (auto _ : state) {
+    for (int i = 0; i < 2; ++i) {
+      auto ctrl = make_controller(i == 0 ? hybrid : *spec.controller, prepared.nominal, {});
+      const SimSummary r = sim.run(c.setup(prepared.nominal), *ctrl, 1);
+      if (!r.ok()) state.SkipWithError(r.reason.c_str());
+      wall[i] += r.wall_seconds;
+      samples[i] += r.samples;
+    }
+  }
+  const double hybrid_us = 1e6 * wall[0] / samples[0], ismc_us = 1e6 * wall[1] / samples[1];
+  state.counters["hybrid_us_per_sample"] = hybrid_us;
+  state.counters["task_ismc_us_per_sample"] = ismc_us;
+  state.counters["hybrid_over_task_ismc"] = hybrid_us / ismc_us;
+  state.counters["fd_eval_ns"] = forward_dynamics_seconds() * 1e9;
+  state.SetLabel("legs, rk4, Ts=0.1ms");
+}
+BENCHMARK(BM_LegSensorsHybridVsTaskIsmc)->Unit(benchmark::kMillisecond)->Iterations(3);
+
 }  // namespace
 
 BENCHMARK_MAIN();
