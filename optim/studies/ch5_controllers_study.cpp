@@ -27,9 +27,10 @@ double translation_mm(const SimSummary& s) {
 
 const char* kTsmc =
     "K of (5.22) with Ψ = 0.05 makes the sampled switching loop unstable in its boundary layer (Ts·K/(Ψ·m) > 2): "
-    "the leg forces chatter at the sample rate with peaks near 1e6 N, and the error is the chatter's amplitude, "
-    "larger with no load (the lighter platform has the larger loop gain) than with 200 kg. The thesis ran the "
-    "fuzzy SMC in Simulink and read the bound off its figures.";
+    "the leg forces chatter at the sample rate with peaks near 1e6 N, and the x and z errors settle to an offset "
+    "that the chattering term leaves (its average is not the force the tracking needs), larger with no load (the "
+    "lighter platform has the larger loop gain) than with 200 kg. The thesis ran the fuzzy SMC in Simulink and "
+    "read the bound off its figures.";
 const char* kJsmc =
     "The thesis gives its joint-space SMC only as 'gains and slope the same as the task-space one'; sptune's is the "
     "hybrid SMC with Λ3 = 0, whose nominal-model feed-forward is exact with no load, so little error is left (with "

@@ -4,6 +4,7 @@
 // the thesis reports for the largest Λ is sustained.
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "lib/config/json_saver.hpp"
 #include "optim/studies/figure_format.hpp"
@@ -69,6 +70,19 @@ double chattering_between(const TraceRecorder& trace, double t0, double t1) {
   return last > first ? tv / (last - first) : 0.0;
 }
 
+// What the figures need of a trace, every sample: t, e_x and the leg forces.
+std::string step_csv(const TraceRecorder& trace) {
+  std::ostringstream o;
+  o.precision(8);
+  o << "t,e_x,f1,f2,f3,f4,f5,f6\n";
+  for (const auto& r : trace.rows()) {
+    o << r.t << ',' << r.ref[0] - r.pose[0];
+    for (int i = 0; i < 6; ++i) o << ',' << r.forces[i];
+    o << '\n';
+  }
+  return o.str();
+}
+
 StudyResult run(const StudyContext& ctx) {
   StudyResult result;
   const ScenarioSpec spec = thesis_scenario("thesis/ch5_step");
@@ -113,7 +127,7 @@ StudyResult run(const StudyContext& ctx) {
                             sig(early, 2), sig(late, 2)});
       const std::string file = "trace-" + std::string(kCases[c]) + "-lambda" +
                                std::to_string(static_cast<int>(kLambdas[l])) + ".csv";
-      ctx.write(result, file, o.trace->csv());
+      ctx.write(result, file, step_csv(*o.trace));
       runs.push_back({{"case", kCases[c]}, {"lambda", kLambdas[l]},
                       {"status", std::string(to_string(o.summary.status))},
                       {"chattering_first_0.1s", early}, {"chattering_last_0.1s", late},
@@ -164,13 +178,13 @@ StudyResult run(const StudyContext& ctx) {
     for (int l = 0; l < 3; ++l)
       fig.series.push_back({ctx.dir / ("trace-" + std::string(kCases[c]) + "-lambda" +
                                        std::to_string(static_cast<int>(kLambdas[l])) + ".csv"),
-                            "1", "($" + std::to_string(trace_column("e_x")) + "*1e3)",
+                            "1", "($2*1e3)",
                             std::string(kCases[c]) + ", Λ = " + sig(kLambdas[l])});
   ctx.render(result, "step-error-x.svg", plot_script(fig));
   PlotSpec forces{"leg force f2 during the step, Λ = 300 (the chattering of 5.1.4.1)", "t (s)", "f2 (kN)", {}};
   for (int c = 0; c < 2; ++c)
     forces.series.push_back({ctx.dir / ("trace-" + std::string(kCases[c]) + "-lambda300.csv"), "1",
-                             "($" + std::to_string(trace_column("f2")) + "*1e-3)", kCases[c]});
+                             "($4*1e-3)", kCases[c]});
   ctx.render(result, "step-force-lambda300.svg", plot_script(forces));
   return result;
 }

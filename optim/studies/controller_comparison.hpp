@@ -31,7 +31,8 @@ struct ControllerComparison {
 };
 
 // Runs every controller on its cases. With `traces`, writes
-// trace-<label>-<case>.csv (about 5000 rows) for each run. `horizon`, when
+// trace-<label>-<case>.csv (about 1000 rows, an odd
+// decimation so that a period-2 chatter shows) for each run. `horizon`, when
 // positive, shortens every case (quick runs).
 ControllerComparison compare_controllers(const StudyContext& context, StudyResult& result,
                                          const PreparedScenario& scenario,

@@ -1,6 +1,7 @@
 #include "optim/studies/reproduction_report.hpp"
 
 #include <cmath>
+#include <set>
 #include <sstream>
 
 #include "lib/config/input_error.hpp"
@@ -98,7 +99,7 @@ std::string reproduction_report(const std::vector<StudyDefinition>& studies, con
       o << "**These results come from a `--quick` run (short horizons, small populations): not the full study.**\n\n";
     if (!s.figures.empty()) {
       o << row({"quantity", "source", "thesis", "sptune", "sptune / thesis", "why they differ"}) << rule(6);
-      std::string previous;  // an explanation repeated on the next row is not printed again
+      std::set<std::string> shown;  // an explanation is printed once per table
       for (const auto& f : s.figures) {
         double v = 0.0;
         const bool has = measured(r.doc, f.id, v);
@@ -106,8 +107,8 @@ std::string reproduction_report(const std::vector<StudyDefinition>& studies, con
         const std::string unit = f.unit.empty() ? "" : " " + f.unit;
         const std::string why = figure_differs(f.thesis, has ? &v : nullptr) ? f.explanation : "";
         o << row({f.quantity, f.source, sig(f.thesis, 4) + unit, has ? sig(v, 3) + unit : "not measured",
-                  std::isfinite(ratio) ? sig(ratio, 2) : "—", !why.empty() && why == previous ? "as above" : why});
-        previous = why;
+                  std::isfinite(ratio) ? sig(ratio, 2) : "—", !why.empty() && shown.count(why) ? "as above" : why});
+        shown.insert(why);
       }
       o << "\n";
     }
