@@ -25,6 +25,7 @@ add_library(sptune_optim
   studies/thesis_presets.cpp
   studies/simulation_batch.cpp
   studies/controller_comparison.cpp
+  studies/percent_error_table.cpp
   studies/reproduction_report.cpp
   studies/study_registry.cpp
   studies/ch5_step_study.cpp

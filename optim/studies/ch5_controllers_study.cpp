@@ -19,12 +19,6 @@ const std::vector<ComparedController> kControllers = {
 };
 const char* kCases[] = {"circle_no_load", "circle_loaded_200kg", "fast_no_load", "fast_loaded_200kg"};
 
-// Largest translational error bound (mm) of a run: max over x, y, z.
-double translation_mm(const SimSummary& s) {
-  const auto& e = s.metrics.max_abs_error;
-  return 1e3 * std::max({e[0], e[1], e[2]});
-}
-
 const char* kTsmc =
     "K of (5.22) with Ψ = 0.05 makes the sampled switching loop unstable in its boundary layer (Ts·K/(Ψ·m) > 2): "
     "the leg forces chatter at the sample rate with peaks near 1e6 N, and the x and z errors settle to an offset "
@@ -39,20 +33,19 @@ const char* kPid = "";
 
 StudyResult run(const StudyContext& ctx) {
   StudyResult result;
-  const ScenarioSpec spec = thesis_scenario("thesis/ch5_controllers");
-  const PreparedScenario scenario = prepare_scenario(spec, thesis_preset_file("thesis/ch5_controllers"));
+  const PreparedScenario scenario = prepared_thesis_scenario("thesis/ch5_controllers");
   const ControllerComparison c = compare_controllers(ctx, result, scenario, kControllers, true, ctx.quick ? 1.0 : 0.0);
-  result.measured["pid.no_load"] = translation_mm(c.run("pid_ga", "circle_no_load").summary);
-  result.measured["jsmc.no_load"] = translation_mm(c.run("jsmc", "circle_no_load").summary);
-  result.measured["tsmc.no_load"] = translation_mm(c.run("tsmc", "circle_no_load").summary);
-  result.measured["tsmc.loaded"] = translation_mm(c.run("tsmc", "circle_loaded_200kg").summary);
+  result.measured["pid.no_load"] = max_translation_error_mm(c.run("pid_ga", "circle_no_load").summary);
+  result.measured["jsmc.no_load"] = max_translation_error_mm(c.run("jsmc", "circle_no_load").summary);
+  result.measured["tsmc.no_load"] = max_translation_error_mm(c.run("tsmc", "circle_no_load").summary);
+  result.measured["tsmc.loaded"] = max_translation_error_mm(c.run("tsmc", "circle_loaded_200kg").summary);
 
   // The ordering TSMC < JSMC < PID, per case.
   std::string ev;
   int ordered = 0;
   for (const char* k : kCases) {
-    const double t = translation_mm(c.run("tsmc", k).summary), j = translation_mm(c.run("jsmc", k).summary),
-                 p = translation_mm(c.run("pid_ga", k).summary);
+    const double t = max_translation_error_mm(c.run("tsmc", k).summary), j = max_translation_error_mm(c.run("jsmc", k).summary),
+                 p = max_translation_error_mm(c.run("pid_ga", k).summary);
     ordered += (t < j && j < p) ? 1 : 0;
     ev += std::string(ev.empty() ? "" : "; ") + k + ": TSMC " + sig(t) + ", JSMC " + sig(j) + ", PID " + sig(p) + " mm";
   }

@@ -9,6 +9,7 @@
 #include "lib/model/leg_kinematics.hpp"
 #include "optim/studies/controller_comparison.hpp"
 #include "optim/studies/figure_format.hpp"
+#include "optim/studies/percent_error_table.hpp"
 #include "optim/studies/study_plot.hpp"
 #include "optim/studies/study_registry.hpp"
 #include "optim/studies/thesis_presets.hpp"
@@ -20,24 +21,6 @@ const std::vector<ComparedController> kControllers = {
     {"pid", "pid_table_5_2", {}},
     {"simple_smc", "joint_smc_simple", {}},
     {"new_smc", "hybrid_sync_smc", {}},
-};
-
-// Tables 5.2 and 5.3, typed once: percent errors, yaw absolute (rad). The
-// PID yaw of Table 5.2 ("1.2 %" beside "yaw is absolute") is ambiguous and
-// left out; pitch is left out because ch5_fast has β ≡ 0.
-struct TableRow {
-  const char* label;
-  const char* case_name;
-  const char* table;
-  double x, y, z, roll, yaw;  // yaw < 0: not compared
-};
-constexpr TableRow kThesis[] = {
-    {"pid", "no_load", "Table 5.2", 4.0, 4.0, 0.4, 1.0, -1},
-    {"simple_smc", "no_load", "Table 5.2", 0.5, 0.5, 0.05, 0.133, 1.2e-3},
-    {"new_smc", "no_load", "Table 5.2", 0.25, 0.25, 0.05, 0.067, 2e-4},
-    {"pid", "loaded_200kg", "Table 5.3", 25.0, 25.0, 2.0, 6.0, 5e-3},
-    {"simple_smc", "loaded_200kg", "Table 5.3", 5.0, 5.0, 0.267, 1.0, 1e-3},
-    {"new_smc", "loaded_200kg", "Table 5.3", 3.5, 4.5, 0.133, 3.0, 5e-4},
 };
 
 const char* kPid =
@@ -52,26 +35,16 @@ const char* kSmcLoaded =
     "presets use Ψ = 0.05) and measured through numerical FK; the feed-forward misses the 200 kg payload, which the "
     "K = 1000 N switching term then carries inside its boundary layer.";
 
-std::string fig_id(const TableRow& r, const char* dof) { return std::string(r.label) + "." + r.case_name + "." + dof; }
-
-std::vector<ThesisFigure> figures() {
-  std::vector<ThesisFigure> out;
-  const char* names[] = {"x", "y", "z", "alpha", "gamma"};
-  const char* shown[] = {"Ex", "Ey", "Ez", "roll (α)", "yaw (γ), absolute"};
-  for (const TableRow& r : kThesis) {
-    const double v[] = {r.x, r.y, r.z, r.roll, r.yaw};
-    const std::string label = r.label;
-    const std::string who = label == "pid" ? "PID" : (label == "simple_smc" ? "simple SMC" : "new SMC");
-    for (int i = 0; i < 5; ++i) {
-      if (v[i] < 0) continue;
-      const std::string why =
-          label == "pid" ? (i >= 2 ? kPid : "") : (std::string(r.case_name) == "no_load" ? kSmcNoLoad : kSmcLoaded);
-      out.push_back({fig_id(r, names[i]), who + ", " + r.case_name + ", " + shown[i], r.table, v[i],
-                     i == 4 ? "rad" : "%", why});
-    }
-  }
-  return out;
-}
+// Tables 5.2 and 5.3, typed once. The PID yaw of Table 5.2 ("1.2 %" beside
+// "yaw is absolute") is ambiguous and left out (-1).
+const std::vector<PercentErrorRow> kThesis = {
+    {"pid", "no_load", "PID", "Table 5.2", 4.0, 4.0, 0.4, 1.0, -1, "", kPid},
+    {"simple_smc", "no_load", "simple SMC", "Table 5.2", 0.5, 0.5, 0.05, 0.133, 1.2e-3, kSmcNoLoad, kSmcNoLoad},
+    {"new_smc", "no_load", "new SMC", "Table 5.2", 0.25, 0.25, 0.05, 0.067, 2e-4, kSmcNoLoad, kSmcNoLoad},
+    {"pid", "loaded_200kg", "PID", "Table 5.3", 25.0, 25.0, 2.0, 6.0, 5e-3, "", kPid},
+    {"simple_smc", "loaded_200kg", "simple SMC", "Table 5.3", 5.0, 5.0, 0.267, 1.0, 1e-3, kSmcLoaded, kSmcLoaded},
+    {"new_smc", "loaded_200kg", "new SMC", "Table 5.3", 3.5, 4.5, 0.133, 3.0, 5e-4, kSmcLoaded, kSmcLoaded},
+};
 
 // Synchronisation errors ε_i = c_i e_i − c_{i+1} e_{i+1} (c = 1, leg 6's
 // neighbour is leg 1) of the leg errors e = q(X_d) − q(X) along a trace.
@@ -99,15 +72,9 @@ double rms_between(const std::vector<std::pair<double, Vec6>>& eps, double t0, d
 
 StudyResult run(const StudyContext& ctx) {
   StudyResult result;
-  const ScenarioSpec spec = thesis_scenario("thesis/ch6_tables");
-  const PreparedScenario scenario = prepare_scenario(spec, thesis_preset_file("thesis/ch6_tables"));
+  const PreparedScenario scenario = prepared_thesis_scenario("thesis/ch6_tables");
   const ControllerComparison c = compare_controllers(ctx, result, scenario, kControllers, true, ctx.quick ? 1.0 : 0.0);
-  const char* names[] = {"x", "y", "z", "alpha", "gamma"};
-  const int dofs[] = {0, 1, 2, 3, 5};
-  for (const TableRow& r : kThesis) {
-    const auto& m = c.run(r.label, r.case_name).summary.metrics;
-    for (int i = 0; i < 5; ++i) result.measured[fig_id(r, names[i])] = m.thesis_error[dofs[i]];
-  }
+  measure_percent_errors(kThesis, c, result);
 
   // Ordering PID > simple SMC > new SMC (max translational percent error), per case.
   const auto trans = [&](const char* label, const char* case_name) {
@@ -195,7 +162,7 @@ StudyDefinition ch5_hybrid_study() {
           "`hybrid_sync_smc` (Λ1 = 1000, Λ3 = 500, K = 1000, c = 1, μ = 1, Ψ = 0.05). Percent errors as Tables "
           "5.2/5.3 (yaw absolute); pitch is not compared (β ≡ 0). The synchronisation error ε_i = e_i − e_{i+1} is "
           "computed from the leg errors of the trace.",
-      .figures = figures(),
+      .figures = percent_error_figures(kThesis),
       .claims = {{"ordering", "5.3.3 text, Tables 5.2-5.3",
                   "The new SMC tracks better than the simple SMC, which tracks better than PID.",
                   "With 200 kg the thesis' order holds. With no load both SMCs track to micrometres (their shared "

@@ -85,8 +85,7 @@ std::string step_csv(const TraceRecorder& trace) {
 
 StudyResult run(const StudyContext& ctx) {
   StudyResult result;
-  const ScenarioSpec spec = thesis_scenario("thesis/ch5_step");
-  const PreparedScenario scenario = prepare_scenario(spec, thesis_preset_file("thesis/ch5_step"));
+  const PreparedScenario scenario = prepared_thesis_scenario("thesis/ch5_step");
   std::vector<SimulationJob> jobs;
   for (int c = 0; c < 2; ++c)
     for (double lambda : kLambdas) {

@@ -19,15 +19,9 @@ const std::vector<ComparedController> kControllers = {
 };
 const char* kCases[] = {"no_load", "loaded_200kg", "no_load_legs", "loaded_200kg_legs"};
 
-double translation_mm(const SimSummary& s) {
-  const auto& e = s.metrics.max_abs_error;
-  return 1e3 * std::max({e[0], e[1], e[2]});
-}
-
 StudyResult run(const StudyContext& ctx) {
   StudyResult result;
-  const ScenarioSpec spec = thesis_scenario("thesis/ch6_joint_vs_task");
-  const PreparedScenario scenario = prepare_scenario(spec, thesis_preset_file("thesis/ch6_joint_vs_task"));
+  const PreparedScenario scenario = prepared_thesis_scenario("thesis/ch6_joint_vs_task");
   const ControllerComparison c = compare_controllers(ctx, result, scenario, kControllers, true, ctx.quick ? 1.0 : 0.0);
 
   std::string ev_track, ev_force;
@@ -36,7 +30,7 @@ StudyResult run(const StudyContext& ctx) {
   for (const char* k : kCases) {
     const SimSummary& j = c.run("jismc", k).summary;
     const SimSummary& t = c.run("tismc", k).summary;
-    const double ej = translation_mm(j), et = translation_mm(t);
+    const double ej = max_translation_error_mm(j), et = max_translation_error_mm(t);
     task_better += et < ej ? 1 : 0;
     worst_um = std::max({worst_um, ej * 1e3, et * 1e3});
     ev_track += std::string(ev_track.empty() ? "" : "; ") + k + ": task " + sig(et) + " mm, joint " + sig(ej) + " mm";

@@ -12,6 +12,7 @@
 #include "lib/config/json_loader.hpp"
 #include "optim/design_report.hpp"
 #include "optim/design_run.hpp"
+#include "optim/studies/controller_comparison.hpp"
 #include "optim/studies/figure_format.hpp"
 #include "optim/studies/simulation_batch.hpp"
 #include "optim/studies/study_plot.hpp"
@@ -173,12 +174,8 @@ StudyResult run(const StudyContext& ctx) {
     }
   ctx.say("simulating " + std::to_string(jobs.size()) + " runs (thesis error bounds, G1 sensitivity)");
   const auto out = run_simulations(jobs, ctx.threads);
-  const auto translation = [](const SimSummary& s) {
-    const auto& e = s.metrics.max_abs_error;
-    return 1e3 * std::max({e[0], e[1], e[2]});
-  };
-  result.measured["error.no_load"] = translation(out[0].summary);
-  result.measured["error.loaded"] = translation(out[1].summary);
+  result.measured["error.no_load"] = max_translation_error_mm(out[0].summary);
+  result.measured["error.loaded"] = max_translation_error_mm(out[1].summary);
 
   StudyTable g1{"G1 sensitivity of the thesis design (K, Kp, Kd, φ of (6.60)-(6.62)), ch5_fast 3 s, worst case over "
                 "no load and 200 kg: RMS error (µm) / chattering (N/s)",

@@ -6,26 +6,12 @@
 
 #include "optim/studies/controller_comparison.hpp"
 #include "optim/studies/figure_format.hpp"
+#include "optim/studies/percent_error_table.hpp"
 #include "optim/studies/study_registry.hpp"
 #include "optim/studies/thesis_presets.hpp"
 
 namespace sptune {
 namespace {
-
-// The thesis' percent errors (yaw absolute, rad), typed once. Pitch is left
-// out: ch5_fast has β ≡ 0, so a percent of its range does not exist.
-struct TableRow {
-  const char* label;   // controller label in this study
-  const char* case_name;
-  const char* table;
-  double x, y, z, roll, yaw;
-};
-constexpr TableRow kThesis[] = {
-    {"pid", "no_load", "Table 6.1", 3.5, 3.65, 2.0, 1.0, 1e-3},
-    {"jismc", "no_load", "Table 6.1", 0.25, 0.25, 0.05, 0.067, 2e-4},
-    {"pid", "loaded_200kg", "Table 6.2", 26.8, 27.7, 21.33, 21.2, 0.007},
-    {"jismc", "loaded_200kg", "Table 6.2", 0.31, 0.31, 0.0978, 0.202, 1.78e-4},
-};
 
 const char* kPidZ =
     "The thesis does not say how it normalises z and the angles (its heave amplitude '400 mm' fits none of its "
@@ -36,26 +22,13 @@ const char* kIsmc =
     "numerical FK and differentiated rates in Simulink. The sampled ISMC with φ = 0.01 keeps the errors far smaller "
     "here, at the price of leg-force chattering (see the chattering column).";
 
-std::string fig_id(const TableRow& r, const char* dof) {
-  return std::string(r.label) + "." + r.case_name + "." + dof;
-}
-
-std::vector<ThesisFigure> figures() {
-  std::vector<ThesisFigure> out;
-  const char* names[] = {"x", "y", "z", "alpha", "gamma"};
-  const char* shown[] = {"Ex", "Ey", "Ez", "roll (α)", "yaw (γ), absolute"};
-  for (const TableRow& r : kThesis) {
-    const double v[] = {r.x, r.y, r.z, r.roll, r.yaw};
-    const std::string who = std::string(r.label) == "pid" ? "PID" : "joint ISMC";
-    for (int i = 0; i < 5; ++i) {
-      const bool pid = std::string(r.label) == "pid";
-      std::string why = pid ? (i >= 2 ? kPidZ : "") : kIsmc;
-      out.push_back({fig_id(r, names[i]), who + ", " + r.case_name + ", " + shown[i], r.table, v[i],
-                     i == 4 ? "rad" : "%", why});
-    }
-  }
-  return out;
-}
+// The thesis' percent errors, typed once.
+const std::vector<PercentErrorRow> kThesis = {
+    {"pid", "no_load", "PID", "Table 6.1", 3.5, 3.65, 2.0, 1.0, 1e-3, "", kPidZ},
+    {"jismc", "no_load", "joint ISMC", "Table 6.1", 0.25, 0.25, 0.05, 0.067, 2e-4, kIsmc, kIsmc},
+    {"pid", "loaded_200kg", "PID", "Table 6.2", 26.8, 27.7, 21.33, 21.2, 0.007, "", kPidZ},
+    {"jismc", "loaded_200kg", "joint ISMC", "Table 6.2", 0.31, 0.31, 0.0978, 0.202, 1.78e-4, kIsmc, kIsmc},
+};
 
 const std::vector<ComparedController> kControllers = {
     {"pid", "pid_table_6_1", {"no_load"}},
@@ -69,15 +42,9 @@ const std::vector<ComparedController> kControllers = {
 
 StudyResult run(const StudyContext& ctx) {
   StudyResult result;
-  const ScenarioSpec spec = thesis_scenario("thesis/ch6_tables");
-  const PreparedScenario scenario = prepare_scenario(spec, thesis_preset_file("thesis/ch6_tables"));
+  const PreparedScenario scenario = prepared_thesis_scenario("thesis/ch6_tables");
   const ControllerComparison c = compare_controllers(ctx, result, scenario, kControllers, false, ctx.quick ? 1.0 : 0.0);
-  const char* names[] = {"x", "y", "z", "alpha", "gamma"};
-  const int dofs[] = {0, 1, 2, 3, 5};
-  for (const TableRow& r : kThesis) {
-    const auto& m = c.run(r.label, r.case_name).summary.metrics;
-    for (int i = 0; i < 5; ++i) result.measured[fig_id(r, names[i])] = m.thesis_error[dofs[i]];
-  }
+  measure_percent_errors(kThesis, c, result);
   // Claims of 6.4's text.
   const auto ex = [&](const char* label, const char* case_name) {
     return c.run(label, case_name).summary.metrics.thesis_error[0];
@@ -111,7 +78,7 @@ StudyDefinition ch6_tables_study() {
           "seed 1. Presets: PID `pid_table_6_1` (Kd 5e3) no load and `pid_table_5_2` (Kd 1e4) loaded, as the tables "
           "give them; joint ISMC `joint_ismc` (Gs1 500) and `joint_ismc_loaded` (Gs1 1000). Pitch is not compared: "
           "ch5_fast has β ≡ 0.",
-      .figures = figures(),
+      .figures = percent_error_figures(kThesis),
       .claims = {{"ismc_15x_pid", "6.4 text",
                   "No-load tracking error improves by more than 15 times with the ISMC compared with PID.",
                   "The ISMC is far better than 15x here for the reason given for its errors above."},

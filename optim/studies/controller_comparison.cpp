@@ -65,6 +65,11 @@ nlohmann::json comparison_details(const ControllerComparison& c) {
   return runs;
 }
 
+double max_translation_error_mm(const SimSummary& s) {
+  const auto& e = s.metrics.max_abs_error;
+  return 1e3 * std::max({e[0], e[1], e[2]});
+}
+
 StudyTable max_error_table(const ControllerComparison& c, const std::string& title) {
   StudyTable t{title,
                {"controller", "case", "status", "x (mm)", "y (mm)", "z (mm)", "α (mrad)", "β (mrad)", "γ (mrad)",

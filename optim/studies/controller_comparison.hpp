@@ -42,6 +42,10 @@ ControllerComparison compare_controllers(const StudyContext& context, StudyResul
 // Per run: status and the metrics that the tables use, for study.json.
 nlohmann::json comparison_details(const ControllerComparison& c);
 
+// The largest translational error of a run, max over x, y, z of max |e| after
+// the settling window, in mm: what the thesis' "bounded within ±x mm" means.
+double max_translation_error_mm(const SimSummary& s);
+
 // Max |e| after the settling window per DOF (mm, mrad), peak force and
 // chattering: one row per run.
 StudyTable max_error_table(const ControllerComparison& c, const std::string& title);

@@ -8,6 +8,10 @@ namespace sptune {
 
 ScenarioSpec thesis_scenario(const std::string& name) { return embedded_scenario(name); }
 
+PreparedScenario prepared_thesis_scenario(const std::string& name) {
+  return prepare_scenario(thesis_scenario(name), thesis_preset_file(name));
+}
+
 ControllerSpec thesis_controller(const std::string& name) {
   const std::string key = "thesis/controllers/" + name;
   const std::string source = embedded_scenario_source(key);
