@@ -19,8 +19,8 @@ struct ControllerInput {
   double t = 0.0;
   double ts = 0.0;               // sample period
   Reference ref;                 // task-space reference
-  Vec6 pose = Vec6::Zero();      // measured or estimated pose
-  Vec6 rate = Vec6::Zero();      // its Euler-rate velocity
+  Vec6 pose = Vec6::Zero();      // measured or estimated pose (NaN when not used)
+  Vec6 rate = Vec6::Zero();      // its Euler-rate velocity (NaN when not used)
   Vec6 legs = Vec6::Zero();      // measured leg lengths
   Vec6 leg_rates = Vec6::Zero(); // their rates
   Vec6 legs_ref = Vec6::Zero();  // q_d = q(X_d)
@@ -44,6 +44,10 @@ class Controller {
   // Whether compute() reads the joint-space reference (legs_ref, ...); the
   // loop skips its inverse kinematics for controllers that do not.
   virtual bool uses_joint_reference() const { return true; }
+  // Whether compute() reads the pose and rate; for controllers that do not,
+  // the loop skips forward kinematics in `legs` mode and passes NaN instead,
+  // so a controller that reads them anyway fails at once.
+  virtual bool uses_measured_pose() const { return true; }
 
   // Called at the first sample, before compute(); resets internal state.
   ControlStatus reset(const ControllerInput& in);

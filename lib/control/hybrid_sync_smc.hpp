@@ -63,6 +63,7 @@ class HybridSyncSmc final : public Controller {
   static constexpr std::string_view kType = "hybrid_sync_smc";
   HybridSyncSmc(const Params& p, const Platform& nominal);
   std::string_view type() const override { return kType; }
+  bool uses_measured_pose() const override { return false; }  // leg errors only
 
  private:
   void do_reset(const ControllerInput&) override { sync_integral_.setZero(); }

@@ -29,6 +29,7 @@ class IndependentPid final : public Controller {
   static constexpr std::string_view kType = "pid";
   IndependentPid(const Params& p, const Platform&) : p_(p) {}
   std::string_view type() const override { return kType; }
+  bool uses_measured_pose() const override { return false; }  // leg errors only
 
  private:
   void do_reset(const ControllerInput&) override { integral_.setZero(); }

@@ -77,7 +77,7 @@ SimSummary ClosedLoopSimulator::run(const SimulationSetup& setup, Controller& co
   // Independent streams for the disturbance and the sensor noise.
   std::uint64_t s = seed;
   DisturbanceSequence disturbance(setup.disturbance_max, RandomStream::splitmix64(s));
-  LegSensor sensor(opt.measurement, *setup.geometry, ts, RandomStream::splitmix64(s));
+  LegSensor sensor(opt.measurement, *setup.geometry, ts, RandomStream::splitmix64(s), controller.uses_measured_pose());
   Backlash backlash(setup.backlash_width);
   MetricsAccumulator metrics(opt.metrics);
   metrics.reset(setup.geometry->home_pose(), ts);

@@ -2,7 +2,9 @@
 // What the controller measures (SPEC section 4): in `ideal` mode the true
 // pose and rate; in `legs` mode leg lengths (+ seeded noise, quantisation),
 // forward kinematics warm-started from the previous estimate, and filtered
-// differences for the rates. One per simulation.
+// differences for the rates. One per simulation. For a controller that does
+// not read the pose (Controller::uses_measured_pose) no pose is estimated:
+// pose and rate are NaN, the legs are measured exactly as otherwise.
 #include <cstdint>
 #include <string>
 
@@ -15,7 +17,8 @@ namespace sptune {
 
 class LegSensor {
  public:
-  LegSensor(const MeasurementSpec& spec, const Platform& geometry, double sample_period, std::uint64_t seed);
+  LegSensor(const MeasurementSpec& spec, const Platform& geometry, double sample_period, std::uint64_t seed,
+            bool estimate_pose = true);
 
   // Fills pose, rate, legs, leg_rates of `in` from the true state. Returns
   // false when forward kinematics fails; `error()` says why.
@@ -30,6 +33,7 @@ class LegSensor {
   const Platform& geometry_;
   double ts_;
   bool ideal_;
+  bool estimate_pose_;
   RandomStream rng_;
   FkOptions fk_options_;
   LegKinematics k_;

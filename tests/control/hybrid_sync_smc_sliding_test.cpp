@@ -28,6 +28,7 @@ class ErrorRecorder final : public Controller {
   ErrorRecorder(Controller& inner, LegErrors& log) : inner_(inner), log_(log) {}
   std::string_view type() const override { return inner_.type(); }
   bool uses_joint_reference() const override { return inner_.uses_joint_reference(); }
+  bool uses_measured_pose() const override { return inner_.uses_measured_pose(); }
 
  private:
   void do_reset(const ControllerInput& in) override { inner_.reset(in); }
