@@ -1,5 +1,6 @@
-// The per-sample calls of the metrics, the trace recorder and a controller
-// must not touch the heap (STYLE §2): this binary counts every operator new.
+// The per-sample calls of the metrics, the trace recorder, the leg sensor and
+// a controller must not touch the heap (STYLE §2): this binary counts every
+// operator new.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -10,6 +11,7 @@
 #include "lib/model/leg_kinematics.hpp"
 #include "lib/model/platform.hpp"
 #include "lib/scenario/scenario_file.hpp"
+#include "lib/sim/leg_sensor.hpp"
 #include "lib/sim/metrics_accumulator.hpp"
 #include "lib/sim/trace_recorder.hpp"
 
@@ -90,6 +92,39 @@ TEST(NoAllocation, HybridSyncSmcCompute) {
     ASSERT_EQ(c->compute(in, out), ControlStatus::ok);
   }
   EXPECT_EQ(g_allocations.load() - before, 0);
+}
+
+TEST(NoAllocation, LegSensorsWithAndWithoutPoseEstimate) {
+  // `legs` mode with noise, quantisation and filtered rates: the FK estimate
+  // for a task-space law, leg lengths alone for the hybrid SMC (no FK).
+  const Platform nominal = Platform::from_spec(default_scenario().platform);
+  const MeasurementSpec spec{.mode = "legs", .noise_std = 2e-6, .quantum = 1e-6, .derivative_filter = 2e-3};
+  const ControllerSpec specs[] = {
+      {"hybrid_sync_smc", {{"lambda1", 1000}, {"lambda3", 500}, {"k", 1000}, {"mu", 2}}},
+      {"task_ismc", {{"g1", 100}, {"k", 1000}, {"kp", 4e4}, {"kd", 200}}}};
+  for (const ControllerSpec& cs : specs) {
+    auto c = make_controller(cs, nominal, {});
+    LegSensor sensor(spec, nominal, 1e-3, 3, c->uses_measured_pose());
+    ControllerInput in;
+    in.ts = 1e-3;
+    ControllerOutput out;
+    Vec6 pose = nominal.home_pose(), rate = Vec6::Zero();
+
+    const long before = g_allocations.load();
+    for (int k = 0; k < 100; ++k) {
+      in.t = k * in.ts;
+      rate(kX) = 0.01 * std::cos(in.t);
+      pose(kX) = 0.01 * std::sin(in.t);
+      in.ref.pose = pose;
+      in.ref.rate = rate;
+      in.legs_ref = leg_lengths(nominal, in.ref.pose);
+      ASSERT_TRUE(sensor.measure(pose, rate, k == 0, in)) << sensor.error();
+      if (k == 0) ASSERT_EQ(c->reset(in), ControlStatus::ok);
+      ASSERT_EQ(c->compute(in, out), ControlStatus::ok) << cs.type;
+    }
+    EXPECT_EQ(g_allocations.load() - before, 0) << cs.type;
+    EXPECT_EQ(sensor.fk_iterations() > 0, c->uses_measured_pose()) << cs.type;
+  }
 }
 
 }  // namespace
