@@ -66,9 +66,9 @@ BENCHMARK(BM_Ch5FastTaskIsmc)
 
 // Leg sensors only (`legs` mode), 5 s ch5_fast at Ts = 0.1 ms, 200 kg +
 // friction + 50 N: the hybrid SMC (reference-only model, no pose needed)
-// against the task-space ISMC (model at the FK estimate). The loop runs the
-// sensor's FK for both, so the ratio is the controllers' difference within
-// the whole sample. Both in one run, so the ratio is not skewed by load.
+// against the task-space ISMC (model at the FK estimate). The sensor runs FK
+// only for the ISMC (uses_measured_pose), so the ratio is the FK saved against
+// the hybrid law's extra work. Both in one run, so load does not skew it.
 void BM_LegSensorsHybridVsTaskIsmc(benchmark::State& state) {
   ScenarioSpec spec = embedded_scenario("simulate");
   spec.simulation.measurement.mode = "legs";
