@@ -21,7 +21,7 @@ namespace {
 struct ReproduceArgs {
   std::vector<std::string> studies;
   std::string out;
-  bool quick = false, list = false, report_only = false;
+  bool quick = false, list = false, report_only = false, no_plots = false;
   int threads = 0;
   std::uint64_t seed = 1;
 };
@@ -73,8 +73,8 @@ void run_reproduce(const ReproduceArgs& a, GlobalOptions& global) {
     write_report(root, global.quiet);
     return;
   }
-  const bool plots = gnuplot_available();
-  if (!plots && !global.quiet)
+  const bool plots = !a.no_plots && gnuplot_available();
+  if (!a.no_plots && !plots && !global.quiet)
     std::cerr << "sptune: note: gnuplot not found, no SVG plots (apt-get install gnuplot-nox)\n";
   const auto t_all = std::chrono::steady_clock::now();
   for (const StudyDefinition* s : chosen) {
@@ -122,6 +122,7 @@ void add_reproduce_command(CLI::App& app, GlobalOptions& global) {
   cmd->add_option("-t,--threads", a->threads, "worker threads (0 = all cores); results do not depend on it")
       ->check(CLI::Range(0, 1024));
   cmd->add_option("--seed", a->seed, "seed of every study's disturbances and GA runs");
+  cmd->add_flag("--no-plots", a->no_plots, "write no SVG plots (the records and traces are the same)");
   cmd->add_flag("--report", a->report_only, "only regenerate REPRODUCTION.md from the study.json files in --out");
   cmd->callback([a, &global] { run_reproduce(*a, global); });
 }

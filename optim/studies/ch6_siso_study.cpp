@@ -42,6 +42,7 @@ StudyResult run(const StudyContext& ctx) {
                    {}};
   std::map<std::string, LmiComparison> runs;
   for (const Variant& v : kVariants) {
+    if (ctx.quick && std::string(v.folder) != "default") continue;  // one setting is enough to check the path
     LmiComparisonOptions o;
     o.seed = ctx.seed;
     o.threads = ctx.threads;

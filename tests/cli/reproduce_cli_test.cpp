@@ -53,25 +53,23 @@ TEST_F(ReproduceCli, QuickRunOfEveryStudyWritesItsRecordAndTheReport) {
   EXPECT_NE(report.find("--quick"), std::string::npos);  // a quick run says so
 }
 
-// Same seed => byte-identical study.json, for 1 and 2 threads; a GA study and
-// a simulation study.
+// Same seed => byte-identical study.json, for 1 and 2 threads and for two
+// runs; a simulation study and a GA study (no plots: not what is compared).
 TEST_F(ReproduceCli, StudyRecordIsTheSameForAnyRunAndThreadCount) {
-  for (const char* s : {"ch5-step", "ch6-moga"}) {
-    const auto a = run_sptune(std::string("-q reproduce ") + s + " --quick --threads 1 --out " + (dir_ / "a").string());
-    const auto b = run_sptune(std::string("-q reproduce ") + s + " --quick --threads 2 --out " + (dir_ / "b").string());
-    const auto c = run_sptune(std::string("-q reproduce ") + s + " --quick --threads 2 --out " + (dir_ / "c").string());
-    ASSERT_EQ(a.exit_status, 0) << a.err;
-    ASSERT_EQ(b.exit_status, 0) << b.err;
-    ASSERT_EQ(c.exit_status, 0) << c.err;
-    const std::string ja = slurp(dir_ / "a" / s / "study.json");
-    EXPECT_FALSE(ja.empty());
-    EXPECT_EQ(ja, slurp(dir_ / "b" / s / "study.json")) << s;
-    EXPECT_EQ(ja, slurp(dir_ / "c" / s / "study.json")) << s;
-  }
-  // Another seed changes the disturbances and the GA: the comparison can fail.
-  const auto d = run_sptune("-q reproduce ch6-moga --quick --seed 7 --out " + (dir_ / "d").string());
-  ASSERT_EQ(d.exit_status, 0) << d.err;
-  EXPECT_NE(slurp(dir_ / "a" / "ch6-moga" / "study.json"), slurp(dir_ / "d" / "ch6-moga" / "study.json"));
+  const auto run = [&](const std::string& study, const std::string& args, const std::string& out) {
+    const auto r = run_sptune("-q reproduce " + study + " --quick --no-plots " + args + " --out " + (dir_ / out).string());
+    EXPECT_EQ(r.exit_status, 0) << r.err;
+    return slurp(dir_ / out / study / "study.json");
+  };
+  const std::string a = run("ch6-tables", "--threads 1", "a");
+  EXPECT_FALSE(a.empty());
+  EXPECT_EQ(a, run("ch6-tables", "--threads 2", "b"));
+  EXPECT_EQ(a, run("ch6-tables", "--threads 2", "c"));
+  // Another seed changes the disturbance of the loaded case: the comparison can fail.
+  EXPECT_NE(a, run("ch6-tables", "--seed 7", "d"));
+  const std::string g = run("ch6-moga", "--threads 1", "e");
+  EXPECT_FALSE(g.empty());
+  EXPECT_EQ(g, run("ch6-moga", "--threads 2", "f"));
 }
 
 TEST_F(ReproduceCli, UnknownStudyIsRefusedWithASuggestionBeforeAnythingRuns) {
