@@ -89,10 +89,7 @@ StudyResult run(const StudyContext& ctx) {
     ctx.render(result, std::string("error-") + dofs[i] + "-loaded.svg", plot_script(p));
   }
   PlotSpec forces{"TSMC leg forces, no load (thesis Fig. 5.8)", "t (s)", "kN", {}};
-  for (int leg = 1; leg <= 6; ++leg)
-    forces.series.push_back({ctx.dir / c.run("tsmc", "circle_no_load").trace_file, "1",
-                             "($" + std::to_string(trace_column("f" + std::to_string(leg))) + "*1e-3)",
-                             "f" + std::to_string(leg)});
+  forces.series = leg_force_series(ctx.dir / c.run("tsmc", "circle_no_load").trace_file);
   ctx.render(result, "forces-tsmc-no_load.svg", plot_script(forces));
   return result;
 }

@@ -133,10 +133,7 @@ StudyResult run(const StudyContext& ctx) {
   ctx.render(result, "sync-error-loaded_200kg.svg", plot_script(sync));
   for (const auto& cc : kControllers) {
     PlotSpec f{"leg forces, " + cc.label + ", 200 kg + friction (thesis Figs. 5.29-5.34)", "t (s)", "kN", {}};
-    for (int leg = 1; leg <= 6; ++leg)
-      f.series.push_back({ctx.dir / c.run(cc.label, "loaded_200kg").trace_file, "1",
-                          "($" + std::to_string(trace_column("f" + std::to_string(leg))) + "*1e-3)",
-                          "f" + std::to_string(leg)});
+    f.series = leg_force_series(ctx.dir / c.run(cc.label, "loaded_200kg").trace_file);
     ctx.render(result, "forces-" + cc.label + "-loaded_200kg.svg", plot_script(f));
   }
   PlotSpec ex{"tracking error x, 200 kg + friction (thesis Fig. 5.23)", "t (s)", "mm", {}};

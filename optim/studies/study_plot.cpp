@@ -32,6 +32,14 @@ std::string plot_script(const PlotSpec& spec) {
   return s + "\n";
 }
 
+std::vector<PlotSeries> leg_force_series(const std::filesystem::path& trace_csv) {
+  std::vector<PlotSeries> out;
+  for (int leg = 1; leg <= 6; ++leg)
+    out.push_back({trace_csv, "1", "($" + std::to_string(trace_column("f" + std::to_string(leg))) + "*1e-3)",
+                   "f" + std::to_string(leg)});
+  return out;
+}
+
 int trace_column(const std::string& name) {
   static const std::array<std::string, 6> dofs = {"x", "y", "z", "alpha", "beta", "gamma"};
   const auto block = [&](const std::string& prefix, const std::string& suffix, int first) {

@@ -24,6 +24,9 @@ struct PlotSpec {
 
 std::string plot_script(const PlotSpec& spec);
 
+// The six leg forces of a TraceRecorder CSV, in kN.
+std::vector<PlotSeries> leg_force_series(const std::filesystem::path& trace_csv);
+
 // The column of a TraceRecorder CSV: "e_x" -> 14 (t, 6 ref, 6 pose, 6 e, 6 f, 6 s).
 int trace_column(const std::string& name);
 
