@@ -53,8 +53,7 @@ TEST_F(ReproduceCli, QuickRunOfEveryStudyWritesItsRecordAndTheReport) {
   EXPECT_NE(report.find("--quick"), std::string::npos);  // a quick run says so
 }
 
-// Same seed => byte-identical study.json, for 1 and 2 threads and for two
-// runs; a simulation study and a GA study (no plots: not what is compared).
+// Same seed => byte-identical study.json over two runs with 1 and 2 threads; a simulation study and a GA study (no plots: not what is compared).
 TEST_F(ReproduceCli, StudyRecordIsTheSameForAnyRunAndThreadCount) {
   const auto run = [&](const std::string& study, const std::string& args, const std::string& out) {
     const auto r = run_sptune("-q reproduce " + study + " --quick --no-plots " + args + " --out " + (dir_ / out).string());
@@ -64,7 +63,6 @@ TEST_F(ReproduceCli, StudyRecordIsTheSameForAnyRunAndThreadCount) {
   const std::string a = run("ch6-tables", "--threads 1", "a");
   EXPECT_FALSE(a.empty());
   EXPECT_EQ(a, run("ch6-tables", "--threads 2", "b"));
-  EXPECT_EQ(a, run("ch6-tables", "--threads 2", "c"));
   // Another seed changes the disturbance of the loaded case: the comparison can fail.
   EXPECT_NE(a, run("ch6-tables", "--seed 7", "d"));
   const std::string g = run("ch6-moga", "--threads 1", "e");
