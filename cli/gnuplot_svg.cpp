@@ -12,7 +12,7 @@ namespace sptune::cli {
 
 TraceOptions plot_trace_options(double horizon, double sample_period) {
   TraceOptions t;
-  t.decimation = static_cast<int>(std::max<long>(1, std::lround(horizon / sample_period) / 5000)) | 1;
+  t.decimation = odd_decimation(std::lround(horizon / sample_period), 5000);
   return t;
 }
 

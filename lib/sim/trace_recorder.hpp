@@ -2,6 +2,7 @@
 // Keeps every N-th control sample of a simulation for plots and inspection,
 // and writes them as CSV (SI units, full precision, atomically). The metrics
 // never need it: they are computed on the fly (metrics_accumulator.hpp).
+#include <algorithm>
 #include <cstddef>
 #include <filesystem>
 #include <string>
@@ -25,6 +26,13 @@ struct TraceOptions {
   void check(const FieldChecker& c) const;
   void validate() const;
 };
+
+// Every how many samples to keep about `rows` of `samples`: odd, so that a
+// period-2 chatter of the sampled loop shows in the trace instead of being
+// aliased away.
+inline int odd_decimation(long samples, long rows) {
+  return static_cast<int>(std::max<long>(1, samples / rows) | 1);
+}
 
 class TraceRecorder {
  public:

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "lib/config/csv_field.hpp"
+#include "lib/sim/trace_recorder.hpp"
 
 namespace sptune {
 
@@ -11,8 +12,7 @@ std::string lmi_trace_file(const ComparedDesign& d) { return "trace_" + d.name +
 
 std::string lmi_trace_csv(const ComparedDesign& d) {
   const std::size_t n = d.trace.t.size();
-  std::size_t step = std::max<std::size_t>(1, n / 2000);  // about 2000 rows: plots stay light
-  if (step % 2 == 0) ++step;  // odd, so a period-2 chatter is not aliased away
+  const auto step = static_cast<std::size_t>(odd_decimation(static_cast<long>(n), 2000));  // plots stay light
   std::ostringstream o;
   o.precision(8);
   o << csv_line({"t", "x1", "x2", "x3", "s", "u"});  // numbers only below: never quoted

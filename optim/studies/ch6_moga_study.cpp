@@ -8,6 +8,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "ga/dominance.hpp"
 #include "lib/config/csv_field.hpp"
 #include "lib/config/json_loader.hpp"
 #include "optim/design_report.hpp"
@@ -42,15 +43,6 @@ struct DesignOutcome {
   std::size_t evaluations = 0;
   std::vector<std::string> labels;
 };
-
-bool dominates(const std::vector<double>& a, const std::vector<double>& b) {
-  bool strictly = false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    if (a[i] > b[i]) return false;
-    strictly = strictly || a[i] < b[i];
-  }
-  return strictly;
-}
 
 DesignOutcome run_design_problem(const StudyContext& ctx, StudyResult& result, const std::string& preset,
                                  const std::string& folder, double quick_horizon) {
@@ -91,7 +83,7 @@ DesignOutcome run_design_problem(const StudyContext& ctx, StudyResult& result, c
     out.chosen = r.chosen_result.objectives;
     out.chosen_params = r.chosen_result.params;
   }
-  for (const auto& f : out.front) out.dominating += dominates(f, out.thesis_point) ? 1 : 0;
+  for (const auto& f : out.front) out.dominating += ga::pareto_dominates(f, out.thesis_point) ? 1 : 0;
 
   // The front and the thesis' point, in objective space.
   std::ostringstream front, point;

@@ -32,7 +32,7 @@ ControllerComparison compare_controllers(const StudyContext& context, StudyResul
       if (traces) {
         const double h = horizon > 0 ? std::min(horizon, pc.options.horizon) : pc.options.horizon;
         TraceOptions t;
-        t.decimation = static_cast<int>(std::max<long>(1, std::lround(h / pc.options.sample_period) / 1000)) | 1;
+        t.decimation = odd_decimation(std::lround(h / pc.options.sample_period), 1000);
         j.trace = t;
       }
       jobs.push_back(std::move(j));
