@@ -27,6 +27,8 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(CLI11 REQUIRED)
 find_package(SLICOT REQUIRED)  # Riccati equations (LQR)
 find_package(SDPA REQUIRED)    # semidefinite programs (LMI designs)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(fuzzylite REQUIRED IMPORTED_TARGET fuzzylite)  # fuzzy inference, .fis/.fll
 
 if(SPTUNE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

@@ -11,8 +11,11 @@ set(SPTUNE_EMBEDDED_SCENARIOS
 # Every thesis preset too, named by its path ("thesis/ch5_fast_cases",
 # "thesis/controllers/task_smc"): the studies of `sptune reproduce` run from
 # any folder with the scenarios they were committed with.
+# Fuzzy systems (.fis, .fll) keep their extension in the name; controller
+# files refer to them by path relative to themselves.
 file(GLOB_RECURSE SPTUNE_THESIS_FILES RELATIVE ${PROJECT_SOURCE_DIR}/scenarios CONFIGURE_DEPENDS
-     ${PROJECT_SOURCE_DIR}/scenarios/thesis/*.json)
+     ${PROJECT_SOURCE_DIR}/scenarios/thesis/*.json ${PROJECT_SOURCE_DIR}/scenarios/thesis/*.fis
+     ${PROJECT_SOURCE_DIR}/scenarios/thesis/*.fll)
 list(SORT SPTUNE_THESIS_FILES)
 foreach(file IN LISTS SPTUNE_THESIS_FILES)
   string(REGEX REPLACE "\\.json$" "" key "${file}")
@@ -41,6 +44,11 @@ add_library(sptune_core
   config/json_loader.cpp
   config/atomic_file.cpp
   config/csv_field.cpp
+  fuzzy/fuzzy_text_check.cpp
+  fuzzy/fuzzy_system.cpp
+  fuzzy/compiled_fuzzy.cpp
+  fuzzy/fuzzy_system_spec.cpp
+  fuzzy/fuzzy_tuning.cpp
   model/rotation.cpp
   model/platform_spec.cpp
   model/platform.cpp
@@ -64,7 +72,8 @@ target_include_directories(sptune_core PUBLIC
   $<BUILD_INTERFACE:${SPTUNE_INCLUDE_ROOT}>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sptune>)
-target_link_libraries(sptune_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE SUNDIALS::cvode_shared)
+target_link_libraries(sptune_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PkgConfig::fuzzylite
+                                  PRIVATE SUNDIALS::cvode_shared)
 sptune_warnings(sptune_core)
 install(TARGETS sptune_core EXPORT sptuneTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -35,6 +35,9 @@ add_library(sptune_optim
   studies/ch6_siso_study.cpp
   studies/ch6_moga_study.cpp
   studies/ch6_joint_vs_task_study.cpp
+  studies/ch4_fuzzy_pid_study.cpp
+  studies/ch5_fsmc_study.cpp
+  studies/study_design.cpp
 )
 add_library(sptune::optim ALIAS sptune_optim)
 set_target_properties(sptune_optim PROPERTIES EXPORT_NAME optim)

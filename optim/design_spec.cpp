@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "lib/config/name_choice.hpp"
+#include "lib/fuzzy/fuzzy_system_spec.hpp"
 #include "optim/objective_catalogue.hpp"
 
 namespace sptune {
@@ -36,6 +37,8 @@ void ConstraintSpec::check(const FieldChecker& c) const {
     c.fail("limit", "max_peak_force needs \"limit\"");
   }
 }
+
+void DesignSpec::resolve(const FieldChecker& c) { inline_fuzzy_files(params, c.path().key("params")); }
 
 void DesignSpec::check(const FieldChecker& c) const {
   if (search.empty()) c.fail("search", "search at least one parameter");

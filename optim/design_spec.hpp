@@ -22,6 +22,7 @@ struct GainRange {
   double upper = 0.0;
   bool log = false;
   bool per_axis = false;
+  bool symmetric = false;  // breakpoints: mirror the lower half of the universe
 
   template <class V>
   void visit_fields(V& v) {
@@ -30,6 +31,9 @@ struct GainRange {
     v.field("log", log, {.description = "search ln(gain): for gains spanning decades", .required = false});
     v.field("per_axis", per_axis,
             {.description = "six independent genes (one per axis or leg) instead of one shared", .required = false});
+    v.field("symmetric", symmetric,
+            {.description = "fuzzy breakpoints: search the upper half, mirror the lower (keeps an odd system odd)",
+             .required = false});
   }
   void check(const FieldChecker& c) const;
 };
@@ -134,6 +138,8 @@ struct DesignSpec {
             {.description = "hypervolume reference point (default: twice the base design's objectives)"});
   }
   void check(const FieldChecker& c) const;
+  // Fuzzy system files in `params` are read now, relative to the scenario.
+  void resolve(const FieldChecker& c);
 };
 
 }  // namespace sptune

@@ -1,62 +1,147 @@
 #include "optim/gain_layout.hpp"
 
+#include <cmath>
+
+#include "lib/config/input_error.hpp"
+#include "lib/fuzzy/fuzzy_system_spec.hpp"
+
 namespace sptune {
+namespace {
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() > suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+}  // namespace
 
 GainLayout::GainLayout(const DesignSpec& spec) : base_(spec.params) {
-  for (const auto& [param, range] : spec.search) {
-    entries_.push_back({param, genes_.size(), range.per_axis});
-    const ga::Gene gene{range.lower, range.upper, range.log ? ga::GeneKind::log : ga::GeneKind::real};
-    const int count = range.per_axis ? 6 : 1;
-    for (int i = 0; i < count; ++i) {
-      genes_.push_back(gene);
-      names_.push_back(range.per_axis ? param + "[" + std::to_string(i) + "]" : param);
+  const JsonPath search_at{"", "/design/search"};
+  auto fuzzy_system = [&](const std::string& param, const std::string& key) {
+    if (const auto it = fuzzy_base_.find(param); it != fuzzy_base_.end()) return it->second;
+    const auto p = base_.find(param);
+    if (p == base_.end() || !p->is_object())
+      throw InputError(search_at.key(key).where(), "\"" + key + "\" searches the fuzzy system in parameter \"" + param +
+                                                      "\", but the design's params give none there");
+    const auto s = load_from_json<FuzzySystemSpec>(*p, JsonPath{"", "/design/params/" + param});
+    fuzzy_base_[param] = s.system;
+    return s.system;
+  };
+  for (const auto& [key, range] : spec.search) {
+    Entry e;
+    e.first = genes_.size();
+    const std::string where = search_at.key(key).where();
+    if (ends_with(key, ".rules")) {
+      e.kind = Kind::rules;
+      e.param = key.substr(0, key.size() - 6);
+      if (range.log || range.per_axis || range.symmetric)
+        throw InputError(where, "rule conclusions are integer genes: log, per_axis and symmetric do not apply");
+      e.rules = std::make_shared<const FuzzyRuleConclusions>(*fuzzy_system(e.param, key), where);
+      e.count = e.rules->count();
+      for (std::size_t i = 0; i < e.count; ++i) {
+        const double hi = std::min(range.upper, static_cast<double>(e.rules->term_counts()[i] - 1));
+        const double lo = std::max(range.lower, 0.0);
+        if (!(std::ceil(lo) <= std::floor(hi)))
+          throw InputError(where, "no output term index lies in [" + nlohmann::json(range.lower).dump() + ", " +
+                                      nlohmann::json(range.upper).dump() + "] (terms are numbered from 0)");
+        genes_.push_back({lo, hi, ga::GeneKind::integer});
+        names_.push_back(key + "[" + std::to_string(i) + "]");
+      }
+    } else if (ends_with(key, ".breakpoints")) {
+      e.kind = Kind::breakpoints;
+      const std::string head = key.substr(0, key.size() - 12);
+      const auto dot = head.rfind('.');
+      if (dot == std::string::npos || dot == 0 || dot + 1 == head.size())
+        throw InputError(where, "expected \"<param>.<variable>.breakpoints\"");
+      e.param = head.substr(0, dot);
+      if (range.per_axis) throw InputError(where, "per_axis does not apply to breakpoints");
+      if (!(range.lower > 0.0)) throw InputError(where, "breakpoint gap weights need lower > 0");
+      e.breakpoints =
+          std::make_shared<const FuzzyBreakpoints>(*fuzzy_system(e.param, key), head.substr(dot + 1), range.symmetric, where);
+      e.count = e.breakpoints->weight_count();
+      for (std::size_t i = 0; i < e.count; ++i) {
+        genes_.push_back({range.lower, range.upper, range.log ? ga::GeneKind::log : ga::GeneKind::real});
+        names_.push_back(key + "[" + std::to_string(i) + "]");
+      }
+    } else {
+      if (key.find('.') != std::string::npos)
+        throw InputError(where, "a dotted search key must end in \".breakpoints\" or \".rules\"");
+      if (range.symmetric) throw InputError(where, "symmetric applies to breakpoints only");
+      e.kind = Kind::gain;
+      e.param = key;
+      e.per_axis = range.per_axis;
+      e.count = range.per_axis ? 6 : 1;
+      const ga::Gene gene{range.lower, range.upper, range.log ? ga::GeneKind::log : ga::GeneKind::real};
+      for (std::size_t i = 0; i < e.count; ++i) {
+        genes_.push_back(gene);
+        names_.push_back(range.per_axis ? key + "[" + std::to_string(i) + "]" : key);
+      }
     }
+    entries_.push_back(std::move(e));
   }
 }
 
 nlohmann::json GainLayout::parameters(std::span<const double> x) const {
   nlohmann::json p = base_;
+  std::map<std::string, FuzzySystem> edited;
   for (const Entry& e : entries_) {
-    if (e.per_axis) {
-      p[e.param] = std::vector<double>(x.begin() + static_cast<std::ptrdiff_t>(e.first),
-                                       x.begin() + static_cast<std::ptrdiff_t>(e.first + 6));
-    } else {
-      p[e.param] = x[e.first];
+    const auto first = x.begin() + static_cast<std::ptrdiff_t>(e.first);
+    const std::span<const double> genes(first, first + static_cast<std::ptrdiff_t>(e.count));
+    if (e.kind == Kind::gain) {
+      if (e.per_axis) {
+        p[e.param] = std::vector<double>(genes.begin(), genes.end());
+      } else {
+        p[e.param] = genes[0];
+      }
+      continue;
     }
+    auto it = edited.find(e.param);
+    if (it == edited.end()) it = edited.emplace(e.param, *fuzzy_base_.at(e.param)).first;
+    it->second = e.kind == Kind::rules ? e.rules->apply(it->second, genes) : e.breakpoints->apply(it->second, genes);
   }
+  for (const auto& [param, system] : edited) p[param] = nlohmann::json{{"fll", system.to_fll()}};
   return p;
 }
 
 std::vector<double> GainLayout::values(std::span<const double> x, const std::string& param) const {
   for (const Entry& e : entries_)
-    if (e.param == param) {
-      const std::size_t n = e.per_axis ? 6 : 1;
-      return {x.begin() + static_cast<std::ptrdiff_t>(e.first), x.begin() + static_cast<std::ptrdiff_t>(e.first + n)};
-    }
+    if (e.kind == Kind::gain && e.param == param)
+      return {x.begin() + static_cast<std::ptrdiff_t>(e.first), x.begin() + static_cast<std::ptrdiff_t>(e.first + e.count)};
   return {};
 }
 
 std::vector<double> GainLayout::from_base() const {
   std::vector<double> x(genes_.size());
   for (const Entry& e : entries_) {
-    const auto it = base_.find(e.param);
-    if (it == base_.end()) return {};
-    for (std::size_t i = 0; i < (e.per_axis ? 6u : 1u); ++i) {
-      double v = 0.0;
-      if (it->is_number()) {
-        v = it->get<double>();
-      } else if (it->is_array() && it->size() == 6 && (*it)[e.per_axis ? i : 0].is_number()) {
-        if (!e.per_axis) {  // a shared gene can only start from equal values
-          for (const auto& y : *it)
-            if (y != (*it)[0]) return {};
+    std::vector<double> v;
+    if (e.kind == Kind::rules) {
+      v = e.rules->indices();
+    } else if (e.kind == Kind::breakpoints) {
+      // The system's own gaps, scaled to a mean weight of 1 (only ratios count).
+      v = e.breakpoints->weights();
+      double mean = 0.0;
+      for (double w : v) mean += w / static_cast<double>(v.size());
+      for (double& w : v) w /= mean;
+    } else {
+      const auto it = base_.find(e.param);
+      if (it == base_.end()) return {};
+      for (std::size_t i = 0; i < e.count; ++i) {
+        if (it->is_number()) {
+          v.push_back(it->get<double>());
+        } else if (it->is_array() && it->size() == 6 && (*it)[e.per_axis ? i : 0].is_number()) {
+          if (!e.per_axis) {  // a shared gene can only start from equal values
+            for (const auto& y : *it)
+              if (y != (*it)[0]) return {};
+          }
+          v.push_back((*it)[e.per_axis ? i : 0].get<double>());
+        } else {
+          return {};
         }
-        v = (*it)[e.per_axis ? i : 0].get<double>();
-      } else {
-        return {};
       }
+    }
+    for (std::size_t i = 0; i < e.count; ++i) {
       const ga::Gene& g = genes_[e.first + i];
-      if (!(v >= g.lower && v <= g.upper)) return {};
-      x[e.first + i] = v;
+      if (!(v[i] >= g.lower && v[i] <= g.upper)) return {};
+      x[e.first + i] = v[i];
     }
   }
   return x;

@@ -1,39 +1,56 @@
 #pragma once
-// How a design's genes map onto controller parameters: each searched
-// parameter is one gene (a shared value) or six (per axis/leg), in the order
-// of the search map's keys; everything else comes from the base parameters.
+// How a design's genes map onto controller parameters. Each search key is
+//   "<param>"                       a gain: one gene (shared) or six (per axis/leg)
+//   "<param>.<variable>.breakpoints"  the moving vertices of one variable of the
+//                                   fuzzy system in <param>, as positive gap
+//                                   weights (lib/fuzzy/fuzzy_tuning.hpp)
+//   "<param>.rules"                 the output term each rule conclusion of that
+//                                   system names: integer genes
+// in the order of the search map's keys; everything else comes from the base
+// parameters.
+#include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "ga/gene.hpp"
+#include "lib/fuzzy/fuzzy_tuning.hpp"
 #include "optim/design_spec.hpp"
 
 namespace sptune {
 
 class GainLayout {
  public:
+  // Throws InputError naming /design/search/<key> for a key that does not fit
+  // the base parameters (no such fuzzy system, variable, ...).
   explicit GainLayout(const DesignSpec& spec);
 
   const std::vector<ga::Gene>& genes() const { return genes_; }
-  const std::vector<std::string>& gene_names() const { return names_; }  // "k", "g1[3]", ...
+  const std::vector<std::string>& gene_names() const { return names_; }  // "k", "g1[3]", "switching.rules[2]", ...
 
-  // Controller parameters for a gene vector (base parameters + genes).
+  // Controller parameters for a gene vector (base parameters + genes); a
+  // searched fuzzy system is written inline as FLL.
   nlohmann::json parameters(std::span<const double> x) const;
   // The gene vector of the base parameters, when every searched value is
   // given there and inside its range; empty otherwise.
   std::vector<double> from_base() const;
-  // The searched value of `param` in x (one or six numbers); empty if not searched.
+  // The searched value of gain `param` in x (one or six numbers); empty if not searched.
   std::vector<double> values(std::span<const double> x, const std::string& param) const;
 
  private:
+  enum class Kind { gain, breakpoints, rules };
   struct Entry {
+    Kind kind;
     std::string param;
-    std::size_t first;
-    bool per_axis;
+    std::size_t first, count;
+    bool per_axis = false;
+    std::shared_ptr<const FuzzyBreakpoints> breakpoints;
+    std::shared_ptr<const FuzzyRuleConclusions> rules;
   };
   nlohmann::json base_;
+  std::map<std::string, std::shared_ptr<const FuzzySystem>> fuzzy_base_;  // by param
   std::vector<Entry> entries_;
   std::vector<ga::Gene> genes_;
   std::vector<std::string> names_;

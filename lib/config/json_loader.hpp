@@ -39,6 +39,10 @@ template <class T>
 concept HasFields = requires(T& t, JsonLoader& v) { t.visit_fields(v); };
 template <class T>
 concept HasCheck = requires(const T& t, const FieldChecker& c) { t.check(c); };
+// Derived members computed once after loading and checking (e.g. a file the
+// struct refers to, read and parsed): `void resolve(const FieldChecker&)`.
+template <class T>
+concept HasResolve = requires(T& t, const FieldChecker& c) { t.resolve(c); };
 
 template <class T> struct is_optional : std::false_type {};
 template <class T> struct is_optional<std::optional<T>> : std::true_type {};
@@ -177,6 +181,7 @@ void load_value(const nlohmann::json& j, const JsonPath& at, T& out, const Field
     out.visit_fields(loader);
     loader.finish();
     if constexpr (HasCheck<T>) out.check(FieldChecker(at));
+    if constexpr (HasResolve<T>) out.resolve(FieldChecker(at));
   } else {
     static_assert(sizeof(T) == 0, "load_value: unsupported field type");
   }

@@ -9,4 +9,8 @@ set(SPTUNE_CONTROL_SOURCES
   control/joint_ismc.cpp
   control/computed_torque_pd.cpp
   control/hybrid_sync_smc.cpp
+  control/fuzzy_switching.cpp
+  control/task_fsmc.cpp
+  control/task_fsmc_pi.cpp
+  control/fuzzy_pid.cpp
 )

@@ -8,9 +8,13 @@
 #include "lib/config/json_saver.hpp"
 #include "lib/config/json_schema.hpp"
 #include "lib/control/computed_torque_pd.hpp"
+#include "lib/fuzzy/fuzzy_system_spec.hpp"
+#include "lib/control/fuzzy_pid.hpp"
 #include "lib/control/hybrid_sync_smc.hpp"
 #include "lib/control/independent_pid.hpp"
 #include "lib/control/joint_ismc.hpp"
+#include "lib/control/task_fsmc.hpp"
+#include "lib/control/task_fsmc_pi.hpp"
 #include "lib/control/task_ismc.hpp"
 #include "lib/control/task_smc.hpp"
 
@@ -39,7 +43,7 @@ Entry entry() {
 const std::vector<Entry>& registry() {
   static const std::vector<Entry> entries = {
       entry<IndependentPid>(), entry<TaskSmc>(), entry<TaskIsmc>(), entry<JointIsmc>(), entry<ComputedTorquePd>(),
-      entry<HybridSyncSmc>(),
+      entry<HybridSyncSmc>(), entry<FuzzyPid>(), entry<TaskFsmc>(), entry<TaskFsmcPi>(),
   };
   return entries;
 }
@@ -51,6 +55,8 @@ const Entry& find(const std::string& type, const JsonPath& at) {
 }
 
 }  // namespace
+
+void ControllerSpec::resolve(const FieldChecker& c) { inline_fuzzy_files(params, c.path().key("params")); }
 
 std::vector<std::string> controller_types() {
   std::vector<std::string> out;

@@ -2,10 +2,12 @@
 // Controllers by name. Adding a controller = one new file (its Params struct
 // with visit_fields and the class) plus one line in controller_registry.cpp.
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "lib/config/json_loader.hpp"
 #include "lib/config/json_path.hpp"
 #include "lib/control/controller.hpp"
 
@@ -17,12 +19,17 @@ class Platform;
 struct ControllerSpec {
   std::string type;
   nlohmann::json params = nlohmann::json::object();
+  std::optional<std::string> description;  // what a preset is, where its values come from
 
   template <class V>
   void visit_fields(V& v) {
     v.field("type", type, {.description = "controller type (see `sptune controllers`)"});
+    v.field("description", description, {.description = "what this controller setting is and where its values come from"});
     v.field("params", params, {.description = "the controller's named parameters", .required = false});
   }
+  // Fuzzy system files named in the parameters are read here, relative to
+  // this document (lib/fuzzy/fuzzy_system_spec.hpp).
+  void resolve(const FieldChecker& c);
 };
 
 std::vector<std::string> controller_types();

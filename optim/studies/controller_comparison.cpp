@@ -23,7 +23,7 @@ ControllerComparison compare_controllers(const StudyContext& context, StudyResul
   std::vector<SimulationJob> jobs;
   ControllerComparison out;
   for (const auto& c : controllers) {
-    const ControllerSpec spec = thesis_controller(c.preset);
+    const ControllerSpec spec = c.spec ? *c.spec : thesis_controller(c.preset);
     for (std::size_t k = 0; k < scenario.cases.size(); ++k) {
       const PreparedCase& pc = scenario.cases[k];
       if (!c.cases.empty() && std::find(c.cases.begin(), c.cases.end(), pc.name) == c.cases.end()) continue;
@@ -36,7 +36,7 @@ ControllerComparison compare_controllers(const StudyContext& context, StudyResul
         j.trace = t;
       }
       jobs.push_back(std::move(j));
-      out.runs.push_back({c.label, c.preset, pc.name, {}, {}, {}});
+      out.runs.push_back({c.label, c.spec ? c.preset : "scenarios/thesis/controllers/" + c.preset + ".json", pc.name, {}, {}, {}});
     }
   }
   context.say("simulating " + std::to_string(jobs.size()) + " runs");
@@ -56,7 +56,7 @@ nlohmann::json comparison_details(const ControllerComparison& c) {
   nlohmann::json runs = nlohmann::json::array();
   for (const auto& r : c.runs)
     runs.push_back({{"controller", r.label},
-                    {"preset", "scenarios/thesis/controllers/" + r.preset + ".json"},
+                    {"preset", r.preset},
                     {"case", r.case_name},
                     {"status", std::string(to_string(r.summary.status))},
                     {"reason", r.summary.reason},

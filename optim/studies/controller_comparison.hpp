@@ -14,8 +14,9 @@ namespace sptune {
 
 struct ComparedController {
   std::string label;   // short, used in file names: "tsmc"
-  std::string preset;  // scenarios/thesis/controllers/<preset>.json
+  std::string preset;  // scenarios/thesis/controllers/<preset>.json, or what `spec` is
   std::vector<std::string> cases;  // case names to run it on (empty = all)
+  std::optional<ControllerSpec> spec;  // a controller of the study's own (a GA-tuned one) instead of a preset
 };
 
 struct ComparisonRun {

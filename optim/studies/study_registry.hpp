@@ -20,5 +20,7 @@ StudyDefinition ch6_tables_study();
 StudyDefinition ch6_siso_study();
 StudyDefinition ch6_moga_study();
 StudyDefinition ch6_joint_vs_task_study();
+StudyDefinition ch4_fuzzy_pid_study();
+StudyDefinition ch5_fsmc_study();
 
 }  // namespace sptune

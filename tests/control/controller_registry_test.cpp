@@ -19,6 +19,8 @@ std::string error_of(const ControllerSpec& spec) {
   return "";
 }
 
+const std::string kPresets = std::string(SPTUNE_SCENARIO_DIR) + "/thesis/controllers/";
+
 TEST(ControllerRegistry, BuildsEveryTypeFromItsParameters) {
   const Platform p = Platform::from_spec(default_scenario().platform);
   const std::vector<std::pair<std::string, nlohmann::json>> specs = {
@@ -27,12 +29,30 @@ TEST(ControllerRegistry, BuildsEveryTypeFromItsParameters) {
       {"task_ismc", {{"g1", 117}, {"k", 7983}, {"kp", 4e4}, {"kd", 200}}},
       {"joint_ismc", {{"gs1", 500}, {"kp", 4e4}, {"kd", 400}, {"k", 6000}}},
       {"computed_torque_pd", {{"kp", 100}, {"kd", 20}}},
-      {"hybrid_sync_smc", {{"lambda1", 1000}, {"lambda3", 500}, {"k", 1000}}}};
+      {"hybrid_sync_smc", {{"lambda1", 1000}, {"lambda3", 500}, {"k", 1000}}},
+      {"fuzzy_pid", {{"kp0", 1e6}, {"kd0", 1e4}, {"tuner", {{"file", kPresets + "fuzzy_pid_tuner.fis"}}}}},
+      {"task_fsmc", {{"lambda", 6}, {"k", 6000}, {"s_scale", 0.05}, {"switching", {{"file", kPresets + "task_fsmc_switching.fis"}}}}},
+      {"task_fsmc_pi",
+       {{"lambda", 6}, {"k", 6000}, {"ki", 5000}, {"s_scale", 0.05}, {"switching", {{"file", kPresets + "task_fsmc_switching.fis"}}}}}};
   EXPECT_EQ(controller_types().size(), specs.size());
   for (const auto& [type, params] : specs) {
     auto c = make_controller({type, params}, p, {});
     EXPECT_EQ(c->type(), type);
   }
+}
+
+TEST(ControllerRegistry, AFuzzySystemThatDoesNotFitTheControllerNamesFileAndKey) {
+  // The two-input tuner as a switching system, and the reverse.
+  const std::string msg = error_of(
+      {"task_fsmc", {{"lambda", 6}, {"k", 6000}, {"s_scale", 0.05}, {"switching", {{"file", kPresets + "fuzzy_pid_tuner.fis"}}}}});
+  EXPECT_NE(msg.find("/controller/params/switching"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("fuzzy_pid_tuner.fis"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("must have 1 input"), std::string::npos) << msg;
+  const std::string msg2 =
+      error_of({"fuzzy_pid", {{"kp0", 1}, {"kd0", 1}, {"tuner", {{"file", kPresets + "task_fsmc_switching.fis"}}}}});
+  EXPECT_NE(msg2.find("must have 2 inputs"), std::string::npos) << msg2;
+  const std::string msg3 = error_of({"fuzzy_pid", {{"kp0", 1}, {"kd0", 1}, {"tuner", {{"file", "nope.fis"}}}}});
+  EXPECT_NE(msg3.find("cannot open fuzzy system file"), std::string::npos) << msg3;
 }
 
 TEST(ControllerRegistry, NormalizedParametersFillDefaultsAndExpandShared) {

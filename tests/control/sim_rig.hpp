@@ -38,10 +38,12 @@ struct SimRig {
     return Platform::from_spec(default_scenario().platform, load);
   }
 
+  // `at` names the document the parameters come from (files they refer to
+  // are found next to it).
   SimSummary run(const std::string& type, const nlohmann::json& params, std::uint64_t seed = 1,
-                 TraceRecorder* trace = nullptr) {
+                 TraceRecorder* trace = nullptr, const JsonPath& at = {}) {
     ControllerSpec spec{type, params};
-    auto controller = make_controller(spec, nominal, {});
+    auto controller = make_controller(spec, nominal, at);
     ClosedLoopSimulator sim;
     return sim.run(setup, *controller, seed, trace);
   }

@@ -1,0 +1,26 @@
+#include "lib/control/fuzzy_switching.hpp"
+
+#include <algorithm>
+
+#include "lib/config/json_loader.hpp"
+
+namespace sptune {
+
+void check_siso_switching(const FuzzySystemSpec& spec, const FieldChecker& c, std::string_view key) {
+  const FuzzySystem& s = *spec.system;
+  if (s.input_count() != 1 || s.output_count() != 1)
+    c.fail(key, "the switching system (" + s.origin() + ") must have 1 input (s) and 1 output, it has " +
+                    std::to_string(s.input_count()) + " and " + std::to_string(s.output_count()));
+}
+
+FuzzySwitching::FuzzySwitching(const FuzzySystem& system, const Gains6& scale, const Gains6& gain)
+    : f_(system), ws_(f_.workspace()), inv_scale_(scale.value.cwiseInverse()), gain_(gain.value),
+      lo_(system.input_range(0).min), hi_(system.input_range(0).max) {}
+
+Vec6 FuzzySwitching::operator()(const Vec6& s) {
+  Vec6 u;
+  for (int i = 0; i < 6; ++i) u(i) = gain_(i) * f_.evaluate(std::clamp(s(i) * inv_scale_(i), lo_, hi_), ws_);
+  return u;
+}
+
+}  // namespace sptune

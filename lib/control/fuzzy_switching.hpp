@@ -1,0 +1,31 @@
+#pragma once
+// The fuzzy switching term of the task-space FSMC laws (thesis 5.1.3): per
+// axis, the sliding variable is normalised by its scale and held inside the
+// system's input range (a larger |s| acts like the end of the universe,
+// never as "no rule fired"), passed through one SISO fuzzy system shared by
+// the six axes, and scaled by the axis' gain:
+//   u_i = k_i f(clamp(s_i / scale_i, range)).
+#include "lib/config/gains6.hpp"
+#include "lib/fuzzy/compiled_fuzzy.hpp"
+#include "lib/fuzzy/fuzzy_system_spec.hpp"
+
+namespace sptune {
+
+class FieldChecker;
+
+// Throws (via c) unless the system has one input and one output.
+void check_siso_switching(const FuzzySystemSpec& spec, const FieldChecker& c, std::string_view key);
+
+class FuzzySwitching {
+ public:
+  FuzzySwitching(const FuzzySystem& system, const Gains6& scale, const Gains6& gain);
+  Vec6 operator()(const Vec6& s);
+
+ private:
+  CompiledFuzzy f_;
+  CompiledFuzzy::Workspace ws_;
+  Vec6 inv_scale_, gain_;
+  double lo_, hi_;
+};
+
+}  // namespace sptune

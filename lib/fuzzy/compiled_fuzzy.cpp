@@ -1,0 +1,328 @@
+#include "lib/fuzzy/compiled_fuzzy.hpp"
+
+#include <fl/Headers.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include "lib/config/input_error.hpp"
+
+namespace sptune {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// fuzzylite's comparisons (fl/Operation.h), with its tolerance.
+struct Compare {
+  double eps;
+  bool eq(double a, double b) const { return a == b || std::abs(a - b) < eps || (a != a && b != b); }
+  bool lt(double a, double b) const { return !eq(a, b) && a < b; }
+  bool gt(double a, double b) const { return !eq(a, b) && a > b; }
+  bool le(double a, double b) const { return eq(a, b) || a < b; }
+};
+
+}  // namespace
+
+CompiledFuzzy::CompiledFuzzy(const FuzzySystem& system) : macheps_(fl::fuzzylite::macheps()) {
+  const fl::Engine& e = system.engine();
+  std::map<const fl::Term*, std::int32_t> input_term_index, output_term_index;
+
+  auto compile_term = [&](const fl::Term* t, Term& out) {
+    out.height = t->getHeight();
+    if (const auto* tri = dynamic_cast<const fl::Triangle*>(t)) {
+      out.kind = TermKind::triangle;
+      out.a = tri->getVertexA();
+      out.b = tri->getVertexB();
+      out.c = tri->getVertexC();
+      out.support_lo = out.a;
+      out.support_hi = out.c;
+    } else if (const auto* tr = dynamic_cast<const fl::Trapezoid*>(t)) {
+      out.kind = TermKind::trapezoid;
+      out.a = tr->getVertexA();
+      out.b = tr->getVertexB();
+      out.c = tr->getVertexC();
+      out.d = tr->getVertexD();
+      out.support_lo = out.a;
+      out.support_hi = out.d;
+    } else if (const auto* g = dynamic_cast<const fl::Gaussian*>(t)) {
+      out.kind = TermKind::gaussian;
+      out.a = g->getMean();
+      out.b = g->getStandardDeviation();
+      out.support_lo = -kInf;
+      out.support_hi = kInf;
+    } else if (const auto* k = dynamic_cast<const fl::Constant*>(t)) {
+      out.kind = TermKind::constant;
+      out.a = k->getValue();
+    } else if (const auto* lin = dynamic_cast<const fl::Linear*>(t)) {
+      out.kind = TermKind::linear;
+      out.first_coefficient = static_cast<std::int32_t>(coefficients_.size());
+      out.coefficient_count = static_cast<std::int32_t>(lin->coefficients().size());
+      for (double c : lin->coefficients()) coefficients_.push_back(c);
+    } else {
+      throw InputError(system.origin(), "term \"" + t->getName() + "\": type " + t->className() + " cannot be compiled");
+    }
+    // The tolerance of fuzzylite's comparisons lets a point just outside a
+    // support give a (tiny) value: sample a little wider than the support.
+    const double margin = 4.0 * macheps_;
+    out.support_lo -= margin;
+    out.support_hi += margin;
+  };
+
+  for (std::size_t i = 0; i < e.numberOfInputVariables(); ++i) {
+    const fl::InputVariable* v = e.getInputVariable(i);
+    Input in{v->getMinimum(), v->getMaximum(), v->isLockValueInRange(),
+             static_cast<std::int32_t>(input_terms_.size()), static_cast<std::int32_t>(v->numberOfTerms())};
+    for (const fl::Term* t : v->terms()) {
+      input_term_index[t] = static_cast<std::int32_t>(input_terms_.size());
+      input_terms_.emplace_back();
+      compile_term(t, input_terms_.back());
+    }
+    inputs_.push_back(in);
+  }
+  for (std::size_t i = 0; i < e.numberOfOutputVariables(); ++i) {
+    const fl::OutputVariable* v = e.getOutputVariable(i);
+    Output out{};
+    out.min = v->getMinimum();
+    out.max = v->getMaximum();
+    out.default_value = v->getDefaultValue();
+    out.lock = v->isLockValueInRange();
+    const std::string d = v->getDefuzzifier()->className();
+    out.defuzz = d == "Centroid" ? Defuzz::centroid : d == "WeightedAverage" ? Defuzz::weighted_average : Defuzz::weighted_sum;
+    out.resolution = out.defuzz == Defuzz::centroid ? static_cast<const fl::Centroid*>(v->getDefuzzifier())->getResolution() : 0;
+    const fl::SNorm* agg = v->getAggregation();
+    out.aggregation = agg == nullptr ? Norm::none : agg->className() == "Maximum" ? Norm::maximum : Norm::algebraic_sum;
+    out.first_term = static_cast<std::int32_t>(output_terms_.size());
+    out.term_count = static_cast<std::int32_t>(v->numberOfTerms());
+    for (const fl::Term* t : v->terms()) {
+      output_term_index[t] = static_cast<std::int32_t>(output_terms_.size());
+      output_terms_.emplace_back();
+      compile_term(t, output_terms_.back());
+    }
+    outputs_.push_back(out);
+  }
+
+  auto norm_of = [](const fl::Norm* n) {
+    if (n == nullptr) return Norm::none;
+    const std::string c = n->className();
+    if (c == "Minimum") return Norm::minimum;
+    if (c == "AlgebraicProduct") return Norm::product;
+    if (c == "Maximum") return Norm::maximum;
+    return Norm::algebraic_sum;
+  };
+  std::vector<std::size_t> conclusions_per_output(outputs_.size(), 0);
+  for (const fl::RuleBlock* b : e.ruleBlocks()) {
+    for (const fl::Rule* r : b->rules()) {
+      Rule rule{};
+      rule.weight = r->getWeight();
+      rule.conjunction = norm_of(b->getConjunction());
+      rule.disjunction = norm_of(b->getDisjunction());
+      rule.implication = norm_of(b->getImplication());
+      rule.first_op = static_cast<std::int32_t>(program_.size());
+      std::size_t depth = 0, max_depth = 0;
+      // Postfix of the expression tree, left before right as fuzzylite
+      // evaluates it.
+      auto emit = [&](auto&& self, const fl::Expression* x) -> void {
+        if (x->type() == fl::Expression::Proposition) {
+          const auto* p = static_cast<const fl::Proposition*>(x);
+          program_.push_back(input_term_index.at(p->term));
+          max_depth = std::max(max_depth, ++depth);
+          return;
+        }
+        const auto* op = static_cast<const fl::Operator*>(x);
+        self(self, op->left);
+        self(self, op->right);
+        program_.push_back(op->name == fl::Rule::andKeyword() ? kAnd : kOr);
+        --depth;
+      };
+      emit(emit, r->getAntecedent()->getExpression());
+      rule.op_count = static_cast<std::int32_t>(program_.size()) - rule.first_op;
+      max_stack_ = std::max(max_stack_, max_depth);
+      rule.first_conclusion = static_cast<std::int32_t>(conclusions_.size());
+      for (const fl::Proposition* p : r->getConsequent()->conclusions()) {
+        const auto* ov = static_cast<const fl::OutputVariable*>(p->variable);
+        std::int32_t oi = 0;
+        while (e.getOutputVariable(static_cast<std::size_t>(oi)) != ov) ++oi;
+        conclusions_.push_back({oi, output_term_index.at(p->term)});
+        ++conclusions_per_output[static_cast<std::size_t>(oi)];
+      }
+      rule.conclusion_count = static_cast<std::int32_t>(conclusions_.size()) - rule.first_conclusion;
+      rules_.push_back(rule);
+    }
+  }
+  for (std::size_t n : conclusions_per_output) max_fired_ = std::max(max_fired_, n);
+}
+
+CompiledFuzzy::Workspace CompiledFuzzy::workspace() const {
+  Workspace ws;
+  ws.inputs.assign(inputs_.size(), 0.0);
+  ws.membership.assign(input_terms_.size(), 0.0);
+  ws.stack.assign(max_stack_, 0.0);
+  ws.fired_term.assign(outputs_.size() * max_fired_, 0);
+  ws.fired_degree.assign(outputs_.size() * max_fired_, 0.0);
+  ws.fired_implication.assign(outputs_.size() * max_fired_, 0);
+  ws.fired_count.assign(outputs_.size(), 0);
+  return ws;
+}
+
+double CompiledFuzzy::membership(const Term& t, double x) const {
+  const Compare op{macheps_};
+  switch (t.kind) {
+    case TermKind::triangle:
+      if (std::isnan(x)) return x;
+      if (op.lt(x, t.a) || op.gt(x, t.c)) return t.height * 0.0;
+      if (op.eq(x, t.b)) return t.height * 1.0;
+      if (op.lt(x, t.b)) {
+        if (t.a == -kInf) return t.height * 1.0;
+        return t.height * (x - t.a) / (t.b - t.a);
+      }
+      if (t.c == kInf) return t.height * 1.0;
+      return t.height * (t.c - x) / (t.c - t.b);
+    case TermKind::trapezoid:
+      if (std::isnan(x)) return x;
+      if (op.lt(x, t.a) || op.gt(x, t.d)) return t.height * 0.0;
+      if (op.lt(x, t.b)) {
+        if (t.a == -kInf) return t.height * 1.0;
+        return t.height * std::min(1.0, (x - t.a) / (t.b - t.a));
+      }
+      if (op.le(x, t.c)) return t.height * 1.0;
+      if (op.lt(x, t.d)) {
+        if (t.d == kInf) return t.height * 1.0;
+        return t.height * (t.d - x) / (t.d - t.c);
+      }
+      if (t.d == kInf) return t.height * 1.0;
+      return t.height * 0.0;
+    case TermKind::gaussian:
+      if (std::isnan(x)) return x;
+      return t.height * std::exp((-(x - t.a) * (x - t.a)) / (2.0 * t.b * t.b));
+    case TermKind::constant:
+      return t.height * t.a;
+    case TermKind::linear:
+      break;
+  }
+  return std::numeric_limits<double>::quiet_NaN();  // linear terms go through linear_value
+}
+
+double CompiledFuzzy::linear_value(const Term& t, const Workspace& ws) const {
+  double result = 0.0;
+  const double* c = coefficients_.data() + t.first_coefficient;
+  const std::size_t n = inputs_.size();
+  for (std::size_t i = 0; i < n; ++i) result += c[i] * ws.inputs[i];
+  if (static_cast<std::size_t>(t.coefficient_count) > n) result += c[t.coefficient_count - 1];
+  return t.height * result;
+}
+
+namespace {
+
+inline double norm_compute(std::uint8_t kind, double a, double b) {
+  // fuzzylite: Minimum = Op::min, AlgebraicProduct = a*b, Maximum = Op::max,
+  // AlgebraicSum = a + b - a*b.
+  switch (kind) {
+    case 1: return a < b ? a : b;  // Op::min of non-NaN values
+    case 2: return a * b;
+    case 3: return a > b ? a : b;
+    case 4: return a + b - (a * b);
+    default: return b;
+  }
+}
+
+}  // namespace
+
+double CompiledFuzzy::defuzzify(const Output& o, std::size_t index, const Workspace& ws) const {
+  const std::int32_t count = ws.fired_count[index];
+  const std::int32_t* terms = ws.fired_term.data() + index * max_fired_;
+  const double* degrees = ws.fired_degree.data() + index * max_fired_;
+  const std::uint8_t* implications = ws.fired_implication.data() + index * max_fired_;
+  if (o.defuzz != Defuzz::centroid) {
+    double sum = 0.0, weights = 0.0;
+    for (std::int32_t k = 0; k < count; ++k) {
+      const Term& t = output_terms_[static_cast<std::size_t>(terms[k])];
+      const double w = degrees[k];
+      const double z = t.kind == TermKind::linear ? linear_value(t, ws) : membership(t, w);
+      sum += w * z;
+      weights += w;
+    }
+    return o.defuzz == Defuzz::weighted_sum ? sum : sum / weights;
+  }
+  // Centroid on fuzzylite's cell midpoints, only where a fired term lives.
+  if (!std::isfinite(o.min + o.max)) return std::numeric_limits<double>::quiet_NaN();
+  const int resolution = o.resolution;
+  const double dx = (o.max - o.min) / resolution;
+  double lo = kInf, hi = -kInf;
+  for (std::int32_t k = 0; k < count; ++k) {
+    const Term& t = output_terms_[static_cast<std::size_t>(terms[k])];
+    lo = std::min(lo, t.support_lo);
+    hi = std::max(hi, t.support_hi);
+  }
+  int first = 0, last = resolution - 1;
+  if (std::isfinite(lo) && lo > o.min) first = std::max(first, static_cast<int>(std::floor((lo - o.min) / dx - 0.5)) - 1);
+  if (std::isfinite(hi) && hi < o.max) last = std::min(last, static_cast<int>(std::ceil((hi - o.min) / dx - 0.5)) + 1);
+  const auto agg = static_cast<std::uint8_t>(o.aggregation);
+  double area = 0.0, xcentroid = 0.0;
+  for (int i = first; i <= last; ++i) {
+    const double x = o.min + (i + 0.5) * dx;
+    // Aggregated::membership: fold of the activated terms, from 0.
+    double mu = 0.0;
+    for (std::int32_t k = 0; k < count; ++k) {
+      const Term& t = output_terms_[static_cast<std::size_t>(terms[k])];
+      mu = norm_compute(agg, mu, norm_compute(implications[k], membership(t, x), degrees[k]));
+    }
+    xcentroid += mu * x;
+    area += mu;
+  }
+  return xcentroid / area;
+}
+
+void CompiledFuzzy::evaluate(std::span<const double> in, std::span<double> out, Workspace& ws) const {
+  const Compare op{macheps_};
+  for (std::size_t i = 0; i < inputs_.size(); ++i) {
+    const Input& v = inputs_[i];
+    double x = in[i];
+    if (std::isnan(x)) {
+      for (double& y : out) y = std::numeric_limits<double>::quiet_NaN();
+      return;
+    }
+    if (v.lock) x = x > v.max ? v.max : x < v.min ? v.min : x;  // Op::bound
+    ws.inputs[i] = x;
+    for (std::int32_t k = v.first_term; k < v.first_term + v.term_count; ++k)
+      ws.membership[static_cast<std::size_t>(k)] = membership(input_terms_[static_cast<std::size_t>(k)], x);
+  }
+  std::fill(ws.fired_count.begin(), ws.fired_count.end(), 0);
+  for (const Rule& r : rules_) {
+    std::size_t top = 0;
+    for (std::int32_t k = r.first_op; k < r.first_op + r.op_count; ++k) {
+      const std::int32_t code = program_[static_cast<std::size_t>(k)];
+      if (code >= 0) {
+        ws.stack[top++] = ws.membership[static_cast<std::size_t>(code)];
+      } else {
+        const double b = ws.stack[--top], a = ws.stack[top - 1];
+        ws.stack[top - 1] = norm_compute(static_cast<std::uint8_t>(code == kAnd ? r.conjunction : r.disjunction), a, b);
+      }
+    }
+    const double degree = r.weight * ws.stack[0];
+    if (!op.gt(degree, 0.0)) continue;  // General activation fires only degrees > 0 (within tolerance)
+    for (std::int32_t k = r.first_conclusion; k < r.first_conclusion + r.conclusion_count; ++k) {
+      const Conclusion& c = conclusions_[static_cast<std::size_t>(k)];
+      const std::size_t o = static_cast<std::size_t>(c.output);
+      const std::size_t slot = o * max_fired_ + static_cast<std::size_t>(ws.fired_count[o]++);
+      ws.fired_term[slot] = c.term;
+      ws.fired_degree[slot] = degree;
+      ws.fired_implication[slot] = static_cast<std::uint8_t>(r.implication);
+    }
+  }
+  for (std::size_t o = 0; o < outputs_.size(); ++o) {
+    const Output& v = outputs_[o];
+    double y = ws.fired_count[o] == 0 ? v.default_value : defuzzify(v, o, ws);
+    if (v.lock) y = y > v.max ? v.max : y < v.min ? v.min : y;
+    out[o] = y;
+  }
+}
+
+double CompiledFuzzy::evaluate(double x, Workspace& ws) const {
+  double y = 0.0;
+  evaluate(std::span<const double>(&x, 1), std::span<double>(&y, 1), ws);
+  return y;
+}
+
+}  // namespace sptune

@@ -1,0 +1,104 @@
+#pragma once
+// A fuzzy system compiled for the control loop: the same inference as
+// fuzzylite's Engine::process() (same formulas, same tolerance, same order of
+// operations, so results agree to rounding), on flat arrays, with no
+// allocation and no virtual call per evaluation. Built once from a
+// FuzzySystem; immutable and shared, like the platform model, while each
+// user keeps its own Workspace (the Model/Data split of Pinocchio).
+//
+// Supported: Mamdani (Centroid; Minimum/AlgebraicProduct implication;
+// Maximum/AlgebraicSum aggregation) and Takagi-Sugeno (WeightedAverage or
+// WeightedSum of Constant/Linear terms); Triangle, Trapezoid and Gaussian
+// input terms; and/or antecedents with Minimum/AlgebraicProduct and
+// Maximum/AlgebraicSum; rule weights; lock-range on inputs and outputs.
+// FuzzySystem refuses anything else when it loads.
+//
+// Skipping work is exact: the centroid only samples the points where some
+// fired term can be non-zero, since fuzzylite adds exact zeros elsewhere.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "lib/fuzzy/fuzzy_system.hpp"
+
+namespace sptune {
+
+class CompiledFuzzy {
+ public:
+  // Scratch space of one user; sized by workspace(), reused every call.
+  struct Workspace {
+    std::vector<double> inputs;      // values after lock-range
+    std::vector<double> membership;  // of every input term
+    std::vector<double> stack;       // antecedent evaluation
+    std::vector<std::int32_t> fired_term;  // per output: fired (term, degree)
+    std::vector<double> fired_degree;
+    std::vector<std::uint8_t> fired_implication;
+    std::vector<std::int32_t> fired_count;
+  };
+
+  explicit CompiledFuzzy(const FuzzySystem& system);
+
+  std::size_t input_count() const { return inputs_.size(); }
+  std::size_t output_count() const { return outputs_.size(); }
+  Workspace workspace() const;
+
+  // in: input_count() values; out: output_count() values. A NaN input gives
+  // NaN outputs.
+  void evaluate(std::span<const double> in, std::span<double> out, Workspace& ws) const;
+  // One input, first output.
+  double evaluate(double x, Workspace& ws) const;
+
+ private:
+  enum class TermKind : std::uint8_t { triangle, trapezoid, gaussian, constant, linear };
+  enum class Norm : std::uint8_t { none = 0, minimum = 1, product = 2, maximum = 3, algebraic_sum = 4 };
+  enum class Defuzz : std::uint8_t { centroid, weighted_average, weighted_sum };
+
+  struct Term {
+    TermKind kind;
+    double a = 0, b = 0, c = 0, d = 0;  // vertices; gaussian: mean a, sd b; constant: a
+    double height = 1;
+    std::int32_t first_coefficient = 0;  // linear: into coefficients_ (inputs + constant)
+    std::int32_t coefficient_count = 0;
+    double support_lo = 0, support_hi = 0;  // where membership can be non-zero
+  };
+  struct Input {
+    double min, max;
+    bool lock;
+    std::int32_t first_term, term_count;  // into input_terms_
+  };
+  struct Output {
+    double min, max, default_value;
+    bool lock;
+    Defuzz defuzz;
+    Norm aggregation;
+    std::int32_t resolution;
+    std::int32_t first_term, term_count;  // into output_terms_
+  };
+  struct Conclusion {
+    std::int32_t output, term;  // term: index into output_terms_
+  };
+  struct Rule {
+    double weight;
+    Norm conjunction, disjunction, implication;
+    std::int32_t first_op, op_count;            // into program_
+    std::int32_t first_conclusion, conclusion_count;
+  };
+  static constexpr std::int32_t kAnd = -1, kOr = -2;
+
+  double membership(const Term& t, double x) const;
+  double linear_value(const Term& t, const Workspace& ws) const;
+  double defuzzify(const Output& o, std::size_t index, const Workspace& ws) const;
+
+  double macheps_;
+  std::vector<Input> inputs_;
+  std::vector<Output> outputs_;
+  std::vector<Term> input_terms_, output_terms_;
+  std::vector<double> coefficients_;
+  std::vector<std::int32_t> program_;  // postfix: >= 0 input term, kAnd, kOr
+  std::vector<Rule> rules_;
+  std::vector<Conclusion> conclusions_;
+  std::size_t max_stack_ = 1;
+  std::size_t max_fired_ = 1;  // per output
+};
+
+}  // namespace sptune

@@ -1,0 +1,328 @@
+#include "lib/fuzzy/fuzzy_system.hpp"
+
+#include <fl/Headers.h>
+
+#include <cmath>
+#include <mutex>
+#include <sstream>
+
+#include "lib/config/input_error.hpp"
+#include "lib/fuzzy/fuzzy_text_check.hpp"
+
+namespace sptune {
+namespace {
+
+// fuzzylite keeps its settings (decimals, logging) in globals: every use of
+// its importers and exporters goes through this lock.
+std::unique_lock<std::mutex> fuzzylite_settings() {
+  static std::mutex m;
+  std::unique_lock<std::mutex> lock(m);
+  fl::fuzzylite::setLogging(false);  // it would print rule errors to stdout
+  return lock;
+}
+
+// 17 significant digits after the point: a written value reads back as the
+// same double for the magnitudes fuzzy systems use.
+constexpr int kWriteDecimals = 17;
+constexpr int kMatlabCentroidPoints = 101;
+
+std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
+
+bool has_hedges(const fl::Proposition* p) { return !p->hedges.empty(); }
+
+// Visits the propositions of an antecedent expression tree.
+template <class F>
+void for_each_proposition(const fl::Expression* e, F&& f) {
+  if (e == nullptr) return;
+  if (e->type() == fl::Expression::Proposition) {
+    f(static_cast<const fl::Proposition*>(e));
+  } else {
+    const auto* op = static_cast<const fl::Operator*>(e);
+    for_each_proposition(op->left, f);
+    for_each_proposition(op->right, f);
+  }
+}
+
+bool is_one_of(const fl::Norm* n, std::initializer_list<const char*> names, bool allow_null) {
+  if (n == nullptr) return allow_null;
+  for (const char* name : names)
+    if (n->className() == name) return true;
+  return false;
+}
+
+bool is_membership_term(const fl::Term* t) {
+  return dynamic_cast<const fl::Triangle*>(t) || dynamic_cast<const fl::Trapezoid*>(t) ||
+         dynamic_cast<const fl::Gaussian*>(t);
+}
+
+// What the compiled evaluator supports; anything else is refused at load so
+// a design never runs on a system it would evaluate differently.
+void check_supported(const fl::Engine& e, const std::string& origin) {
+  auto fail = [&](const std::string& what) { throw InputError(origin, what); };
+  std::string status;
+  if (!e.isReady(&status)) fail("fuzzy system is not complete: " + first_line(status));
+  if (e.numberOfInputVariables() == 0 || e.numberOfOutputVariables() == 0 || e.numberOfRuleBlocks() == 0)
+    fail("a fuzzy system needs at least one input, one output and one rule block");
+  for (const fl::InputVariable* v : e.inputVariables()) {
+    if (!v->isEnabled()) fail("input \"" + v->getName() + "\" is disabled (not supported)");
+    if (!(std::isfinite(v->getMinimum()) && std::isfinite(v->getMaximum()) && v->getMinimum() < v->getMaximum()))
+      fail("input \"" + v->getName() + "\": range must be finite with min < max");
+    if (v->numberOfTerms() == 0) fail("input \"" + v->getName() + "\" has no terms");
+    for (const fl::Term* t : v->terms())
+      if (!is_membership_term(t))
+        fail("input \"" + v->getName() + "\", term \"" + t->getName() + "\": type " + t->className() +
+             " is not supported on inputs (expected Triangle, Trapezoid or Gaussian)");
+  }
+  for (const fl::OutputVariable* v : e.outputVariables()) {
+    const std::string name = "output \"" + v->getName() + "\"";
+    if (!v->isEnabled()) fail(name + " is disabled (not supported)");
+    if (!(std::isfinite(v->getMinimum()) && std::isfinite(v->getMaximum()) && v->getMinimum() < v->getMaximum()))
+      fail(name + ": range must be finite with min < max");
+    if (v->isLockPreviousValue()) fail(name + ": lock-previous is not supported (the evaluator keeps no state)");
+    if (v->numberOfTerms() == 0) fail(name + " has no terms");
+    const fl::Defuzzifier* d = v->getDefuzzifier();
+    const std::string dname = d ? d->className() : "none";
+    if (dname == "Centroid") {
+      if (!is_one_of(v->getAggregation(), {"Maximum", "AlgebraicSum"}, false))
+        fail(name + ": a centroid output needs Maximum or AlgebraicSum aggregation");
+      if (static_cast<const fl::Centroid*>(d)->getResolution() < 1) fail(name + ": centroid resolution must be >= 1");
+      for (const fl::Term* t : v->terms())
+        if (!is_membership_term(t))
+          fail(name + ", term \"" + t->getName() + "\": a centroid output takes Triangle, Trapezoid or Gaussian terms");
+    } else if (dname == "WeightedAverage" || dname == "WeightedSum") {
+      const auto* w = static_cast<const fl::WeightedDefuzzifier*>(d);
+      if (w->getType() == fl::WeightedDefuzzifier::Tsukamoto) fail(name + ": Tsukamoto defuzzification is not supported");
+      for (const fl::Term* t : v->terms())
+        if (!dynamic_cast<const fl::Constant*>(t) && !dynamic_cast<const fl::Linear*>(t))
+          fail(name + ", term \"" + t->getName() + "\": a weighted (Takagi-Sugeno) output takes Constant or Linear terms");
+    } else {
+      fail(name + ": defuzzifier " + dname + " is not supported (expected Centroid, WeightedAverage or WeightedSum)");
+    }
+  }
+  for (const fl::RuleBlock* b : e.ruleBlocks()) {
+    const std::string name = "rule block \"" + b->getName() + "\"";
+    if (!b->isEnabled()) fail(name + " is disabled (not supported)");
+    if (!is_one_of(b->getConjunction(), {"Minimum", "AlgebraicProduct"}, true))
+      fail(name + ": conjunction must be Minimum or AlgebraicProduct");
+    if (!is_one_of(b->getDisjunction(), {"Maximum", "AlgebraicSum"}, true))
+      fail(name + ": disjunction must be Maximum or AlgebraicSum");
+    if (!is_one_of(b->getImplication(), {"Minimum", "AlgebraicProduct"}, true))
+      fail(name + ": implication must be Minimum or AlgebraicProduct");
+    if (b->getActivation() && b->getActivation()->className() != "General")
+      fail(name + ": activation " + b->getActivation()->className() + " is not supported (expected General)");
+    for (const fl::Rule* r : b->rules()) {
+      if (!r->isLoaded()) fail(name + ": rule \"" + r->getText() + "\" did not load");
+      if (!r->isEnabled()) fail(name + ": rule \"" + r->getText() + "\" is disabled (not supported)");
+      for_each_proposition(r->getAntecedent()->getExpression(), [&](const fl::Proposition* p) {
+        if (has_hedges(p)) fail(name + ": rule \"" + r->getText() + "\" uses a hedge (not supported)");
+        if (!dynamic_cast<const fl::InputVariable*>(p->variable))
+          fail(name + ": rule \"" + r->getText() + "\" tests an output variable (not supported)");
+      });
+      for (const fl::Proposition* p : r->getConsequent()->conclusions()) {
+        if (has_hedges(p)) fail(name + ": rule \"" + r->getText() + "\" uses a hedge (not supported)");
+        const auto* out = dynamic_cast<const fl::OutputVariable*>(p->variable);
+        if (!out) fail(name + ": rule \"" + r->getText() + "\" concludes on an input variable");
+        if (out->getDefuzzifier()->className() == "Centroid" && b->getImplication() == nullptr)
+          fail(name + ": a rule on a centroid output needs an implication (Minimum or AlgebraicProduct)");
+      }
+    }
+  }
+}
+
+// MATLAB's meaning of a .fis output (see the header).
+void apply_matlab_conventions(fl::Engine& e) {
+  for (fl::OutputVariable* v : e.outputVariables()) {
+    const double lo = v->getMinimum(), hi = v->getMaximum();
+    v->setDefaultValue(0.5 * (lo + hi));
+    v->setLockPreviousValue(false);
+    if (auto* c = dynamic_cast<fl::Centroid*>(v->getDefuzzifier())) {
+      c->setResolution(kMatlabCentroidPoints);
+      const double h = (hi - lo) / (kMatlabCentroidPoints - 1);
+      v->setRange(lo - 0.5 * h, hi + 0.5 * h);
+    }
+  }
+}
+
+// Rules are written as term indices; fuzzylite prints them with the decimals
+// of every number ("1.00000000000000000"), which MATLAB reads but people do
+// not: print whole numbers as integers.
+std::string tidy_fis_rules(const std::string& fis) {
+  std::istringstream in(fis);
+  std::ostringstream out;
+  bool rules = false;
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty() && line[0] == '[') rules = line == "[Rules]";
+    if (rules && !line.empty() && line[0] != '[') {
+      std::string tidy, token;
+      auto flush = [&] {
+        if (token.empty()) return;
+        const std::size_t dot = token.find('.');
+        if (dot != std::string::npos && token.find_first_not_of('0', dot + 1) == std::string::npos)
+          token.erase(dot);
+        tidy += token;
+        token.clear();
+      };
+      for (char ch : line) {
+        if (std::isdigit(static_cast<unsigned char>(ch)) || ch == '.' || ch == '-') {
+          token += ch;
+        } else {
+          flush();
+          tidy += ch;
+        }
+      }
+      flush();
+      // "1 , 2 (1) : 1" -> "1, 2 (1) : 1"
+      std::string compact;
+      for (std::size_t i = 0; i < tidy.size(); ++i) {
+        if (tidy[i] == ' ' && i + 1 < tidy.size() && tidy[i + 1] == ',') continue;
+        compact += tidy[i];
+      }
+      out << compact << '\n';
+    } else {
+      out << line << '\n';
+    }
+  }
+  return out.str();
+}
+
+}  // namespace
+
+FuzzyFormat fuzzy_format_of_path(const std::string& path) {
+  auto ends_with = [&](const char* ext) {
+    const std::string e(ext);
+    return path.size() >= e.size() && path.compare(path.size() - e.size(), e.size(), e) == 0;
+  };
+  if (ends_with(".fll")) return FuzzyFormat::fll;
+  if (ends_with(".fis")) return FuzzyFormat::fis;
+  throw InputError(path, "a fuzzy system file must end in .fis (MATLAB) or .fll (fuzzylite)");
+}
+
+FuzzySystem::FuzzySystem(std::unique_ptr<fl::Engine> engine, std::string origin)
+    : engine_(std::move(engine)), origin_(std::move(origin)) {}
+
+FuzzySystem::FuzzySystem(const FuzzySystem& other) : engine_(other.clone_engine()), origin_(other.origin_) {}
+FuzzySystem& FuzzySystem::operator=(const FuzzySystem& other) {
+  if (this != &other) {
+    engine_ = other.clone_engine();
+    origin_ = other.origin_;
+  }
+  return *this;
+}
+FuzzySystem::FuzzySystem(FuzzySystem&&) noexcept = default;
+FuzzySystem& FuzzySystem::operator=(FuzzySystem&&) noexcept = default;
+FuzzySystem::~FuzzySystem() = default;
+
+FuzzySystem FuzzySystem::parse(std::string_view text, FuzzyFormat format, const std::string& origin) {
+  if (format == FuzzyFormat::fis) {
+    check_fis_text(text, origin);
+  } else {
+    check_fll_text(text, origin);
+  }
+  std::unique_ptr<fl::Engine> e;
+  {
+    auto lock = fuzzylite_settings();
+    try {
+      const std::string s(text);
+      e.reset(format == FuzzyFormat::fis ? fl::FisImporter().fromString(s) : fl::FllImporter().fromString(s));
+    } catch (const fl::Exception& ex) {
+      throw InputError(origin, "fuzzylite cannot read it: " + first_line(ex.what()));
+    }
+  }
+  // fuzzylite's FLL reader drops a rule it cannot load with only a log line.
+  for (const fl::RuleBlock* b : e->ruleBlocks())
+    for (const fl::Rule* r : b->rules())
+      if (!r->isLoaded()) {
+        const std::size_t line = line_containing(text, r->getText());
+        throw InputError(origin, (line ? "line " + std::to_string(line) + ": " : std::string()) + "rule \"" +
+                                     r->getText() + "\" does not load");
+      }
+  if (format == FuzzyFormat::fis) apply_matlab_conventions(*e);
+  return from_engine(std::move(e), origin);
+}
+
+FuzzySystem FuzzySystem::from_engine(std::unique_ptr<fl::Engine> engine, const std::string& origin) {
+  if (!engine) throw InputError(origin, "no fuzzy system");
+  check_supported(*engine, origin);
+  return FuzzySystem(std::move(engine), origin);
+}
+
+std::unique_ptr<fl::Engine> FuzzySystem::clone_engine() const { return std::unique_ptr<fl::Engine>(engine_->clone()); }
+
+std::string FuzzySystem::to_fll() const {
+  auto lock = fuzzylite_settings();
+  const int decimals = fl::fuzzylite::decimals();
+  fl::fuzzylite::setDecimals(kWriteDecimals);
+  std::string out = fl::FllExporter().toString(engine_.get());
+  fl::fuzzylite::setDecimals(decimals);
+  return out + "\n";
+}
+
+std::string FuzzySystem::to_fis() const {
+  std::unique_ptr<fl::Engine> e = clone_engine();
+  for (fl::OutputVariable* v : e->outputVariables()) {
+    const auto* c = dynamic_cast<const fl::Centroid*>(v->getDefuzzifier());
+    if (c && c->getResolution() == kMatlabCentroidPoints) {
+      // Back to the range MATLAB samples from end to end.
+      const double h = (v->getMaximum() - v->getMinimum()) / kMatlabCentroidPoints;
+      v->setRange(v->getMinimum() + 0.5 * h, v->getMaximum() - 0.5 * h);
+    }
+  }
+  auto lock = fuzzylite_settings();
+  const int decimals = fl::fuzzylite::decimals();
+  fl::fuzzylite::setDecimals(kWriteDecimals);
+  std::string out = fl::FisExporter().toString(e.get());
+  fl::fuzzylite::setDecimals(decimals);
+  return tidy_fis_rules(out);
+}
+
+std::vector<std::string> FuzzySystem::fis_differences() const {
+  std::vector<std::string> notes;
+  for (const fl::InputVariable* v : engine_->inputVariables())
+    if (v->isLockValueInRange())
+      notes.push_back("input \"" + v->getName() + "\" is clamped to its range (lock-range); MATLAB does not clamp");
+  for (const fl::OutputVariable* v : engine_->outputVariables()) {
+    const std::string name = "output \"" + v->getName() + "\"";
+    const auto* c = dynamic_cast<const fl::Centroid*>(v->getDefuzzifier());
+    double lo = v->getMinimum(), hi = v->getMaximum();
+    if (c && c->getResolution() == kMatlabCentroidPoints) {
+      const double h = (hi - lo) / kMatlabCentroidPoints;
+      lo += 0.5 * h;
+      hi -= 0.5 * h;
+    } else if (c) {
+      notes.push_back(name + ": centroid over " + std::to_string(c->getResolution()) +
+                      " cell midpoints; MATLAB samples 101 points from end to end");
+    }
+    const double mid = 0.5 * (lo + hi);
+    if (!(std::abs(v->getDefaultValue() - mid) <= 1e-12 * std::max(1.0, std::abs(mid))))
+      notes.push_back(name + ": with no rule fired it gives " + fl::Op::str(v->getDefaultValue()) +
+                      "; MATLAB gives the middle of the range");
+    if (v->isLockValueInRange()) notes.push_back(name + " is clamped to its range (lock-range); MATLAB does not clamp");
+  }
+  return notes;
+}
+
+std::size_t FuzzySystem::input_count() const { return engine_->numberOfInputVariables(); }
+std::size_t FuzzySystem::output_count() const { return engine_->numberOfOutputVariables(); }
+std::string FuzzySystem::input_name(std::size_t i) const { return engine_->getInputVariable(i)->getName(); }
+std::string FuzzySystem::output_name(std::size_t i) const { return engine_->getOutputVariable(i)->getName(); }
+FuzzyRange FuzzySystem::input_range(std::size_t i) const {
+  const auto* v = engine_->getInputVariable(i);
+  return {v->getMinimum(), v->getMaximum()};
+}
+FuzzyRange FuzzySystem::output_range(std::size_t i) const {
+  const auto* v = engine_->getOutputVariable(i);
+  return {v->getMinimum(), v->getMaximum()};
+}
+
+FuzzyReference::FuzzyReference(const FuzzySystem& system) : engine_(system.clone_engine()) {}
+FuzzyReference::~FuzzyReference() = default;
+
+void FuzzyReference::process(std::span<const double> in, std::span<double> out) {
+  for (std::size_t i = 0; i < in.size() && i < engine_->numberOfInputVariables(); ++i)
+    engine_->getInputVariable(i)->setValue(in[i]);
+  engine_->process();
+  for (std::size_t i = 0; i < out.size() && i < engine_->numberOfOutputVariables(); ++i)
+    out[i] = engine_->getOutputVariable(i)->getValue();
+}
+
+}  // namespace sptune

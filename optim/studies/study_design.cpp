@@ -1,0 +1,64 @@
+#include "optim/studies/study_design.hpp"
+
+#include <filesystem>
+
+#include "lib/config/json_loader.hpp"
+#include "optim/design_report.hpp"
+#include "optim/design_run.hpp"
+#include "optim/studies/thesis_presets.hpp"
+
+namespace sptune {
+
+StudyDesign run_study_design(const StudyContext& ctx, StudyResult& result, const std::string& preset,
+                             const std::string& folder) {
+  ScenarioSpec spec = thesis_scenario(preset);
+  const std::string source = thesis_preset_file(preset);
+  DesignSpec design = load_from_json<DesignSpec>(*spec.design, JsonPath{source, "/design"});
+  design.refine.enabled = false;  // the GA's own knee, as the thesis' GA gave its own point
+  if (ctx.quick) {
+    design.ga.population = 4;
+    design.ga.generations = 1;
+    spec.simulation.horizon = 0.3;
+    for (auto& c : spec.cases) c.horizon.reset();
+  }
+  const PreparedScenario prepared = prepare_scenario(spec, source);
+  std::vector<std::size_t> cases(prepared.cases.size());
+  for (std::size_t i = 0; i < cases.size(); ++i) cases[i] = i;
+  const DesignProblem problem(design, prepared, cases, ctx.seed, spec.name);
+  DesignRunOptions opt;
+  opt.seed = ctx.seed;
+  opt.threads = ctx.threads;
+  ctx.say(folder + ": GA, population " + std::to_string(design.ga.population) + ", " +
+          std::to_string(design.ga.generations) + " generations");
+  const DesignResult r = run_design(problem, opt);
+  std::filesystem::create_directories(ctx.dir / folder);
+  write_pareto_csv(ctx.dir / folder / "pareto.csv", problem, r);
+  result.files.push_back(folder + "/pareto.csv");
+
+  StudyDesign out;
+  out.objective_labels = problem.objective_labels();
+  out.evaluations = r.ga.summary.evaluations;
+  out.front_size = r.front.size();
+  ClosedLoopSimulator sim;
+  const CandidateResult hand = problem.evaluate_params(design.params, sim);
+  out.hand_objectives = hand.objectives;
+  out.hand_feasible = hand.violation() <= 0.0;
+  if (!r.front.empty()) {
+    out.found = true;
+    out.chosen_objectives = r.chosen_result.objectives;
+    out.chosen = ControllerSpec{design.controller, r.chosen_result.params, "GA-tuned (sptune reproduce)"};
+  }
+  return out;
+}
+
+nlohmann::json study_design_json(const StudyDesign& d) {
+  return {{"objectives", d.objective_labels},
+          {"hand_tuned", d.hand_objectives},
+          {"hand_tuned_feasible", d.hand_feasible},
+          {"ga_tuned", d.chosen_objectives},
+          {"ga_tuned_params", d.found ? d.chosen.params : nlohmann::json()},
+          {"front_size", d.front_size},
+          {"evaluations", d.evaluations}};
+}
+
+}  // namespace sptune
