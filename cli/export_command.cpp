@@ -1,6 +1,8 @@
-// `sptune export GAINS [--format json|header]`: the chosen gains in a flat
-// form for other controllers: a JSON object of name -> value, or a C/C++
-// header with constexpr arrays.
+// `sptune export GAINS [--format json|header] [--fuzzy-dir DIR]`: the chosen
+// gains in a flat form for other controllers: a JSON object of name -> value,
+// or a C/C++ header with constexpr arrays; the fuzzy systems among them
+// (tuned membership functions and rules) as DIR/<param>.fis for MATLAB/Octave
+// and DIR/<param>.fll for fuzzylite.
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -8,7 +10,9 @@
 #include "cli/cli_input.hpp"
 #include "cli/commands.hpp"
 #include "lib/config/input_error.hpp"
+#include "lib/config/atomic_file.hpp"
 #include "lib/control/controller_registry.hpp"
+#include "lib/fuzzy/fuzzy_system_spec.hpp"
 #include "lib/scenario/scenario_file.hpp"
 #include "optim/design_report.hpp"
 
@@ -21,7 +25,53 @@ std::string number(double v) {
   return buf;
 }
 
-void run_export(const std::string& path, const std::string& format) {
+// The parameters that hold a fuzzy system ({"fll": ...} or {"fis": ...}).
+std::vector<std::pair<std::string, FuzzySystem>> fuzzy_systems(const nlohmann::json& params, const std::string& path) {
+  std::vector<std::pair<std::string, FuzzySystem>> out;
+  for (auto it = params.begin(); it != params.end(); ++it)
+    if (it->is_object() && (it->contains("fll") || it->contains("fis")))
+      out.emplace_back(it.key(), *load_from_json<FuzzySystemSpec>(*it, JsonPath{path, "/controller/params/" + it.key()}).system);
+  return out;
+}
+
+void write_fuzzy_files(const std::vector<std::pair<std::string, FuzzySystem>>& systems, const std::string& dir,
+                       bool quiet) {
+  if (systems.empty()) throw InputError("--fuzzy-dir", "the gains hold no fuzzy system");
+  std::vector<std::pair<std::filesystem::path, std::string>> files;  // all made before any is written
+  for (const auto& [name, s] : systems) {
+    files.emplace_back(std::filesystem::path(dir) / (name + ".fis"), s.to_fis());
+    files.emplace_back(std::filesystem::path(dir) / (name + ".fll"), s.to_fll());
+    for (const auto& note : s.fis_differences())
+      std::cerr << "sptune: note: " << name << ".fis: " << note << "\n";
+  }
+  std::filesystem::create_directories(dir);
+  for (const auto& [file, text] : files) {
+    write_file_atomically(file, text);
+    if (!quiet) std::cerr << "sptune: wrote " << file.string() << "\n";
+  }
+}
+
+void write_header_value(std::ostringstream& h, const std::string& name, const nlohmann::json& v) {
+  if (v.is_number()) {
+    h << "inline constexpr double " << name << " = " << number(v.get<double>()) << ";\n";
+  } else if (v.is_array() && !v.empty() && v[0].is_array()) {  // a matrix, row by row
+    h << "inline constexpr double " << name << "[" << v.size() << "][" << v[0].size() << "] = {";
+    for (std::size_t r = 0; r < v.size(); ++r) {
+      h << (r ? ", {" : "{");
+      for (std::size_t c = 0; c < v[r].size(); ++c) h << (c ? ", " : "") << number(v[r][c].get<double>());
+      h << "}";
+    }
+    h << "};\n";
+  } else if (v.is_array()) {
+    h << "inline constexpr double " << name << "[" << v.size() << "] = {";
+    for (std::size_t i = 0; i < v.size(); ++i) h << (i ? ", " : "") << number(v[i].get<double>());
+    h << "};\n";
+  } else if (v.is_object()) {
+    h << "// " << name << ": a fuzzy system; `sptune export --fuzzy-dir DIR` writes it as .fis and .fll\n";
+  }
+}
+
+void run_export(const std::string& path, const std::string& format, const std::string& fuzzy_dir, bool quiet) {
   const nlohmann::json g = read_json_file(path);
   if (!g.is_object() || g.value("schema_version", 0) != kGainsSchemaVersion || !g.contains("controller"))
     throw InputError(path, "not an sptune gains file (schema_version " + std::to_string(kGainsSchemaVersion) +
@@ -30,6 +80,10 @@ void run_export(const std::string& path, const std::string& format) {
   spec.type = g["controller"].value("type", "");
   spec.params = g["controller"].value("params", nlohmann::json::object());
   const nlohmann::json params = normalized_parameters(spec, JsonPath{path, "/controller"});  // validates
+  if (!fuzzy_dir.empty()) {
+    write_fuzzy_files(fuzzy_systems(params, path), fuzzy_dir, quiet);
+    return;
+  }
   if (format == "json") {
     print_json({{"controller", spec.type}, {"parameters", params}});
     return;
@@ -39,28 +93,22 @@ void run_export(const std::string& path, const std::string& format) {
     << g.value("scenario", "") << " (hash " << g.value("scenario_hash", "") << "), seed " << g.value("seed", 0)
     << ".\n// SI units; vector gains are per axis [x y z alpha beta gamma] or per leg [1..6].\n#pragma once\n\n"
     << "namespace sptune_gains {\n\ninline constexpr const char* kController = \"" << spec.type << "\";\n";
-  for (auto it = params.begin(); it != params.end(); ++it) {
-    if (it->is_array()) {
-      h << "inline constexpr double " << it.key() << "[" << it->size() << "] = {";
-      for (std::size_t i = 0; i < it->size(); ++i) h << (i ? ", " : "") << number((*it)[i].get<double>());
-      h << "};\n";
-    } else {
-      h << "inline constexpr double " << it.key() << " = " << number(it->get<double>()) << ";\n";
-    }
-  }
+  for (auto it = params.begin(); it != params.end(); ++it) write_header_value(h, it.key(), *it);
   h << "\n}  // namespace sptune_gains\n";
   std::cout << h.str();
 }
 
 }  // namespace
 
-void add_export_command(CLI::App& app, GlobalOptions&) {
+void add_export_command(CLI::App& app, GlobalOptions& global) {
   auto* cmd = app.add_subcommand("export", "print a gains.json in a flat form (JSON or a C++ header)");
   auto path = std::make_shared<std::string>();
   auto format = std::make_shared<std::string>("json");
   cmd->add_option("gains", *path, "gains.json written by sptune design")->required();
+  auto fuzzy_dir = std::make_shared<std::string>();
   cmd->add_option("-f,--format", *format, "json | header")->check(CLI::IsMember({"json", "header"}));
-  cmd->callback([path, format] { run_export(*path, *format); });
+  cmd->add_option("--fuzzy-dir", *fuzzy_dir, "write each fuzzy system as DIR/<param>.fis (MATLAB) and .fll (fuzzylite)");
+  cmd->callback([path, format, fuzzy_dir, &global] { run_export(*path, *format, *fuzzy_dir, global.quiet); });
 }
 
 }  // namespace sptune::cli

@@ -98,7 +98,8 @@ nlohmann::json GainLayout::parameters(std::span<const double> x) const {
     if (it == edited.end()) it = edited.emplace(e.param, *fuzzy_base_.at(e.param)).first;
     it->second = e.kind == Kind::rules ? e.rules->apply(it->second, genes) : e.breakpoints->apply(it->second, genes);
   }
-  for (const auto& [param, system] : edited) p[param] = nlohmann::json{{"fll", system.to_fll()}};
+  for (const auto& [param, system] : edited)
+    p[param] = nlohmann::json{{"fll", system.to_fll()}, {"source", "tuned from " + system.origin()}};
   return p;
 }
 

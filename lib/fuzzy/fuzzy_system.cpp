@@ -221,12 +221,18 @@ FuzzySystem FuzzySystem::parse(std::string_view text, FuzzyFormat format, const 
   std::unique_ptr<fl::Engine> e;
   {
     auto lock = fuzzylite_settings();
+    // The .fis reader passes rule weights through text printed with
+    // fuzzylite's decimals (3 by default): print them in full.
+    const int decimals = fl::fuzzylite::decimals();
+    fl::fuzzylite::setDecimals(kWriteDecimals);
     try {
       const std::string s(text);
       e.reset(format == FuzzyFormat::fis ? fl::FisImporter().fromString(s) : fl::FllImporter().fromString(s));
     } catch (const fl::Exception& ex) {
+      fl::fuzzylite::setDecimals(decimals);
       throw InputError(origin, "fuzzylite cannot read it: " + first_line(ex.what()));
     }
+    fl::fuzzylite::setDecimals(decimals);
   }
   // fuzzylite's FLL reader drops a rule it cannot load with only a log line.
   for (const fl::RuleBlock* b : e->ruleBlocks())
@@ -272,6 +278,8 @@ std::string FuzzySystem::to_fis() const {
   fl::fuzzylite::setDecimals(kWriteDecimals);
   std::string out = fl::FisExporter().toString(e.get());
   fl::fuzzylite::setDecimals(decimals);
+  // fuzzylite heads the file with a '#' comment; MATLAB's comment mark is '%'.
+  if (!out.empty() && out[0] == '#') out[0] = '%';
   return tidy_fis_rules(out);
 }
 

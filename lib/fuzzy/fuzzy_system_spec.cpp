@@ -17,9 +17,9 @@ void FuzzySystemSpec::check(const FieldChecker& c) const {
 void FuzzySystemSpec::resolve(const FieldChecker& c) {
   const std::string here = c.path().where();
   if (fis) {
-    system = std::make_shared<const FuzzySystem>(FuzzySystem::parse(*fis, FuzzyFormat::fis, here + "/fis"));
+    system = std::make_shared<const FuzzySystem>(FuzzySystem::parse(*fis, FuzzyFormat::fis, source.value_or(here + "/fis")));
   } else if (fll) {
-    system = std::make_shared<const FuzzySystem>(FuzzySystem::parse(*fll, FuzzyFormat::fll, here + "/fll"));
+    system = std::make_shared<const FuzzySystem>(FuzzySystem::parse(*fll, FuzzyFormat::fll, source.value_or(here + "/fll")));
   } else {
     const std::string& name = *file;
     FuzzyFormat format{};
@@ -54,15 +54,9 @@ void FuzzySystemSpec::resolve(const FieldChecker& c) {
   // source files were.
   if (file) {
     fll = system->to_fll();
+    source = system->origin();
     file.reset();
   }
-}
-
-FuzzySystemSpec FuzzySystemSpec::inline_fll(const FuzzySystem& s) {
-  FuzzySystemSpec spec;
-  spec.fll = s.to_fll();
-  spec.system = std::make_shared<const FuzzySystem>(s);
-  return spec;
 }
 
 void inline_fuzzy_files(nlohmann::json& params, const JsonPath& at) {

@@ -20,20 +20,20 @@ struct FuzzySystemSpec {
   std::optional<std::string> file;
   std::optional<std::string> fis;
   std::optional<std::string> fll;
+  std::optional<std::string> source;  // the file an inline copy was read from (messages name it)
 
   template <class V>
   void visit_fields(V& v) {
     v.field("file", file, {.description = ".fis (MATLAB) or .fll (fuzzylite) file, relative to this document"});
     v.field("fis", fis, {.description = "the system inline, as MATLAB .fis text"});
     v.field("fll", fll, {.description = "the system inline, as fuzzylite FLL text"});
+    v.field("source", source, {.description = "the file an inline system was read from (for messages)"});
   }
   void check(const FieldChecker& c) const;
   void resolve(const FieldChecker& c);
 
   // The loaded system (set by resolve). Shared: systems are immutable.
   std::shared_ptr<const FuzzySystem> system;
-
-  static FuzzySystemSpec inline_fll(const FuzzySystem& s);
 };
 
 // Controller parameters are kept as JSON until a controller is built, often

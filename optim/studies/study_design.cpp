@@ -13,7 +13,8 @@ StudyDesign run_study_design(const StudyContext& ctx, StudyResult& result, const
                              const std::string& folder) {
   ScenarioSpec spec = thesis_scenario(preset);
   const std::string source = thesis_preset_file(preset);
-  DesignSpec design = load_from_json<DesignSpec>(*spec.design, JsonPath{source, "/design"});
+  // Files the design names are found beside the embedded preset.
+  DesignSpec design = load_from_json<DesignSpec>(*spec.design, JsonPath{"<embedded " + source + ">", "/design"});
   design.refine.enabled = false;  // the GA's own knee, as the thesis' GA gave its own point
   if (ctx.quick) {
     design.ga.population = 4;

@@ -62,6 +62,15 @@ TEST(FuzzyFiles, FisRoundTripThroughSptuneAndFuzzylite) {
   }
 }
 
+TEST(FuzzyFiles, ShippedFllIsItsFisInFuzzylitesLanguage) {
+  for (const char* name : {"task_fsmc_switching", "fuzzy_pid_tuner"}) {
+    SCOPED_TRACE(name);
+    const auto fis = FuzzySystem::parse(shipped((std::string(name) + ".fis").c_str()), FuzzyFormat::fis, "fis");
+    const auto fll = FuzzySystem::parse(shipped((std::string(name) + ".fll").c_str()), FuzzyFormat::fll, "fll");
+    expect_same_outputs(fis, fll);
+  }
+}
+
 TEST(FuzzyFiles, FllRoundTripKeepsEveryFeature) {
   for (const char* text : {test::kSugenoFll, test::kMamdaniFll}) {
     const auto original = FuzzySystem::parse(text, FuzzyFormat::fll, "inline");
@@ -132,6 +141,18 @@ MF1='a':'trimf',[2 3 4]
   auto ws = compiled.workspace();
   EXPECT_DOUBLE_EQ(compiled.evaluate(7.0, ws), 4.0);  // no rule fires at x = 7
   EXPECT_NEAR(compiled.evaluate(1.0, ws), 3.0, 1e-12);
+}
+
+TEST(FuzzyFiles, FisRuleWeightsKeepEveryDigit) {
+  // fuzzylite's .fis reader passes weights through text at its 3 default
+  // decimals; sptune reads 0.12345 as 0.12345.
+  std::string fis = shipped("task_fsmc_switching.fis");
+  const std::string from = "4, 4 (1) : 1";
+  fis.replace(fis.find(from), from.size(), "4, 4 (0.12345) : 1");
+  const auto sys = FuzzySystem::parse(fis, FuzzyFormat::fis, "w.fis");
+  EXPECT_DOUBLE_EQ(sys.engine().getRuleBlock(0)->getRule(3)->getWeight(), 0.12345);
+  const auto again = FuzzySystem::parse(sys.to_fis(), FuzzyFormat::fis, "again.fis");
+  EXPECT_DOUBLE_EQ(again.engine().getRuleBlock(0)->getRule(3)->getWeight(), 0.12345);
 }
 
 TEST(FuzzyFiles, WrittenFisNamesEveryDifferenceFromFuzzyliteMeaning) {
