@@ -103,7 +103,11 @@ StudyDefinition ch5_fsmc_study() {
                   "FSMCIP tracks the fast trajectory slightly better than the FSMC.", ""},
                  {"fsmcip_smoother", "5.2.3 text, Figs. 5.14-5.15",
                   "On the helix with 200 kg the FSMC has bigger control signals with more chattering than FSMCIP.",
-                  ""},
+                  "sptune's FSMC does not chatter on the loaded helix: with 200 kg the platform's inertia keeps the "
+                  "sampled switching loop below its stability limit (docs/fuzzy.md), and the forces vary only as the "
+                  "trajectory asks. So there is no chatter for the integral loop to remove, and K_I = 5000 adds only "
+                  "a slow correction of the payload's weight. The thesis itself notes that its numerically "
+                  "differentiated velocities were 'initially very big'; this study measures ideally."},
                  {"ga_fsmc", "issue of sptune",
                   "A GA tuning of the FSMC's switching (scale and membership functions) does at least as well as "
                   "the hand tuning on the same worst-case objectives.",

@@ -31,8 +31,9 @@ std::string id(const char* what, int c, int l) {
 }
 
 const char* kOvershoot =
-    "The thesis ran the fuzzy SMC (5.9) in Simulink; sptune samples the boundary-layer SMC at 0.1 ms with K of "
-    "(5.22), whose switching loop is unstable in the boundary layer (loop gain Ts·K/(Ψ·m) > 2): the leg forces "
+    "The thesis ran the fuzzy SMC (5.9) in Simulink; sptune samples it at 0.1 ms with K of (5.22) and the input "
+    "scale s_scale = 0.05 (not given by the thesis), whose switching loop is unstable about s = 0 (loop gain "
+    "Ts·K·f'(0)/(s_scale·m) > 2, docs/fuzzy.md): the leg forces "
     "chatter at the sample rate for every Λ (see the chattering columns) and the step rides on that chatter, which "
     "the overshoot then measures.";
 const char* kEss =
@@ -89,7 +90,7 @@ StudyResult run(const StudyContext& ctx) {
   std::vector<SimulationJob> jobs;
   for (int c = 0; c < 2; ++c)
     for (double lambda : kLambdas) {
-      ControllerSpec smc = thesis_controller("task_smc");
+      ControllerSpec smc = thesis_controller("task_fsmc");
       smc.params["lambda"] = lambda;
       SimulationJob j{.scenario = &scenario, .case_index = static_cast<std::size_t>(c), .controller = smc,
                       .seed = case_seed(ctx.seed, static_cast<std::size_t>(c))};
@@ -100,7 +101,7 @@ StudyResult run(const StudyContext& ctx) {
   ctx.say("simulating " + std::to_string(jobs.size()) + " step responses");
   const auto out = run_simulations(jobs, ctx.threads);
 
-  StudyTable table{"Step responses of the task-space SMC in x (10 mm step, K of (5.22), Ψ = 0.05)",
+  StudyTable table{"Step responses of the task-space fuzzy SMC in x (10 mm step, K of (5.22), s_scale = 0.05)",
                    {"case", "Λ", "status", "overshoot (%)", "rise time (ms)", "settling time (ms)",
                     "ess / step", "chattering, first 0.1 s (N/s)", "chattering, last 0.1 s (N/s)"},
                    {}};
@@ -198,21 +199,23 @@ StudyDefinition ch5_step_study() {
       .conditions =
           "Scenario `scenarios/thesis/ch5_step.json`: a 10 mm step in x from the home pose at t = 0 (the thesis "
           "gives no size), 0.5 s, Ts = 0.1 ms, no friction or disturbance, no load and 200 kg (uniform disc). "
-          "Controller `task_smc` (5.19)-(5.22): Λ = 200, 250, 300, K = 3e5·diag(1, 0.03, 1, 0.03, 0.03, 0.03), "
-          "boundary layer Ψ = 0.05 in place of the thesis' fuzzy switching. Overshoot in % of the step, settling "
+          "Controller `task_fsmc` (5.7)-(5.9), (5.19)-(5.22): Λ = 200, 250, 300, K = 3e5·diag(1, 0.03, 1, 0.03, "
+          "0.03, 0.03), the 7-term fuzzy switching of 5.1.3 on s / s_scale with s_scale = 0.05 (sptune's choice, "
+          "the boundary layer of `task_smc`). Overshoot in % of the step, settling "
           "time in the 2 % band, steady-state error = mean |e| over the last 0.1 s / step size. Chattering is the "
           "total variation of the six leg forces per second, over the first and the last 0.1 s.",
       .figures = figures(),
       .claims = {{"lambda_trend", "5.1.4.1 text",
                   "As Λ increases, overshoot and settling time decrease.",
                   "It holds where the loop settles on its surface (200 kg); with no load the chatter of the "
-                  "unstable boundary layer dominates and grows with Λ."},
+                  "sampled switching loop, unstable about s = 0, dominates."},
                  {"chatter_lambda3", "5.1.4.1 text",
                   "For Λ3 = 300 the chattering in the control signal is sustained with no load but vanishes after "
                   "some time with 200 kg.",
-                  "Sampled at 0.1 ms with K of (5.22) and Ψ = 0.05, the switching loop's gain Ts·K/(Ψ·m) is above "
+                  "Sampled at 0.1 ms with K of (5.22) and s_scale = 0.05, the switching loop's gain "
+                  "Ts·K·f'(0)/(s_scale·m) is above "
                   "the discrete stability limit with and without the load (docs/simulation.md), so the chatter is "
-                  "sustained in both cases; a smooth fuzzy switching or a wider layer would change that."},
+                  "sustained in both cases; a larger s_scale would change that."},
                  {"rise_time", "Fig. 5.5 caption and text",
                   "Λ = 200 gives a rise time below 50 ms with no overshoot.", ""}},
       .run = run,
