@@ -178,7 +178,12 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
     std::cout << "after " << design.refine.algorithm << " refinement (" << r.refined->evaluations
               << " evaluations): " << objectives_text(labels, r.final_result.objectives)
               << (r.refined->improved ? "" : "  [no improvement, kept the GA's]") << "\n";
-  std::cout << "gains: " << r.final_result.params.dump() << "\n";
+  // A fuzzy system is pages of FLL: the console names it, gains.json holds it.
+  nlohmann::json shown = r.final_result.params;
+  for (auto it = shown.begin(); it != shown.end(); ++it)
+    if (it->is_object() && (it->contains("fll") || it->contains("fis")))
+      *it = "<fuzzy system: gains.json; sptune export --fuzzy-dir DIR>";
+  std::cout << "gains: " << shown.dump() << "\n";
   if (!global.quiet)
     std::cerr << "sptune: wrote " << dir.string() << " (gains.json, pareto.csv, history.csv, run.json)\n";
   if (r.ga.summary.reason == ga::TerminationReason::stopped_by_user) {

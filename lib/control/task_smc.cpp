@@ -5,12 +5,9 @@
 namespace sptune {
 
 ControlStatus TaskSmc::do_compute(const ControllerInput& in, ControllerOutput& out) {
-  const Vec6 e = in.ref.pose - in.pose;
-  const Vec6 ed = in.ref.rate - in.rate;
-  const Vec6 s = p_.lambda.value.cwiseProduct(e) + ed;
-  Vec6 force;
-  const Vec6 acc = in.ref.acc + p_.lambda.value.cwiseProduct(ed);
-  if (auto st = computed_torque(nominal_, in, acc, d_, force); st != ControlStatus::ok) return st;
+  Vec6 s, force;
+  if (auto st = sliding_equivalent_control(nominal_, in, p_.lambda.value, d_, s, force); st != ControlStatus::ok)
+    return st;
   force += p_.k.value.cwiseProduct(saturate_unit(s.cwiseQuotient(p_.psi.value)));
   out.sliding = s;
   out.has_sliding = true;

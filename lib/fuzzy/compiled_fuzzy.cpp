@@ -63,6 +63,7 @@ CompiledFuzzy::CompiledFuzzy(const FuzzySystem& system) : macheps_(fl::fuzzylite
     } else {
       throw InputError(system.origin(), "term \"" + t->getName() + "\": type " + t->className() + " cannot be compiled");
     }
+    out.finite = std::isfinite(out.a) && std::isfinite(out.b) && std::isfinite(out.c) && std::isfinite(out.d);
     // The tolerance of fuzzylite's comparisons lets a point just outside a
     // support give a (tiny) value: sample a little wider than the support.
     const double margin = 4.0 * macheps_;
@@ -99,6 +100,12 @@ CompiledFuzzy::CompiledFuzzy(const FuzzySystem& system) : macheps_(fl::fuzzylite
       output_term_index[t] = static_cast<std::int32_t>(output_terms_.size());
       output_terms_.emplace_back();
       compile_term(t, output_terms_.back());
+    }
+    // Centroid cells x_i = min + (i + 1/2) dx, computed as fuzzylite does.
+    out.first_cell = static_cast<std::int32_t>(cells_.size());
+    if (out.defuzz == Defuzz::centroid) {
+      const double dx = (out.max - out.min) / out.resolution;
+      for (int c = 0; c < out.resolution; ++c) cells_.push_back(out.min + (c + 0.5) * dx);
     }
     outputs_.push_back(out);
   }
@@ -163,6 +170,9 @@ CompiledFuzzy::Workspace CompiledFuzzy::workspace() const {
   ws.fired_degree.assign(outputs_.size() * max_fired_, 0.0);
   ws.fired_implication.assign(outputs_.size() * max_fired_, 0);
   ws.fired_count.assign(outputs_.size(), 0);
+  std::int32_t cells = 1;
+  for (const Output& o : outputs_) cells = std::max(cells, o.resolution);
+  ws.mu.assign(static_cast<std::size_t>(cells), 0.0);
   return ws;
 }
 
@@ -204,6 +214,19 @@ double CompiledFuzzy::membership(const Term& t, double x) const {
   return std::numeric_limits<double>::quiet_NaN();  // linear terms go through linear_value
 }
 
+// membership() with its plain cases first: a finite triangle seen from
+// beyond its feet or clear of its vertices (by more than the tolerance),
+// where every one of fuzzylite's comparisons has an obvious outcome.
+inline double CompiledFuzzy::fast_membership(const Term& t, double x) const {
+  if (t.kind == TermKind::triangle && t.finite) {
+    const double eps = macheps_;
+    if (t.a - x >= eps || x - t.c >= eps) return t.height * 0.0;
+    if (x - t.a >= eps && t.b - x >= eps) return t.height * (x - t.a) / (t.b - t.a);
+    if (x - t.b >= eps && t.c - x >= eps) return t.height * (t.c - x) / (t.c - t.b);
+  }
+  return membership(t, x);
+}
+
 double CompiledFuzzy::linear_value(const Term& t, const Workspace& ws) const {
   double result = 0.0;
   const double* c = coefficients_.data() + t.first_coefficient;
@@ -229,7 +252,7 @@ inline double norm_compute(std::uint8_t kind, double a, double b) {
 
 }  // namespace
 
-double CompiledFuzzy::defuzzify(const Output& o, std::size_t index, const Workspace& ws) const {
+double CompiledFuzzy::defuzzify(const Output& o, std::size_t index, Workspace& ws) const {
   const std::int32_t count = ws.fired_count[index];
   const std::int32_t* terms = ws.fired_term.data() + index * max_fired_;
   const double* degrees = ws.fired_degree.data() + index * max_fired_;
@@ -245,33 +268,111 @@ double CompiledFuzzy::defuzzify(const Output& o, std::size_t index, const Worksp
     }
     return o.defuzz == Defuzz::weighted_sum ? sum : sum / weights;
   }
-  // Centroid on fuzzylite's cell midpoints, only where a fired term lives.
+  // Centroid on fuzzylite's cell midpoints, only where a fired term lives:
+  // each fired term is folded into mu over its own support (elsewhere it
+  // adds an exact zero), then the sums run over the cells in order.
   if (!std::isfinite(o.min + o.max)) return std::numeric_limits<double>::quiet_NaN();
   const int resolution = o.resolution;
-  const double dx = (o.max - o.min) / resolution;
+  const double dx = (o.max - o.min) / resolution, per_cell = 1.0 / dx;
+  // Cells that may hold [lo, hi], one cell wider on each side (the rounding
+  // of the index arithmetic cannot move a boundary by a whole cell).
+  const auto cell_range = [&](double lo, double hi, int& first, int& last) {
+    first = 0;
+    last = resolution - 1;
+    if (lo > o.min) first = std::max(first, static_cast<int>((lo - o.min) * per_cell - 0.5) - 1);
+    if (hi < o.max) last = std::min(last, static_cast<int>((hi - o.min) * per_cell - 0.5) + 2);
+  };
   double lo = kInf, hi = -kInf;
   for (std::int32_t k = 0; k < count; ++k) {
     const Term& t = output_terms_[static_cast<std::size_t>(terms[k])];
     lo = std::min(lo, t.support_lo);
     hi = std::max(hi, t.support_hi);
   }
-  int first = 0, last = resolution - 1;
-  if (std::isfinite(lo) && lo > o.min) first = std::max(first, static_cast<int>(std::floor((lo - o.min) / dx - 0.5)) - 1);
-  if (std::isfinite(hi) && hi < o.max) last = std::min(last, static_cast<int>(std::ceil((hi - o.min) / dx - 0.5)) + 1);
+  int first = 0, last = 0;
+  cell_range(lo, hi, first, last);
+  if (first > last) return std::numeric_limits<double>::quiet_NaN();  // 0/0, as fuzzylite
+  double* mu = ws.mu.data();
+  std::fill(mu + first, mu + last + 1, 0.0);
   const auto agg = static_cast<std::uint8_t>(o.aggregation);
-  double area = 0.0, xcentroid = 0.0;
-  for (int i = first; i <= last; ++i) {
-    const double x = o.min + (i + 0.5) * dx;
-    // Aggregated::membership: fold of the activated terms, from 0.
-    double mu = 0.0;
-    for (std::int32_t k = 0; k < count; ++k) {
-      const Term& t = output_terms_[static_cast<std::size_t>(terms[k])];
-      mu = norm_compute(agg, mu, norm_compute(implications[k], membership(t, x), degrees[k]));
+  for (std::int32_t k = 0; k < count; ++k) {
+    const Term& t = output_terms_[static_cast<std::size_t>(terms[k])];
+    int f = 0, l = 0;
+    cell_range(t.support_lo, t.support_hi, f, l);
+    f = std::max(f, first);
+    l = std::min(l, last);
+    const double degree = degrees[k];
+    const std::uint8_t impl = implications[k];
+    const double* x = cells_.data() + o.first_cell;
+    // The common Mamdani case (min implication, max aggregation) in a loop
+    // of its own: the same operations, without a dispatch per cell.
+    if (impl == 1 && agg == 3 && t.kind == TermKind::triangle && t.finite) {
+      // Split the cells into the runs where membership()'s comparisons all
+      // come out plainly (clear of the vertices by more than the tolerance:
+      // one formula, a tight loop) and the few cells near a vertex, which go
+      // through membership() itself. The predicates are monotone in i.
+      const double a = t.a, b = t.b, c = t.c, h = t.height, eps = macheps_;
+      const auto first_true = [&](int guess, auto pred) {
+        int i = std::clamp(guess, f, l + 1);
+        while (i > f && pred(i - 1)) --i;
+        while (i <= l && !pred(i)) ++i;
+        return i;
+      };
+      const auto index_of = [&](double v) { return static_cast<int>((v - o.min) * per_cell - 0.5); };
+      const int A = first_true(index_of(a + eps), [&](int i) { return x[i] - a >= eps; });
+      const int B = first_true(index_of(b - eps), [&](int i) { return !(b - x[i] >= eps); });
+      const int C = first_true(index_of(b + eps), [&](int i) { return x[i] - b >= eps; });
+      const int D = first_true(index_of(c - eps), [&](int i) { return !(c - x[i] >= eps); });
+      const auto slow = [&](int from, int to) {
+        for (int i = from; i <= to; ++i) {
+          const double m = fast_membership(t, x[i]);
+          const double v = m < degree ? m : degree;
+          mu[i] = mu[i] > v ? mu[i] : v;
+        }
+      };
+      slow(f, A - 1);
+      // Multiplying by the slope instead of dividing by the width, as
+      // fuzzylite does, changes the last bit at most: no comparison follows
+      // on an output cell but the clip at the degree, where both sides are
+      // equal to within that bit.
+      const double rise = h / (b - a), fall = h / (c - b);
+      for (int i = A; i < B; ++i) {
+        const double m = (x[i] - a) * rise;
+        const double v = m < degree ? m : degree;
+        mu[i] = mu[i] > v ? mu[i] : v;
+      }
+      slow(std::max(A, B), C - 1);
+      for (int i = C; i < D; ++i) {
+        const double m = (c - x[i]) * fall;
+        const double v = m < degree ? m : degree;
+        mu[i] = mu[i] > v ? mu[i] : v;
+      }
+      slow(std::max(C, D), l);
+    } else if (impl == 1 && agg == 3) {
+      for (int i = f; i <= l; ++i) {
+        const double m = fast_membership(t, x[i]);
+        const double v = m < degree ? m : degree;
+        mu[i] = mu[i] > v ? mu[i] : v;
+      }
+    } else {
+      for (int i = f; i <= l; ++i) mu[i] = norm_compute(agg, mu[i], norm_compute(impl, fast_membership(t, x[i]), degree));
     }
-    xcentroid += mu * x;
-    area += mu;
   }
-  return xcentroid / area;
+  // fuzzylite adds the cells one by one; here the two sums run in four
+  // interleaved parts, so the additions do not wait on each other. The last
+  // bits may differ (by about 1e-16 of the result).
+  const double* x = cells_.data() + o.first_cell;
+  double area[4] = {0.0, 0.0, 0.0, 0.0}, moment[4] = {0.0, 0.0, 0.0, 0.0};
+  int i = first;
+  for (; i + 3 <= last; i += 4)
+    for (int j = 0; j < 4; ++j) {
+      moment[j] += mu[i + j] * x[i + j];
+      area[j] += mu[i + j];
+    }
+  for (; i <= last; ++i) {
+    moment[0] += mu[i] * x[i];
+    area[0] += mu[i];
+  }
+  return ((moment[0] + moment[1]) + (moment[2] + moment[3])) / ((area[0] + area[1]) + (area[2] + area[3]));
 }
 
 void CompiledFuzzy::evaluate(std::span<const double> in, std::span<double> out, Workspace& ws) const {
@@ -286,7 +387,7 @@ void CompiledFuzzy::evaluate(std::span<const double> in, std::span<double> out, 
     if (v.lock) x = x > v.max ? v.max : x < v.min ? v.min : x;  // Op::bound
     ws.inputs[i] = x;
     for (std::int32_t k = v.first_term; k < v.first_term + v.term_count; ++k)
-      ws.membership[static_cast<std::size_t>(k)] = membership(input_terms_[static_cast<std::size_t>(k)], x);
+      ws.membership[static_cast<std::size_t>(k)] = fast_membership(input_terms_[static_cast<std::size_t>(k)], x);
   }
   std::fill(ws.fired_count.begin(), ws.fired_count.end(), 0);
   for (const Rule& r : rules_) {
@@ -305,10 +406,28 @@ void CompiledFuzzy::evaluate(std::span<const double> in, std::span<double> out, 
     for (std::int32_t k = r.first_conclusion; k < r.first_conclusion + r.conclusion_count; ++k) {
       const Conclusion& c = conclusions_[static_cast<std::size_t>(k)];
       const std::size_t o = static_cast<std::size_t>(c.output);
-      const std::size_t slot = o * max_fired_ + static_cast<std::size_t>(ws.fired_count[o]++);
+      const auto impl = static_cast<std::uint8_t>(r.implication);
+      const std::size_t base = o * max_fired_;
+      // Under Maximum aggregation a term fired twice counts once, with the
+      // larger degree: max(I(mu, d1), I(mu, d2)) = I(mu, max(d1, d2)) exactly
+      // for I = min or product (rounding is monotone), for every mu >= 0,
+      // and a negative I(mu, d) never beats the fold's starting 0.
+      bool merged = false;
+      if (outputs_[o].aggregation == Norm::maximum && outputs_[o].defuzz == Defuzz::centroid) {
+        for (std::int32_t j = 0; j < ws.fired_count[o]; ++j) {
+          const std::size_t slot = base + static_cast<std::size_t>(j);
+          if (ws.fired_term[slot] == c.term && ws.fired_implication[slot] == impl) {
+            ws.fired_degree[slot] = std::max(ws.fired_degree[slot], degree);
+            merged = true;
+            break;
+          }
+        }
+      }
+      if (merged) continue;
+      const std::size_t slot = base + static_cast<std::size_t>(ws.fired_count[o]++);
       ws.fired_term[slot] = c.term;
       ws.fired_degree[slot] = degree;
-      ws.fired_implication[slot] = static_cast<std::uint8_t>(r.implication);
+      ws.fired_implication[slot] = impl;
     }
   }
   for (std::size_t o = 0; o < outputs_.size(); ++o) {

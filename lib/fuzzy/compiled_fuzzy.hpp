@@ -14,7 +14,9 @@
 // FuzzySystem refuses anything else when it loads.
 //
 // Skipping work is exact: the centroid only samples the points where some
-// fired term can be non-zero, since fuzzylite adds exact zeros elsewhere.
+// fired term can be non-zero, since fuzzylite adds exact zeros elsewhere,
+// and under Maximum aggregation a term fired by several rules is sampled
+// once with the largest degree (see evaluate()).
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -34,6 +36,7 @@ class CompiledFuzzy {
     std::vector<double> fired_degree;
     std::vector<std::uint8_t> fired_implication;
     std::vector<std::int32_t> fired_count;
+    std::vector<double> mu;  // aggregated membership per centroid cell
   };
 
   explicit CompiledFuzzy(const FuzzySystem& system);
@@ -57,6 +60,7 @@ class CompiledFuzzy {
     TermKind kind;
     double a = 0, b = 0, c = 0, d = 0;  // vertices; gaussian: mean a, sd b; constant: a
     double height = 1;
+    bool finite = false;  // all vertices finite: the fast paths apply
     std::int32_t first_coefficient = 0;  // linear: into coefficients_ (inputs + constant)
     std::int32_t coefficient_count = 0;
     double support_lo = 0, support_hi = 0;  // where membership can be non-zero
@@ -73,6 +77,7 @@ class CompiledFuzzy {
     Norm aggregation;
     std::int32_t resolution;
     std::int32_t first_term, term_count;  // into output_terms_
+    std::int32_t first_cell;              // centroid: into cells_
   };
   struct Conclusion {
     std::int32_t output, term;  // term: index into output_terms_
@@ -86,14 +91,16 @@ class CompiledFuzzy {
   static constexpr std::int32_t kAnd = -1, kOr = -2;
 
   double membership(const Term& t, double x) const;
+  double fast_membership(const Term& t, double x) const;
   double linear_value(const Term& t, const Workspace& ws) const;
-  double defuzzify(const Output& o, std::size_t index, const Workspace& ws) const;
+  double defuzzify(const Output& o, std::size_t index, Workspace& ws) const;
 
   double macheps_;
   std::vector<Input> inputs_;
   std::vector<Output> outputs_;
   std::vector<Term> input_terms_, output_terms_;
   std::vector<double> coefficients_;
+  std::vector<double> cells_;  // centroid sample points of every output
   std::vector<std::int32_t> program_;  // postfix: >= 0 input term, kAnd, kOr
   std::vector<Rule> rules_;
   std::vector<Conclusion> conclusions_;

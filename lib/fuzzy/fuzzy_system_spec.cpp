@@ -29,9 +29,9 @@ void FuzzySystemSpec::resolve(const FieldChecker& c) {
       c.fail("file", e.what());
     }
     namespace fs = std::filesystem;
-    const std::string& source = c.path().file;
+    const std::string& document = c.path().file;
     std::string text, origin;
-    if (const auto embedded = embedded_document_path(source); embedded && fs::path(name).is_relative()) {
+    if (const auto embedded = embedded_document_path(document); embedded && fs::path(name).is_relative()) {
       // A document compiled into the binary names files compiled with it.
       const std::string path = (fs::path(*embedded).parent_path() / name).lexically_normal().generic_string();
       const auto doc = embedded_document(path);
@@ -40,7 +40,9 @@ void FuzzySystemSpec::resolve(const FieldChecker& c) {
       origin = "<embedded " + path + ">";
     } else {
       fs::path path(name);
-      if (path.is_relative() && !source.empty() && source.front() != '<') path = fs::path(source).parent_path() / path;
+      if (path.is_relative() && !document.empty() && document.front() != '<')
+        path = fs::path(document).parent_path() / path;
+      path = path.lexically_normal();
       std::ifstream in(path, std::ios::binary);
       if (!in) c.fail("file", "cannot open fuzzy system file \"" + path.string() + "\"");
       std::ostringstream buf;

@@ -51,12 +51,12 @@ const char* kTask =
 
 StudyResult run(const StudyContext& ctx) {
   StudyResult result;
-  const StudyDesign tuned = run_study_design(ctx, result, "thesis/ch4_fuzzy_pid_design", "ga-fuzzy-pid");
+  const StudyDesign tuned = run_study_design(ctx, result, "thesis/ch4_fuzzy_pid_design", "ga-fuzzy-pid", {.horizon = 0.1});
   std::vector<ComparedController> controllers = {{"pid", "pid_ch4", {}, {}}, {"fuzzy_pid", "fuzzy_pid", {}, {}}};
   if (tuned.found) controllers.push_back({"fuzzy_pid_ga", "GA-tuned fuzzy part (ga-fuzzy-pid/pareto.csv)", {}, tuned.chosen});
 
   const PreparedScenario scenario = prepared_thesis_scenario("thesis/ch4_fuzzy_pid");
-  const ControllerComparison c = compare_controllers(ctx, result, scenario, controllers, true, ctx.quick ? 0.5 : 0.0);
+  const ControllerComparison c = compare_controllers(ctx, result, scenario, controllers, true, ctx.quick ? 0.25 : 0.0);
   std::map<std::string, double> joint, task;
   for (const auto& r : c.runs) {
     const std::string key = r.label + "." + r.case_name;

@@ -16,6 +16,7 @@
 #include "optim/studies/controller_comparison.hpp"
 #include "optim/studies/figure_format.hpp"
 #include "optim/studies/simulation_batch.hpp"
+#include "optim/studies/study_design.hpp"
 #include "optim/studies/study_plot.hpp"
 #include "optim/studies/study_registry.hpp"
 #include "optim/studies/thesis_presets.hpp"
@@ -46,42 +47,16 @@ struct DesignOutcome {
 
 DesignOutcome run_design_problem(const StudyContext& ctx, StudyResult& result, const std::string& preset,
                                  const std::string& folder, double quick_horizon) {
-  ScenarioSpec spec = thesis_scenario(preset);
-  const std::string source = thesis_preset_file(preset);
-  DesignSpec design = load_from_json<DesignSpec>(*spec.design, JsonPath{source, "/design"});
-  if (ctx.quick) {
-    design.ga.population = 8;
-    design.ga.generations = 2;
-    spec = retimed(spec, spec.simulation.sample_period, quick_horizon);
-  }
-  const PreparedScenario prepared = prepare_scenario(spec, source);
-  std::vector<std::size_t> cases(prepared.cases.size());
-  for (std::size_t i = 0; i < cases.size(); ++i) cases[i] = i;
-  const DesignProblem problem(design, prepared, cases, ctx.seed, spec.name);
-  DesignRunOptions opt;
-  opt.seed = ctx.seed;
-  opt.threads = ctx.threads;
-  ctx.say(folder + ": GA, population " + std::to_string(design.ga.population) + ", " +
-          std::to_string(design.ga.generations) + " generations");
-  const DesignResult r = run_design(problem, opt);
-  std::filesystem::create_directories(ctx.dir / folder);
-  write_pareto_csv(ctx.dir / folder / "pareto.csv", problem, r);
-  result.files.push_back(folder + "/pareto.csv");
-
+  const StudyDesign d = run_study_design(ctx, result, preset, folder, {.population = 8, .generations = 2,
+                                                                        .horizon = quick_horizon});
   DesignOutcome out;
-  out.labels = problem.objective_labels();
-  out.evaluations = r.ga.summary.evaluations;
-  for (std::size_t i : r.front) {
-    const auto f = r.ga.population.f(i);
-    out.front.emplace_back(f.begin(), f.end());
-  }
-  std::sort(out.front.begin(), out.front.end());
-  ClosedLoopSimulator sim;
-  const CandidateResult thesis = problem.evaluate_params(design.params, sim);
-  out.thesis_point = thesis.objectives;
-  if (!r.front.empty()) {
-    out.chosen = r.chosen_result.objectives;
-    out.chosen_params = r.chosen_result.params;
+  out.labels = d.objective_labels;
+  out.evaluations = d.evaluations;
+  out.front = d.front;
+  out.thesis_point = d.hand_objectives;
+  if (d.found) {
+    out.chosen = d.chosen_objectives;
+    out.chosen_params = d.chosen.params;
   }
   for (const auto& f : out.front) out.dominating += ga::pareto_dominates(f, out.thesis_point) ? 1 : 0;
 

@@ -1,5 +1,6 @@
 #include "optim/studies/study_design.hpp"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "lib/config/json_loader.hpp"
@@ -10,16 +11,16 @@
 namespace sptune {
 
 StudyDesign run_study_design(const StudyContext& ctx, StudyResult& result, const std::string& preset,
-                             const std::string& folder) {
+                             const std::string& folder, const QuickDesign& quick) {
   ScenarioSpec spec = thesis_scenario(preset);
   const std::string source = thesis_preset_file(preset);
   // Files the design names are found beside the embedded preset.
   DesignSpec design = load_from_json<DesignSpec>(*spec.design, JsonPath{"<embedded " + source + ">", "/design"});
   design.refine.enabled = false;  // the GA's own knee, as the thesis' GA gave its own point
   if (ctx.quick) {
-    design.ga.population = 4;
-    design.ga.generations = 1;
-    spec.simulation.horizon = 0.3;
+    design.ga.population = quick.population;
+    design.ga.generations = quick.generations;
+    spec.simulation.horizon = quick.horizon;
     for (auto& c : spec.cases) c.horizon.reset();
   }
   const PreparedScenario prepared = prepare_scenario(spec, source);
@@ -40,6 +41,11 @@ StudyDesign run_study_design(const StudyContext& ctx, StudyResult& result, const
   out.objective_labels = problem.objective_labels();
   out.evaluations = r.ga.summary.evaluations;
   out.front_size = r.front.size();
+  for (std::size_t i : r.front) {
+    const auto f = r.ga.population.f(i);
+    out.front.emplace_back(f.begin(), f.end());
+  }
+  std::sort(out.front.begin(), out.front.end());
   ClosedLoopSimulator sim;
   const CandidateResult hand = problem.evaluate_params(design.params, sim);
   out.hand_objectives = hand.objectives;

@@ -17,15 +17,23 @@ struct StudyDesign {
   std::vector<std::string> objective_labels;
   std::vector<double> hand_objectives;    // design.params on the design's objectives
   bool hand_feasible = false;
+  std::vector<std::vector<double>> front;  // objective vectors of the feasible first front, sorted
   std::vector<double> chosen_objectives;  // the knee of the final front
   bool found = false;                     // a feasible front exists
   ControllerSpec chosen;                  // the knee's controller
   std::size_t front_size = 0, evaluations = 0;
 };
 
-// Quick runs (CI): population 4, one generation, horizons cut to 0.3 s.
+// What a quick run (CI) keeps of the design: a small GA on short cases.
+struct QuickDesign {
+  int population = 4;
+  int generations = 1;
+  double horizon = 0.3;  // s, every case
+};
+
+// The preset's NLopt refinement is switched off: a study compares the GA's own knee.
 StudyDesign run_study_design(const StudyContext& ctx, StudyResult& result, const std::string& preset,
-                             const std::string& folder);
+                             const std::string& folder, const QuickDesign& quick = {});
 
 nlohmann::json study_design_json(const StudyDesign& d);
 

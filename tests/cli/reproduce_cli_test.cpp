@@ -14,7 +14,8 @@
 namespace sptune::test {
 namespace {
 
-const char* kStudies[] = {"ch5-step", "ch5-controllers", "ch5-hybrid", "ch6-tables", "ch6-siso", "ch6-moga", "ch6-joint-vs-task"};
+const char* kStudies[] = {"ch4-fuzzy-pid", "ch5-step", "ch5-controllers", "ch5-hybrid", "ch5-fsmc",
+                          "ch6-tables",    "ch6-siso", "ch6-moga",        "ch6-joint-vs-task"};
 
 std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -53,7 +54,8 @@ TEST_F(ReproduceCli, QuickRunOfEveryStudyWritesItsRecordAndTheReport) {
   EXPECT_NE(report.find("--quick"), std::string::npos);  // a quick run says so
 }
 
-// Same seed => byte-identical study.json over two runs with 1 and 2 threads; a simulation study and a GA study (no plots: not what is compared).
+// Same seed => byte-identical study.json over two runs with 1 and 2 threads; a simulation study and two GA
+// studies (no plots: not what is compared).
 TEST_F(ReproduceCli, StudyRecordIsTheSameForAnyRunAndThreadCount) {
   const auto run = [&](const std::string& study, const std::string& args, const std::string& out) {
     const auto r = run_sptune("-q reproduce " + study + " --quick --no-plots " + args + " --out " + (dir_ / out).string());
@@ -68,6 +70,10 @@ TEST_F(ReproduceCli, StudyRecordIsTheSameForAnyRunAndThreadCount) {
   const std::string g = run("ch6-moga", "--threads 1", "e");
   EXPECT_FALSE(g.empty());
   EXPECT_EQ(g, run("ch6-moga", "--threads 2", "f"));
+  // GA designs of fuzzy systems (breakpoint genes) too.
+  const std::string z = run("ch5-fsmc", "--threads 1", "g");
+  EXPECT_FALSE(z.empty());
+  EXPECT_EQ(z, run("ch5-fsmc", "--threads 2", "h"));
 }
 
 TEST_F(ReproduceCli, UnknownStudyIsRefusedWithASuggestionBeforeAnythingRuns) {
