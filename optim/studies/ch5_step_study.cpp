@@ -32,10 +32,11 @@ std::string id(const char* what, int c, int l) {
 
 const char* kOvershoot =
     "The thesis ran the fuzzy SMC (5.9) in Simulink; sptune samples it at 0.1 ms with K of (5.22) and the input "
-    "scale s_scale = 0.05 (not given by the thesis), whose switching loop is unstable about s = 0 (loop gain "
-    "Ts·K·f'(0)/(s_scale·m) > 2, docs/fuzzy.md): the leg forces "
-    "chatter at the sample rate for every Λ (see the chattering columns) and the step rides on that chatter, which "
-    "the overshoot then measures.";
+    "scale s_scale = 0.05 (not given by the thesis). With 200 kg the overshoot falls with Λ as in the thesis and is "
+    "1.3-1.7 times larger. With no load the switching loop is unstable about s = 0 (loop gain "
+    "Ts·K·f'(0)/(s_scale·m) > 2, docs/fuzzy.md): the leg forces chatter at the sample rate (see the chattering "
+    "columns), the response stays below the step by the offset that chatter leaves (2-8 % of it, see ess), and the "
+    "overshoot is 0.";
 const char* kEss =
     "The thesis gives neither the unit of ess nor the step size; sptune reports the mean |e| over the last 0.1 s "
     "divided by the 10 mm step, and with no load that mean is the amplitude of the sustained chatter.";
