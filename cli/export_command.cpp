@@ -44,10 +44,14 @@ void write_fuzzy_files(const std::vector<std::pair<std::string, FuzzySystem>>& s
     for (const auto& note : s.fis_differences())
       std::cerr << "sptune: note: " << name << ".fis: " << note << "\n";
   }
-  std::filesystem::create_directories(dir);
-  for (const auto& [file, text] : files) {
-    write_file_atomically(file, text);
-    if (!quiet) std::cerr << "sptune: wrote " << file.string() << "\n";
+  try {
+    std::filesystem::create_directories(dir);
+    for (const auto& [file, text] : files) {
+      write_file_atomically(file, text);
+      if (!quiet) std::cerr << "sptune: wrote " << file.string() << "\n";
+    }
+  } catch (const std::filesystem::filesystem_error& e) {
+    throw InputError("--fuzzy-dir", std::string("cannot write there: ") + e.what());
   }
 }
 
@@ -106,8 +110,9 @@ void add_export_command(CLI::App& app, GlobalOptions& global) {
   auto format = std::make_shared<std::string>("json");
   cmd->add_option("gains", *path, "gains.json written by sptune design")->required();
   auto fuzzy_dir = std::make_shared<std::string>();
-  cmd->add_option("-f,--format", *format, "json | header")->check(CLI::IsMember({"json", "header"}));
-  cmd->add_option("--fuzzy-dir", *fuzzy_dir, "write each fuzzy system as DIR/<param>.fis (MATLAB) and .fll (fuzzylite)");
+  auto* format_opt = cmd->add_option("-f,--format", *format, "json | header")->check(CLI::IsMember({"json", "header"}));
+  cmd->add_option("--fuzzy-dir", *fuzzy_dir, "write each fuzzy system as DIR/<param>.fis (MATLAB) and .fll (fuzzylite)")
+      ->excludes(format_opt);
   cmd->callback([path, format, fuzzy_dir, &global] { run_export(*path, *format, *fuzzy_dir, global.quiet); });
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "lib/config/json_loader.hpp"
+#include "lib/control/fuzzy_switching.hpp"
 
 namespace sptune {
 
@@ -11,6 +12,7 @@ void FuzzyPidParams::check(const FieldChecker& c) const {
   if (s.input_count() != 2 || s.output_count() != 1)
     c.fail("tuner", "the tuner (" + s.origin() + ") must have 2 inputs (E, ER) and 1 output (alpha), it has " +
                         std::to_string(s.input_count()) + " and " + std::to_string(s.output_count()));
+  check_finite_default(s, c, "tuner");
   if (!coupling.allFinite()) c.fail("coupling", "must be finite");
 }
 

@@ -1,16 +1,28 @@
 #include "lib/control/fuzzy_switching.hpp"
 
+#include <fl/Headers.h>
+
 #include <algorithm>
+#include <cmath>
 
 #include "lib/config/json_loader.hpp"
 
 namespace sptune {
+
+void check_finite_default(const FuzzySystem& s, const FieldChecker& c, std::string_view key) {
+  for (std::size_t i = 0; i < s.output_count(); ++i)
+    if (!std::isfinite(s.engine().getOutputVariable(i)->getDefaultValue()))
+      c.fail(key, "output \"" + s.output_name(i) + "\" of " + s.origin() +
+                      " has no default: where no rule fires the controller would get NaN (give it one, e.g. "
+                      "`default: 0.0` in FLL; a .fis output gets the middle of its range)");
+}
 
 void check_siso_switching(const FuzzySystemSpec& spec, const FieldChecker& c, std::string_view key) {
   const FuzzySystem& s = *spec.system;
   if (s.input_count() != 1 || s.output_count() != 1)
     c.fail(key, "the switching system (" + s.origin() + ") must have 1 input (s) and 1 output, it has " +
                     std::to_string(s.input_count()) + " and " + std::to_string(s.output_count()));
+  check_finite_default(s, c, key);
 }
 
 FuzzySwitching::FuzzySwitching(const FuzzySystem& system, const Gains6& scale, const Gains6& gain)

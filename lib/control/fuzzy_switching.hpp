@@ -13,7 +13,12 @@ namespace sptune {
 
 class FieldChecker;
 
-// Throws (via c) unless the system has one input and one output.
+// Throws (via c) when an output's default (its value where no rule fires) is
+// not finite: a controller must never receive NaN from its fuzzy part.
+void check_finite_default(const FuzzySystem& s, const FieldChecker& c, std::string_view key);
+
+// Throws (via c) unless the system has one input and one output (and a
+// finite default).
 void check_siso_switching(const FuzzySystemSpec& spec, const FieldChecker& c, std::string_view key);
 
 class FuzzySwitching {

@@ -228,11 +228,12 @@ inline double CompiledFuzzy::fast_membership(const Term& t, double x) const {
 }
 
 double CompiledFuzzy::linear_value(const Term& t, const Workspace& ws) const {
+  // fl::Linear: the inputs it has coefficients for, then the constant.
   double result = 0.0;
   const double* c = coefficients_.data() + t.first_coefficient;
-  const std::size_t n = inputs_.size();
-  for (std::size_t i = 0; i < n; ++i) result += c[i] * ws.inputs[i];
-  if (static_cast<std::size_t>(t.coefficient_count) > n) result += c[t.coefficient_count - 1];
+  const std::size_t n = inputs_.size(), count = static_cast<std::size_t>(t.coefficient_count);
+  for (std::size_t i = 0; i < std::min(n, count); ++i) result += c[i] * ws.inputs[i];
+  if (count > n) result += c[count - 1];
   return t.height * result;
 }
 
@@ -242,9 +243,9 @@ inline double norm_compute(std::uint8_t kind, double a, double b) {
   // fuzzylite: Minimum = Op::min, AlgebraicProduct = a*b, Maximum = Op::max,
   // AlgebraicSum = a + b - a*b.
   switch (kind) {
-    case 1: return a < b ? a : b;  // Op::min of non-NaN values
+    case 1: return std::isnan(a) ? b : std::isnan(b) ? a : (a < b ? a : b);  // Op::min
     case 2: return a * b;
-    case 3: return a > b ? a : b;
+    case 3: return std::isnan(a) ? b : std::isnan(b) ? a : (a > b ? a : b);  // Op::max
     case 4: return a + b - (a * b);
     default: return b;
   }
@@ -276,11 +277,16 @@ double CompiledFuzzy::defuzzify(const Output& o, std::size_t index, Workspace& w
   const double dx = (o.max - o.min) / resolution, per_cell = 1.0 / dx;
   // Cells that may hold [lo, hi], one cell wider on each side (the rounding
   // of the index arithmetic cannot move a boundary by a whole cell).
+  // The index is clamped as a double before it becomes an int: a support
+  // far outside the range must not overflow the cast.
+  const auto cell_of = [&](double v) {
+    return static_cast<int>(std::clamp((v - o.min) * per_cell - 0.5, -2.0, static_cast<double>(resolution) + 2.0));
+  };
   const auto cell_range = [&](double lo, double hi, int& first, int& last) {
     first = 0;
     last = resolution - 1;
-    if (lo > o.min) first = std::max(first, static_cast<int>((lo - o.min) * per_cell - 0.5) - 1);
-    if (hi < o.max) last = std::min(last, static_cast<int>((hi - o.min) * per_cell - 0.5) + 2);
+    if (lo > o.min) first = std::max(first, cell_of(lo) - 1);
+    if (hi < o.max) last = std::min(last, cell_of(hi) + 2);
   };
   double lo = kInf, hi = -kInf;
   for (std::int32_t k = 0; k < count; ++k) {
@@ -300,6 +306,7 @@ double CompiledFuzzy::defuzzify(const Output& o, std::size_t index, Workspace& w
     cell_range(t.support_lo, t.support_hi, f, l);
     f = std::max(f, first);
     l = std::min(l, last);
+    if (f > l) continue;  // outside the range: it adds nothing
     const double degree = degrees[k];
     const std::uint8_t impl = implications[k];
     const double* x = cells_.data() + o.first_cell;
@@ -317,7 +324,7 @@ double CompiledFuzzy::defuzzify(const Output& o, std::size_t index, Workspace& w
         while (i <= l && !pred(i)) ++i;
         return i;
       };
-      const auto index_of = [&](double v) { return static_cast<int>((v - o.min) * per_cell - 0.5); };
+      const auto index_of = cell_of;
       const int A = first_true(index_of(a + eps), [&](int i) { return x[i] - a >= eps; });
       const int B = first_true(index_of(b - eps), [&](int i) { return !(b - x[i] >= eps); });
       const int C = first_true(index_of(b + eps), [&](int i) { return x[i] - b >= eps; });

@@ -1,7 +1,7 @@
 #pragma once
 // A fuzzy system compiled for the control loop: the same inference as
-// fuzzylite's Engine::process() (same formulas, same tolerance, same order of
-// operations, so results agree to rounding), on flat arrays, with no
+// fuzzylite's Engine::process() (same formulas, same tolerance; results agree
+// to the last bits, docs/fuzzy.md), on flat arrays, with no
 // allocation and no virtual call per evaluation. Built once from a
 // FuzzySystem; immutable and shared, like the platform model, while each
 // user keeps its own Workspace (the Model/Data split of Pinocchio).
@@ -46,7 +46,8 @@ class CompiledFuzzy {
   Workspace workspace() const;
 
   // in: input_count() values; out: output_count() values. A NaN input gives
-  // NaN outputs.
+  // NaN outputs (fuzzylite would let min/max skip it): a NaN reaching a
+  // controller is a failure to report, not a value to fuzzify.
   void evaluate(std::span<const double> in, std::span<double> out, Workspace& ws) const;
   // One input, first output.
   double evaluate(double x, Workspace& ws) const;

@@ -15,8 +15,8 @@
 //  - no rule fired: MATLAB returns the middle of the output range, fuzzylite
 //    the variable's `default` (NaN unless given). A .fis output gets the
 //    middle as its default.
-//  - decimals: fuzzylite writes 3 unless told; sptune writes 17 significant
-//    digits, so a written file reads back to the same doubles.
+//  - decimals: fuzzylite writes 3 (fixed) unless told; sptune writes 17
+//    significant digits, so a written file reads back to the same doubles.
 // docs/fuzzy.md gives the details and the differences that remain.
 #include <memory>
 #include <span>
@@ -26,6 +26,7 @@
 
 namespace fl {
 class Engine;
+class Variable;
 }
 
 namespace sptune {
@@ -68,8 +69,7 @@ class FuzzySystem {
   std::string input_name(std::size_t i) const;
   std::string output_name(std::size_t i) const;
   FuzzyRange input_range(std::size_t i) const;
-  // The range as a MATLAB user wrote it (a .fis centroid output's held range
-  // is wider by half a sampling step on each side).
+  // The range as a MATLAB user wrote it (universe()).
   FuzzyRange output_range(std::size_t i) const;
 
  private:
@@ -77,6 +77,11 @@ class FuzzySystem {
   std::unique_ptr<fl::Engine> engine_;
   std::string origin_;
 };
+
+// A variable's universe as written: its range, except that an output held as
+// Centroid 101 (how a .fis centroid output is held) is narrowed back by half
+// a sampling step on each side, to the range MATLAB samples end to end.
+FuzzyRange universe(const fl::Variable& v);
 
 // fuzzylite's own Engine::process() on a private copy of a system: the
 // reference the compiled evaluator is tested against. Not for control loops

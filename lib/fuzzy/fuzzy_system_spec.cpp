@@ -17,9 +17,12 @@ void FuzzySystemSpec::check(const FieldChecker& c) const {
 void FuzzySystemSpec::resolve(const FieldChecker& c) {
   const std::string here = c.path().where();
   if (fis) {
-    system = std::make_shared<const FuzzySystem>(FuzzySystem::parse(*fis, FuzzyFormat::fis, source.value_or(here + "/fis")));
+    // An inline copy names the file it came from, but its line numbers are its own.
+    system = std::make_shared<const FuzzySystem>(
+        FuzzySystem::parse(*fis, FuzzyFormat::fis, source ? *source + " (inline copy at " + here + "/fis)" : here + "/fis"));
   } else if (fll) {
-    system = std::make_shared<const FuzzySystem>(FuzzySystem::parse(*fll, FuzzyFormat::fll, source.value_or(here + "/fll")));
+    system = std::make_shared<const FuzzySystem>(
+        FuzzySystem::parse(*fll, FuzzyFormat::fll, source ? *source + " (inline copy at " + here + "/fll)" : here + "/fll"));
   } else {
     const std::string& name = *file;
     FuzzyFormat format{};

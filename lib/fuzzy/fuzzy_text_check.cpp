@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -57,6 +58,16 @@ bool parse_number(const std::string& w, double& v) {
   return !in.fail() && in.eof();
 }
 
+// A whole number in [lo, hi] (tested as a double before any cast).
+bool parse_count(const std::string& w, double lo, double hi, int& out) {
+  double v = 0;
+  if (!parse_number(w, v) || !(v >= lo && v <= hi) || v != std::floor(v)) return false;
+  out = static_cast<int>(v);
+  return true;
+}
+
+constexpr double kMaxCount = 100000;  // variables, terms, indices: far beyond any real system
+
 // --- .fis ---------------------------------------------------------------
 
 // MATLAB membership function types sptune evaluates, with their parameter
@@ -108,11 +119,11 @@ void check_fis_text(std::string_view text, const std::string& origin) {
       } else if (section.rfind("Input", 0) == 0 || section.rfind("Output", 0) == 0) {
         const bool is_input = section.rfind("Input", 0) == 0;
         const std::string number = section.substr(is_input ? 5 : 6);
-        double v = 0;
-        if (!parse_number(number, v) || v < 1 || v != static_cast<int>(v))
+        if (!parse_count(number, 1, kMaxCount, section_index))
           fail(origin, line.number, "expected [InputN] or [OutputN] with N >= 1, got [" + section + "]");
-        section_index = static_cast<int>(v);
-        (is_input ? inputs : outputs)[section_index];
+        auto& vars = is_input ? inputs : outputs;
+        if (vars.count(section_index)) fail(origin, line.number, "[" + section + "] appears twice");
+        vars[section_index];
         section = is_input ? "Input" : "Output";
       } else if (section != "Rules") {
         fail(origin, line.number, "unknown section [" + section + "] (expected [System], [InputN], [OutputN] or [Rules])");
@@ -130,10 +141,10 @@ void check_fis_text(std::string_view text, const std::string& origin) {
     if (section.empty()) fail(origin, line.number, "\"" + key + "\" before the first section ([System] expected)");
     if (section == "System") {
       if (key == "NumInputs" || key == "NumOutputs") {
-        double v = 0;
-        if (!parse_number(std::string(value), v) || v < 1 || v != static_cast<int>(v))
+        int v = 0;
+        if (!parse_count(std::string(value), 1, kMaxCount, v))
           fail(origin, line.number, key + " must be a positive integer, got \"" + std::string(value) + "\"");
-        (key == "NumInputs" ? num_inputs : num_outputs) = static_cast<int>(v);
+        (key == "NumInputs" ? num_inputs : num_outputs) = v;
       }
       continue;
     }
@@ -197,7 +208,7 @@ void check_fis_text(std::string_view text, const std::string& origin) {
                                     std::to_string(*num_outputs));
     auto check_index = [&](const std::string& w, const Variable& v, const std::string& what) {
       double x = 0;
-      if (!parse_number(w, x) || x != static_cast<int>(x))
+      if (!parse_number(w, x) || x != std::floor(x))
         fail(origin, rule.number, what + ": expected a term index, got \"" + w + "\"");
       if (x < 0)
         fail(origin, rule.number, what + ": negated terms (NOT, index " + w + ") are not supported");
@@ -225,7 +236,7 @@ namespace {
 // optional trailing height is allowed; 0: as many as the inputs + 1).
 const std::map<std::string, int>& fll_term_types() {
   static const std::map<std::string, int> t = {
-      {"Triangle", 3}, {"Trapezoid", 4}, {"Gaussian", 2}, {"Constant", 1}, {"Linear", 0}};
+      {"Triangle", 3}, {"Trapezoid", 4}, {"Gaussian", 2}, {"Constant", 1}, {"Linear", 0}};  // Constant, Linear: no height
   return t;
 }
 
@@ -241,6 +252,7 @@ void check_fll_text(std::string_view text, const std::string& origin) {
   std::size_t input_count = 0;
   bool seen_engine = false;
   std::vector<Line> rules;
+  std::vector<std::pair<std::size_t, std::size_t>> linear_terms;  // line, coefficients
   for (const Line& line : lines_of(text, "#")) {
     const std::string_view l = line.text;
     const std::size_t colon = l.find(':');
@@ -269,11 +281,10 @@ void check_fll_text(std::string_view text, const std::string& origin) {
         fail(origin, line.number, "unknown or unsupported term type \"" + w[1] + "\" (expected one of " + list + ")");
       }
       const std::size_t given = w.size() - 2;
-      if (it->second == 0) {
-        if (given != input_count + 1)
-          fail(origin, line.number, "Linear takes " + std::to_string(input_count + 1) +
-                                        " coefficients (one per input variable above it, then a constant), got " +
-                                        std::to_string(given));
+      if (w[1] == "Constant") {
+        if (given != 1) fail(origin, line.number, "Constant takes 1 parameter (its value), got " + std::to_string(given));
+      } else if (it->second == 0) {
+        linear_terms.push_back({line.number, given});  // checked once every input is known
       } else if (given != static_cast<std::size_t>(it->second) && given != static_cast<std::size_t>(it->second) + 1) {
         fail(origin, line.number, w[1] + " takes " + std::to_string(it->second) + " parameters (or " +
                                       std::to_string(it->second + 1) + " with a height), got " + std::to_string(given));
@@ -289,6 +300,10 @@ void check_fll_text(std::string_view text, const std::string& origin) {
     }
   }
   if (!seen_engine) throw InputError(origin, "no \"Engine:\" line: not an FLL file");
+  for (const auto& [number, given] : linear_terms)
+    if (given != input_count && given != input_count + 1)
+      fail(origin, number, "Linear takes " + std::to_string(input_count) + " or " + std::to_string(input_count + 1) +
+                               " coefficients (one per input variable, then a constant), got " + std::to_string(given));
   for (const Line& rule : rules) {
     // if <var> is [hedge] <term> (and|or ...) then <var> is <term> (and ...) [with w]
     std::string body(rule.text.substr(rule.text.find(':') + 1));

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <iomanip>
 #include <sstream>
+#include <stdexcept>
 
 #include "lib/config/input_error.hpp"
 
@@ -60,22 +61,30 @@ FuzzyBreakpoints::FuzzyBreakpoints(const FuzzySystem& system, const std::string&
     for (std::size_t i = 0; i < system.output_count(); ++i) names += ", " + system.output_name(i);
     throw InputError(where, "the fuzzy system has no variable \"" + variable + "\" (variables: " + names + ")");
   }
-  lo_ = v->getMinimum();
-  hi_ = v->getMaximum();
-  std::vector<double> storage;
+  // The universe as written (a .fis centroid output's held range is wider
+  // by half a sampling step): vertices at its ends stay.
+  const FuzzyRange u = universe(*v);
+  lo_ = u.min;
+  hi_ = u.max;
+  std::vector<double> storage, all;
   for (fl::Term* t : v->terms())
-    for (double* x : vertices_of(t, storage))
+    for (double* x : vertices_of(t, storage)) {
+      all.push_back(*x);
       if (*x > lo_ && *x < hi_) moving_.push_back(*x);
+    }
   std::sort(moving_.begin(), moving_.end());
   moving_.erase(std::unique(moving_.begin(), moving_.end()), moving_.end());
   if (moving_.empty())
     throw InputError(where, "variable \"" + variable + "\" has no Triangle/Trapezoid vertex inside its range to move");
   if (symmetric_) {
+    // Every vertex, the fixed ones too, must have its mirror image: then the
+    // mirrored search keeps the whole variable symmetric.
     const double mid = 0.5 * (lo_ + hi_), tol = 1e-12 * (hi_ - lo_);
-    for (std::size_t i = 0; i < moving_.size(); ++i)
-      if (std::abs(mirror(moving_[i], lo_, hi_) - moving_[moving_.size() - 1 - i]) > tol)
-        throw InputError(where, "variable \"" + variable + "\" is not symmetric about " + fl::Op::str(mid) +
-                                    " (vertex " + fl::Op::str(moving_[i]) + " has no mirror image)");
+    std::sort(all.begin(), all.end());
+    for (std::size_t i = 0; i < all.size(); ++i)
+      if (!(std::abs(mirror(all[i], lo_, hi_) - all[all.size() - 1 - i]) <= tol))
+        throw InputError(where, "variable \"" + variable + "\" is not symmetric about " + std::to_string(mid) +
+                                    " (vertex " + std::to_string(all[i]) + " has no mirror image)");
     // The upper half, from the middle (exclusive) to the end: gaps between
     // mid, the upper vertices, and hi.
     const std::size_t upper = static_cast<std::size_t>(
@@ -107,6 +116,7 @@ std::vector<double> FuzzyBreakpoints::weights() const {
 }
 
 FuzzySystem FuzzyBreakpoints::apply(const FuzzySystem& system, std::span<const double> weights) const {
+  if (weights.size() != weight_count_) throw std::invalid_argument("FuzzyBreakpoints::apply: wrong number of weights");
   // New positions of the moving vertices, in moving_ order.
   std::vector<double> moved(moving_.size());
   double total = 0.0;
@@ -163,6 +173,7 @@ FuzzyRuleConclusions::FuzzyRuleConclusions(const FuzzySystem& system, const std:
 }
 
 FuzzySystem FuzzyRuleConclusions::apply(const FuzzySystem& system, std::span<const double> indices) const {
+  if (indices.size() != term_counts_.size()) throw std::invalid_argument("FuzzyRuleConclusions::apply: wrong number of indices");
   auto engine = system.clone_engine();
   std::size_t k = 0;
   for (fl::RuleBlock* b : engine->ruleBlocks()) {
@@ -184,7 +195,11 @@ FuzzySystem FuzzyRuleConclusions::apply(const FuzzySystem& system, std::span<con
       if (rule->getWeight() != 1.0)
         text << " " << fl::Rule::withKeyword() << " " << std::setprecision(17) << rule->getWeight();
       rule->setText(text.str());
-      rule->load(engine.get());
+      try {
+        rule->load(engine.get());
+      } catch (const fl::Exception& e) {
+        throw InputError(system.origin(), "rule \"" + text.str() + "\" does not load: " + e.what());
+      }
     }
   }
   return FuzzySystem::from_engine(std::move(engine), system.origin());

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
+
 #include "lib/config/input_error.hpp"
 #include "lib/model/platform.hpp"
 #include "lib/scenario/scenario_file.hpp"
@@ -53,6 +56,20 @@ TEST(ControllerRegistry, AFuzzySystemThatDoesNotFitTheControllerNamesFileAndKey)
   EXPECT_NE(msg2.find("must have 2 inputs"), std::string::npos) << msg2;
   const std::string msg3 = error_of({"fuzzy_pid", {{"kp0", 1}, {"kd0", 1}, {"tuner", {{"file", "nope.fis"}}}}});
   EXPECT_NE(msg3.find("cannot open fuzzy system file"), std::string::npos) << msg3;
+}
+
+TEST(ControllerRegistry, AFuzzySystemWithoutADefaultIsRefused) {
+  // Where no rule fires, an FLL output without a default gives NaN: a
+  // controller must not be built on it.
+  std::ifstream in(kPresets + "task_fsmc_switching.fll");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string fll = text.str();
+  const std::string from = "default: 0";
+  fll.replace(fll.find(from), from.size(), "default: nan");
+  const std::string msg =
+      error_of({"task_fsmc", {{"lambda", 6}, {"k", 6000}, {"s_scale", 0.05}, {"switching", {{"fll", fll}}}}});
+  EXPECT_NE(msg.find("has no default"), std::string::npos) << msg;
 }
 
 TEST(ControllerRegistry, NormalizedParametersFillDefaultsAndExpandShared) {
