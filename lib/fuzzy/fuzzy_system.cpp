@@ -128,6 +128,14 @@ void check_supported(const fl::Engine& e, const std::string& origin) {
   if (!e.isReady(&status)) fail("fuzzy system is not complete: " + first_line(status));
   if (e.numberOfInputVariables() == 0 || e.numberOfOutputVariables() == 0 || e.numberOfRuleBlocks() == 0)
     fail("a fuzzy system needs at least one input, one output and one rule block");
+  // Rules name variables: two of one name would be read as whichever
+  // fuzzylite finds first.
+  std::vector<std::string> names;
+  for (const fl::InputVariable* v : e.inputVariables()) names.push_back(v->getName());
+  for (const fl::OutputVariable* v : e.outputVariables()) names.push_back(v->getName());
+  std::sort(names.begin(), names.end());
+  for (std::size_t i = 1; i < names.size(); ++i)
+    if (names[i] == names[i - 1]) fail("two variables are named \"" + names[i] + "\": variable names must be unique");
   for (const fl::InputVariable* v : e.inputVariables()) {
     if (!v->isEnabled()) fail("input \"" + v->getName() + "\" is disabled (not supported)");
     if (!(std::isfinite(v->getMinimum()) && std::isfinite(v->getMaximum()) && v->getMinimum() < v->getMaximum()))

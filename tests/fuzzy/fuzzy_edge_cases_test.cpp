@@ -159,6 +159,14 @@ TEST(FuzzyEdgeCases, FisCountsAndSectionsAreChecked) {
   EXPECT_NE(refusal(edited(fis, "[Output1]", "[Input1]"), FuzzyFormat::fis).find("appears twice"), std::string::npos);
 }
 
+TEST(FuzzyEdgeCases, VariablesOfOneNameAreRefused) {
+  // Found by fuzzing: an input and an output both named U made the rules
+  // ambiguous, and the evaluator and fuzzylite read them differently.
+  const std::string fis = edited(shipped("task_fsmc_switching.fis"), "Name='S'", "Name='U'");
+  EXPECT_NE(refusal(fis, FuzzyFormat::fis).find("two variables are named \"U\""), std::string::npos)
+      << refusal(fis, FuzzyFormat::fis);
+}
+
 TEST(FuzzyEdgeCases, ARuleFisCannotSayIsAnInputErrorWhenWriting) {
   // and and or in one rule: fuzzylite's .fis writer refuses it.
   const std::string fll = edited(test::kMamdaniFll, "rule: if e is p then u is p", "rule: if e is p and d is n or e is z then u is p");
