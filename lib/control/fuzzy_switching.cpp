@@ -1,7 +1,5 @@
 #include "lib/control/fuzzy_switching.hpp"
 
-#include <fl/Headers.h>
-
 #include <algorithm>
 #include <cmath>
 
@@ -11,7 +9,7 @@ namespace sptune {
 
 void check_finite_default(const FuzzySystem& s, const FieldChecker& c, std::string_view key) {
   for (std::size_t i = 0; i < s.output_count(); ++i)
-    if (!std::isfinite(s.engine().getOutputVariable(i)->getDefaultValue()))
+    if (!std::isfinite(s.output_default(i)))
       c.fail(key, "output \"" + s.output_name(i) + "\" of " + s.origin() +
                       " has no default: where no rule fires the controller would get NaN (give it one, e.g. "
                       "`default: 0.0` in FLL; a .fis output gets the middle of its range)");

@@ -417,6 +417,7 @@ FuzzyRange FuzzySystem::input_range(std::size_t i) const {
   return {v->getMinimum(), v->getMaximum()};
 }
 FuzzyRange FuzzySystem::output_range(std::size_t i) const { return universe(*engine_->getOutputVariable(i)); }
+double FuzzySystem::output_default(std::size_t i) const { return engine_->getOutputVariable(i)->getDefaultValue(); }
 
 FuzzyRange universe(const fl::Variable& v) {
   const auto* out = dynamic_cast<const fl::OutputVariable*>(&v);

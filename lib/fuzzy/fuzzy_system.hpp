@@ -71,6 +71,8 @@ class FuzzySystem {
   FuzzyRange input_range(std::size_t i) const;
   // The range as a MATLAB user wrote it (universe()).
   FuzzyRange output_range(std::size_t i) const;
+  // What output i gives where no rule fires (NaN unless the system says).
+  double output_default(std::size_t i) const;
 
  private:
   FuzzySystem(std::unique_ptr<fl::Engine> engine, std::string origin);
