@@ -49,6 +49,8 @@ add_library(sptune_core
   fuzzy/compiled_fuzzy.cpp
   fuzzy/fuzzy_system_spec.cpp
   fuzzy/fuzzy_tuning.cpp
+  nn/two_layer_network.cpp
+  nn/sliding_network.cpp
   model/rotation.cpp
   model/platform_spec.cpp
   model/platform.cpp
@@ -62,6 +64,9 @@ add_library(sptune_core
   siso/siso_ismc.cpp
   siso/siso_simulation.cpp
   siso/ideal_sliding_motion.cpp
+  siso/pendulum_plant.cpp
+  siso/pendulum_sliding_control.cpp
+  siso/pendulum_simulation.cpp
   scenario/scenario_file.cpp
   scenario/prepared_scenario.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenarios.cpp

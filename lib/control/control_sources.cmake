@@ -13,4 +13,5 @@ set(SPTUNE_CONTROL_SOURCES
   control/task_fsmc.cpp
   control/task_fsmc_pi.cpp
   control/fuzzy_pid.cpp
+  control/task_nfsmc.cpp
 )

@@ -5,6 +5,7 @@
 //
 // The public calls check their inputs and outputs once (non-virtual
 // wrappers); a controller implements only do_reset/do_compute.
+#include <cstdint>
 #include <string_view>
 
 #include "lib/model/types.hpp"
@@ -26,6 +27,9 @@ struct ControllerInput {
   Vec6 legs_ref = Vec6::Zero();  // q_d = q(X_d)
   Vec6 leg_rates_ref = Vec6::Zero();
   Vec6 leg_acc_ref = Vec6::Zero();
+  // A seed of this simulation's own, for controllers with a random initial
+  // state (network weights): same case and seed, same controller.
+  std::uint64_t seed = 0;
 };
 
 struct ControllerOutput {

@@ -16,6 +16,7 @@
 #include "lib/control/task_fsmc.hpp"
 #include "lib/control/task_fsmc_pi.hpp"
 #include "lib/control/task_ismc.hpp"
+#include "lib/control/task_nfsmc.hpp"
 #include "lib/control/task_smc.hpp"
 
 namespace sptune {
@@ -43,7 +44,7 @@ Entry entry() {
 const std::vector<Entry>& registry() {
   static const std::vector<Entry> entries = {
       entry<IndependentPid>(), entry<TaskSmc>(), entry<TaskIsmc>(), entry<JointIsmc>(), entry<ComputedTorquePd>(),
-      entry<HybridSyncSmc>(), entry<FuzzyPid>(), entry<TaskFsmc>(), entry<TaskFsmcPi>(),
+      entry<HybridSyncSmc>(), entry<FuzzyPid>(), entry<TaskFsmc>(), entry<TaskFsmcPi>(), entry<TaskNfsmc>(),
   };
   return entries;
 }

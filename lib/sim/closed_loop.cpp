@@ -74,10 +74,11 @@ SimSummary ClosedLoopSimulator::run(const SimulationSetup& setup, Controller& co
   const double ts = opt.sample_period;
   const long n_samples = std::lround(opt.horizon / ts);
 
-  // Independent streams for the disturbance and the sensor noise.
+  // Independent streams for the disturbance, the sensor noise and the controller.
   std::uint64_t s = seed;
   DisturbanceSequence disturbance(setup.disturbance_max, RandomStream::splitmix64(s));
   LegSensor sensor(opt.measurement, *setup.geometry, ts, RandomStream::splitmix64(s), controller.uses_measured_pose());
+  const std::uint64_t controller_seed = RandomStream::splitmix64(s);
   Backlash backlash(setup.backlash_width);
   MetricsAccumulator metrics(opt.metrics);
   metrics.reset(setup.geometry->home_pose(), ts);
@@ -94,6 +95,7 @@ SimSummary ClosedLoopSimulator::run(const SimulationSetup& setup, Controller& co
   ControllerInput in;
   ControllerOutput cmd;
   in.ts = ts;
+  in.seed = controller_seed;
   const bool joint_ref = controller.uses_joint_reference();
   auto stop = [&](SimStatus status, std::string reason, double t) {
     out.status = status;

@@ -57,5 +57,6 @@ bool FixedStepRk4<N>::advance(double t_out, double* y) {
 
 template class FixedStepRk4<12>;
 template class FixedStepRk4<3>;
+template class FixedStepRk4<2>;
 
 }  // namespace sptune

@@ -1,7 +1,7 @@
 #pragma once
 // Fixed-step classical Runge-Kutta for a plant of N states: the fast
 // integrator of design runs (N = 12, the platform) and of the SISO
-// benchmarks (N = 3). Steps are at most `max_step` long and evenly divide
+// benchmarks (N = 3, N = 2). Steps are at most `max_step` long and evenly divide
 // each advance() interval, so sample instants are hit exactly. Its deviation
 // from tight-tolerance CVODE is bounded by tests.
 #include <Eigen/Core>
@@ -37,6 +37,7 @@ class FixedStepRk4 final : public PlantIntegrator {
 // Instantiated in rk4_integrator.cpp for the sizes the project uses.
 extern template class FixedStepRk4<12>;
 extern template class FixedStepRk4<3>;
+extern template class FixedStepRk4<2>;
 
 using Rk4Integrator = FixedStepRk4<12>;
 

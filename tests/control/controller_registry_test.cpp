@@ -36,7 +36,10 @@ TEST(ControllerRegistry, BuildsEveryTypeFromItsParameters) {
       {"fuzzy_pid", {{"kp0", 1e6}, {"kd0", 1e4}, {"tuner", {{"file", kPresets + "fuzzy_pid_tuner.fis"}}}}},
       {"task_fsmc", {{"lambda", 6}, {"k", 6000}, {"s_scale", 0.05}, {"switching", {{"file", kPresets + "task_fsmc_switching.fis"}}}}},
       {"task_fsmc_pi",
-       {{"lambda", 6}, {"k", 6000}, {"ki", 5000}, {"s_scale", 0.05}, {"switching", {{"file", kPresets + "task_fsmc_switching.fis"}}}}}};
+       {{"lambda", 6}, {"k", 6000}, {"ki", 5000}, {"s_scale", 0.05}, {"switching", {{"file", kPresets + "task_fsmc_switching.fis"}}}}},
+      {"task_nfsmc",
+       {{"lambda", 200}, {"k", 3e4}, {"s_scale", 0.01}, {"network_scale", 3000},
+        {"switching", {{"file", kPresets + "task_fsmc_switching.fis"}}}}}};
   EXPECT_EQ(controller_types().size(), specs.size());
   for (const auto& [type, params] : specs) {
     auto c = make_controller({type, params}, p, {});

@@ -4,3 +4,4 @@ sptune_add_test(sim_tests
   LIBS sptune_core)
 # Its own binary: it replaces the global operator new to count allocations.
 sptune_add_test(sim_no_allocation_tests SOURCES no_allocation_test.cpp LIBS sptune_core)
+target_compile_definitions(sim_no_allocation_tests PRIVATE SPTUNE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")

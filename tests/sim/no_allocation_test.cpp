@@ -94,6 +94,35 @@ TEST(NoAllocation, HybridSyncSmcCompute) {
   EXPECT_EQ(g_allocations.load() - before, 0);
 }
 
+TEST(NoAllocation, TaskNfsmcResetAndCompute) {
+  // Six networks trained every sample, the fuzzy switching and the nominal
+  // dynamics: all storage is made when the controller is built.
+  const Platform nominal = Platform::from_spec(default_scenario().platform);
+  const std::string fis = std::string(SPTUNE_SCENARIO_DIR) + "/thesis/controllers/task_fsmc_switching.fis";
+  auto c = make_controller({"task_nfsmc",
+                            {{"lambda", 200}, {"k", 3e4}, {"s_scale", 0.01}, {"network_scale", 3000},
+                             {"network", {{"hidden", 8}, {"learning_rate", 1.0}}},
+                             {"switching", {{"file", fis}}}}},
+                           nominal, {});
+  ControllerInput in;
+  in.ts = 1e-3;
+  in.seed = 5;
+  ControllerOutput out;
+  const long before = g_allocations.load();
+  for (int k = 0; k < 200; ++k) {
+    in.t = k * in.ts;
+    in.ref.pose = nominal.home_pose();
+    in.ref.pose(kX) = 0.01 * std::sin(in.t);
+    in.ref.rate(kX) = 0.01 * std::cos(in.t);
+    in.pose = nominal.home_pose();
+    in.pose(kX) = 0.009 * std::sin(in.t);
+    in.rate = Vec6::Zero();
+    if (k == 0) ASSERT_EQ(c->reset(in), ControlStatus::ok);
+    ASSERT_EQ(c->compute(in, out), ControlStatus::ok);
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
+}
+
 TEST(NoAllocation, LegSensorsWithAndWithoutPoseEstimate) {
   // `legs` mode with noise, quantisation and filtered rates: the FK estimate
   // for a task-space law, leg lengths alone for the hybrid SMC (no FK).
