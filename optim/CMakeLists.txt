@@ -37,6 +37,7 @@ add_library(sptune_optim
   studies/ch6_joint_vs_task_study.cpp
   studies/ch4_fuzzy_pid_study.cpp
   studies/ch5_fsmc_study.cpp
+  studies/ch7_nfsmc_study.cpp
   studies/study_design.cpp
 )
 add_library(sptune::optim ALIAS sptune_optim)

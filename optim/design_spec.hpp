@@ -23,6 +23,7 @@ struct GainRange {
   bool log = false;
   bool per_axis = false;
   bool symmetric = false;  // breakpoints: mirror the lower half of the universe
+  bool integer = false;    // gains: whole numbers only (a network's size)
 
   template <class V>
   void visit_fields(V& v) {
@@ -33,6 +34,9 @@ struct GainRange {
             {.description = "six independent genes (one per axis or leg) instead of one shared", .required = false});
     v.field("symmetric", symmetric,
             {.description = "fuzzy breakpoints: search the upper half, mirror the lower (keeps an odd system odd)",
+             .required = false});
+    v.field("integer", integer,
+            {.description = "a gain that takes whole numbers only (written as an integer), e.g. network.hidden",
              .required = false});
   }
   void check(const FieldChecker& c) const;

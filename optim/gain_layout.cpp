@@ -63,14 +63,23 @@ GainLayout::GainLayout(const DesignSpec& spec) : base_(spec.params) {
         names_.push_back(key + "[" + std::to_string(i) + "]");
       }
     } else {
-      if (key.find('.') != std::string::npos)
-        throw InputError(where, "a dotted search key must end in \".breakpoints\" or \".rules\"");
+      // "<param>" or a nested "<param>.<field>" ("network.hidden").
+      if (key.front() == '.' || key.back() == '.' || key.find("..") != std::string::npos)
+        throw InputError(where, "expected \"<param>\", \"<param>.<field>\", \"<param>.<variable>.breakpoints\" or "
+                                "\"<param>.rules\"");
       if (range.symmetric) throw InputError(where, "symmetric applies to breakpoints only");
+      if (range.integer && range.log) throw InputError(where, "an integer gene cannot also be log-scaled");
       e.kind = Kind::gain;
       e.param = key;
+      std::string pointer = "/" + key;
+      for (char& ch : pointer)
+        if (ch == '.') ch = '/';
+      e.pointer = nlohmann::json::json_pointer(pointer);
       e.per_axis = range.per_axis;
+      e.integer = range.integer;
       e.count = range.per_axis ? 6 : 1;
-      const ga::Gene gene{range.lower, range.upper, range.log ? ga::GeneKind::log : ga::GeneKind::real};
+      const ga::GeneKind kind = range.integer ? ga::GeneKind::integer : range.log ? ga::GeneKind::log : ga::GeneKind::real;
+      const ga::Gene gene{range.lower, range.upper, kind};
       for (std::size_t i = 0; i < e.count; ++i) {
         genes_.push_back(gene);
         names_.push_back(range.per_axis ? key + "[" + std::to_string(i) + "]" : key);
@@ -87,10 +96,15 @@ nlohmann::json GainLayout::parameters(std::span<const double> x) const {
     const auto first = x.begin() + static_cast<std::ptrdiff_t>(e.first);
     const std::span<const double> genes(first, first + static_cast<std::ptrdiff_t>(e.count));
     if (e.kind == Kind::gain) {
+      const auto value = [&](double g) {
+        return e.integer ? nlohmann::json(static_cast<long long>(std::llround(g))) : nlohmann::json(g);
+      };
       if (e.per_axis) {
-        p[e.param] = std::vector<double>(genes.begin(), genes.end());
+        nlohmann::json six = nlohmann::json::array();
+        for (double g : genes) six.push_back(value(g));
+        p[e.pointer] = six;
       } else {
-        p[e.param] = genes[0];
+        p[e.pointer] = value(genes[0]);
       }
       continue;
     }
@@ -123,8 +137,8 @@ std::vector<double> GainLayout::from_base() const {
       for (double w : v) mean += w / static_cast<double>(v.size());
       for (double& w : v) w /= mean;
     } else {
-      const auto it = base_.find(e.param);
-      if (it == base_.end()) return {};
+      if (!base_.contains(e.pointer)) return {};
+      const auto it = &base_.at(e.pointer);
       for (std::size_t i = 0; i < e.count; ++i) {
         if (it->is_number()) {
           v.push_back(it->get<double>());

@@ -1,6 +1,8 @@
 #pragma once
 // How a design's genes map onto controller parameters. Each search key is
 //   "<param>"                       a gain: one gene (shared) or six (per axis/leg)
+//   "<param>.<field>"               the same for a field of an object parameter
+//                                   ("network.hidden")
 //   "<param>.<variable>.breakpoints"  the moving vertices of one variable of the
 //                                   fuzzy system in <param>, as positive gap
 //                                   weights (lib/fuzzy/fuzzy_tuning.hpp)
@@ -45,7 +47,9 @@ class GainLayout {
     Kind kind;
     std::string param;
     std::size_t first, count;
+    nlohmann::json::json_pointer pointer;  // gains: where in the parameters
     bool per_axis = false;
+    bool integer = false;
     std::shared_ptr<const FuzzyBreakpoints> breakpoints;
     std::shared_ptr<const FuzzyRuleConclusions> rules;
   };

@@ -22,5 +22,6 @@ StudyDefinition ch6_moga_study();
 StudyDefinition ch6_joint_vs_task_study();
 StudyDefinition ch4_fuzzy_pid_study();
 StudyDefinition ch5_fsmc_study();
+StudyDefinition ch7_nfsmc_study();
 
 }  // namespace sptune

@@ -15,7 +15,7 @@ namespace sptune::test {
 namespace {
 
 const char* kStudies[] = {"ch4-fuzzy-pid", "ch5-step", "ch5-controllers", "ch5-hybrid", "ch5-fsmc",
-                          "ch6-tables",    "ch6-siso", "ch6-moga",        "ch6-joint-vs-task"};
+                          "ch6-tables",    "ch6-siso", "ch6-moga",        "ch6-joint-vs-task", "ch7-nfsmc"};
 
 std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -74,6 +74,11 @@ TEST_F(ReproduceCli, StudyRecordIsTheSameForAnyRunAndThreadCount) {
   const std::string z = run("ch5-fsmc", "--threads 1", "g");
   EXPECT_FALSE(z.empty());
   EXPECT_EQ(z, run("ch5-fsmc", "--threads 2", "h"));
+  // Online-trained networks whose initial weights come from the seed.
+  const std::string n = run("ch7-nfsmc", "--threads 1", "i");
+  EXPECT_FALSE(n.empty());
+  EXPECT_EQ(n, run("ch7-nfsmc", "--threads 2", "j"));
+  EXPECT_NE(n, run("ch7-nfsmc", "--seed 7", "k"));
 }
 
 TEST_F(ReproduceCli, UnknownStudyIsRefusedWithASuggestionBeforeAnythingRuns) {
