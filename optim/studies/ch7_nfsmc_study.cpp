@@ -182,13 +182,21 @@ StudyResult run(const StudyContext& ctx) {
   const auto& cn = c.run("nfsmc", "loaded_200kg").summary;
   const auto& cf = c.run("fsmc", "loaded_200kg").summary;
   const double ei = max_translation_error_mm(ci), en = max_translation_error_mm(cn), ef = max_translation_error_mm(cf);
+  const auto rot_mrad = [](const SimSummary& r) {
+    const auto& e = r.metrics.max_abs_error;
+    return 1e3 * std::max({e[3], e[4], e[5]});
+  };
+  const double ri = rot_mrad(ci), rn = rot_mrad(cn), rf = rot_mrad(cf);
   const double chat_i = ci.metrics.effort.chattering, chat_n = cn.metrics.effort.chattering,
                chat_f = cf.metrics.effort.chattering;
+  const bool smoother = chat_n < 0.5 * chat_f, tracks = en < 2.0 * ef && rn < 2.0 * rf;
   result.verdicts["platform_network_smooths"] = {
-      chat_n < 0.5 * chat_f && en < 2.0 * ef ? "holds" : (chat_n < chat_f ? "partly" : "not reproduced"),
-      "ch5_fast, 200 kg + friction + 50 N, Ts = 0.1 ms: max translational error / chattering: NFSMC " + sig(en) +
-          " mm / " + sig(chat_n, 2) + " N/s, the same with its networks frozen (FSMC) " + sig(ef) + " mm / " +
-          sig(chat_f, 2) + " N/s, task-space ISMC (6.59)-(6.62) " + sig(ei) + " mm / " + sig(chat_i, 2) + " N/s"};
+      smoother && tracks ? "holds" : (smoother ? "partly" : "not reproduced"),
+      "ch5_fast, 200 kg + friction + 50 N, Ts = 0.1 ms: max translational error / rotational error / chattering: "
+      "NFSMC " + sig(en) + " mm / " + sig(rn) + " mrad / " + sig(chat_n, 2) +
+          " N/s; the same with its networks frozen (FSMC) " + sig(ef) + " mm / " + sig(rf) + " mrad / " +
+          sig(chat_f, 2) + " N/s; task-space ISMC (6.59)-(6.62) " + sig(ei) + " mm / " + sig(ri) + " mrad / " +
+          sig(chat_i, 2) + " N/s"};
   result.tables.push_back(max_error_table(c, "Platform, ch5_fast, 200 kg + friction + 50 N: max error after the "
                                              "settling window, peak force and chattering"));
   result.details["runs"] = comparison_details(c);
@@ -248,7 +256,10 @@ StudyDefinition ch7_nfsmc_study() {
                  {"platform_network_smooths", "conclusion 9 (proposed, not shown in the thesis)",
                   "On the platform the NFSMC's networks remove the chattering of the fuzzy SMC without losing its "
                   "tracking.",
-                  "Not a thesis result: the thesis names the NFSMC on the platform as future work."}},
+                  "Not a thesis result: the thesis names the NFSMC on the platform as future work. The networks' "
+                  "output scale is a knob per axis: the preset's 3 N*m on the rotations keeps their error at the "
+                  "FSMC's, 30 N*m makes it five times larger (docs/nfsmc.md); the robust design "
+                  "(examples/robust_nfsmc.json) tunes all six."}},
       .run = run,
   };
 }
