@@ -6,26 +6,9 @@
 
 #include "lib/config/input_error.hpp"
 #include "lib/sim/rk4_integrator.hpp"
+#include "lib/siso/held_input_plant.hpp"
 
 namespace sptune::siso {
-namespace {
-
-class HeldInputPendulum final : public OdeSystem {
- public:
-  explicit HeldInputPendulum(const PendulumPlant& plant) : plant_(plant) {}
-  void hold(double u) { u_ = u; }
-  int rhs(double t, const double* y, double* ydot) override {
-    Eigen::Map<Vec2> out(ydot);
-    out = plant_.derivative(t, Eigen::Map<const Vec2>(y), u_);
-    return 0;
-  }
-
- private:
-  const PendulumPlant& plant_;
-  double u_ = 0.0;
-};
-
-}  // namespace
 
 void PendulumSimOptions::validate() const {
   if (!(sample_period > 0.0) || !(sample_period <= 0.1)) throw InputError("ts", "must be in (0, 0.1] s");
@@ -44,7 +27,7 @@ void PendulumSimOptions::validate() const {
 PendulumRun simulate_pendulum(const PendulumControlParams& params, const PendulumSimOptions& o) {
   o.validate();
   const PendulumPlant plant{o.uncertain};
-  HeldInputPendulum ode(plant);
+  HeldInputPlant<PendulumPlant, 2> ode(plant);
   FixedStepRk4<2> integrator(o.rk4_max_step);
   PendulumSlidingControl controller(params, o.sample_period);
 

@@ -7,26 +7,11 @@
 #include "lib/config/input_error.hpp"
 #include "lib/sim/cvode_integrator.hpp"
 #include "lib/sim/rk4_integrator.hpp"
+#include "lib/siso/held_input_plant.hpp"
 
 namespace sptune::siso {
 
 namespace {
-
-// The plant with the input held over one sample.
-class HeldInputPlant final : public OdeSystem {
- public:
-  explicit HeldInputPlant(const ChoiPlant& plant) : plant_(plant) {}
-  void hold(double u) { u_ = u; }
-  int rhs(double t, const double* y, double* ydot) override {
-    Eigen::Map<Vec3> out(ydot);
-    out = plant_.derivative(t, Eigen::Map<const Vec3>(y), u_);
-    return 0;
-  }
-
- private:
-  const ChoiPlant& plant_;
-  double u_ = 0.0;
-};
 
 std::unique_ptr<PlantIntegrator> make_integrator(const SisoSimOptions& o) {
   if (o.integrator == SisoIntegrator::rk4) return std::make_unique<FixedStepRk4<3>>(o.rk4_max_step);
@@ -50,7 +35,7 @@ void SisoSimOptions::validate() const {
 SisoRun simulate_siso(const SisoIsmcParams& params, const SisoSimOptions& o) {
   o.validate();
   const ChoiPlant plant{o.uncertain};
-  HeldInputPlant ode(plant);
+  HeldInputPlant<ChoiPlant, 3> ode(plant);
   auto integrator = make_integrator(o);
   SisoIsmc controller(params, o.sample_period);
 
