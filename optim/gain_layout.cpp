@@ -64,17 +64,26 @@ GainLayout::GainLayout(const DesignSpec& spec) : base_(spec.params) {
       }
     } else {
       // "<param>" or a nested "<param>.<field>" ("network.hidden").
-      if (key.front() == '.' || key.back() == '.' || key.find("..") != std::string::npos)
+      if (key.empty() || key.front() == '.' || key.back() == '.' || key.find("..") != std::string::npos ||
+          key.find_first_of("/~") != std::string::npos)
         throw InputError(where, "expected \"<param>\", \"<param>.<field>\", \"<param>.<variable>.breakpoints\" or "
                                 "\"<param>.rules\"");
       if (range.symmetric) throw InputError(where, "symmetric applies to breakpoints only");
       if (range.integer && range.log) throw InputError(where, "an integer gene cannot also be log-scaled");
+      if (range.integer && !(std::ceil(range.lower) <= std::floor(range.upper)))
+        throw InputError(where, "no integer lies in [" + nlohmann::json(range.lower).dump() + ", " +
+                                    nlohmann::json(range.upper).dump() + "]");
       e.kind = Kind::gain;
       e.param = key;
       std::string pointer = "/" + key;
       for (char& ch : pointer)
         if (ch == '.') ch = '/';
       e.pointer = nlohmann::json::json_pointer(pointer);
+      // Every enclosing parameter must be an object (or absent, and then made one).
+      for (auto parent = e.pointer.parent_pointer(); !parent.empty(); parent = parent.parent_pointer())
+        if (base_.contains(parent) && !base_.at(parent).is_object())
+          throw InputError(where, "\"" + key + "\" searches a field of \"" + parent.to_string().substr(1) +
+                                      "\", but that parameter is no object in the design's params");
       e.per_axis = range.per_axis;
       e.integer = range.integer;
       e.count = range.per_axis ? 6 : 1;
@@ -87,6 +96,16 @@ GainLayout::GainLayout(const DesignSpec& spec) : base_(spec.params) {
     }
     entries_.push_back(std::move(e));
   }
+  // A fuzzy system searched by .breakpoints/.rules is written whole: a gene
+  // on one of its fields would have no effect.
+  for (const Entry& e : entries_)
+    if (e.kind == Kind::gain) {
+      const std::string head = e.param.substr(0, e.param.find('.'));
+      if (fuzzy_base_.count(head))
+        throw InputError(search_at.key(e.param).where(),
+                         "\"" + head + "\" is a fuzzy system searched by its breakpoints or rules; its other "
+                         "fields cannot be genes too");
+    }
 }
 
 nlohmann::json GainLayout::parameters(std::span<const double> x) const {

@@ -122,11 +122,13 @@ StudyResult run(const StudyContext& ctx) {
   // Fig. 7.6: "tracking goes on improving from classical SMC to FSMC and then to NFSMC".
   const bool ordered = mf.max_abs_e_after < ms.max_abs_e_after && mn.max_abs_e_after < mf.max_abs_e_after;
   const bool nf_beats_smc = mn.max_abs_e_after < ms.max_abs_e_after;
+  const auto mrad = [](double v) { return sig(v * 1e3); };
   result.verdicts["tracking_improves"] = {
       ordered ? "holds" : (nf_beats_smc ? "partly" : "not reproduced"),
-      "max |e| after 1 s: SMC " + sig(ms.max_abs_e_after * 1e3) + ", FSMC " + sig(mf.max_abs_e_after * 1e3) +
-          ", NFSMC " + sig(mn.max_abs_e_after * 1e3) + " mrad (steep switching: FSMC " +
-          sig(mfs.max_abs_e_after * 1e3) + ", NFSMC " + sig(mns.max_abs_e_after * 1e3) + " mrad)"};
+      "max |e| / RMS e after 1 s: SMC " + mrad(ms.max_abs_e_after) + " / " + mrad(ms.rms_e_after) + ", FSMC " +
+          mrad(mf.max_abs_e_after) + " / " + mrad(mf.rms_e_after) + ", NFSMC " + mrad(mn.max_abs_e_after) + " / " +
+          mrad(mn.rms_e_after) + " mrad (steep switching: FSMC " + mrad(mfs.max_abs_e_after) + " / " +
+          mrad(mfs.rms_e_after) + ", NFSMC " + mrad(mns.max_abs_e_after) + " / " + mrad(mns.rms_e_after) + " mrad)"};
   // Fig. 7.7: the FSMC chatters at some points, the NFSMC does not.
   const bool preset_chatters = mf.chattering > 10.0 * ms.chattering;
   const bool steep_chatters = mfs.chattering > 10.0 * ms.chattering;
@@ -139,13 +141,19 @@ StudyResult run(const StudyContext& ctx) {
           sig(mfs.chattering, 2) + ", NFSMC " + sig(mns.chattering) + " (" +
           sig(100.0 * (1.0 - mns.chattering / mfs.chattering)) + " % less)"};
   // Fig. 7.8: NFSMC better than SMC, same as FSMC, a slight delay in the error decay.
-  const double t_f = settling_time(fsmc.run.trace, 0.01), t_n = settling_time(nfsmc.run.trace, 0.01);
-  const bool same_as_fsmc = std::abs(mn.max_abs_e_after - mf.max_abs_e_after) < 0.25 * mf.max_abs_e_after;
+  const double t_s = settling_time(smc.run.trace, 0.01), t_f = settling_time(fsmc.run.trace, 0.01),
+               t_n = settling_time(nfsmc.run.trace, 0.01);
+  const bool better_than_smc = nf_beats_smc && mn.rms_e_after <= ms.rms_e_after;
+  const bool same_as_fsmc = std::abs(mn.max_abs_e_after - mf.max_abs_e_after) < 0.25 * mf.max_abs_e_after &&
+                            std::abs(mn.rms_e_after - mf.rms_e_after) < 0.25 * mf.rms_e_after;
   result.verdicts["nfsmc_error_like_fsmc_later"] = {
-      nf_beats_smc && same_as_fsmc && t_n >= t_f ? "holds" : (nf_beats_smc ? "partly" : "not reproduced"),
-      "max |e| after 1 s: NFSMC " + sig(mn.max_abs_e_after * 1e3) + " vs FSMC " + sig(mf.max_abs_e_after * 1e3) +
-          " vs SMC " + sig(ms.max_abs_e_after * 1e3) + " mrad; |e| < 10 mrad from t = " + sig(t_n) +
-          " s (NFSMC) vs " + sig(t_f) + " s (FSMC), " + sig(settling_time(smc.run.trace, 0.01)) + " s (SMC)"};
+      better_than_smc && same_as_fsmc && t_n > t_f ? "holds"
+      : (nf_beats_smc || better_than_smc) && same_as_fsmc ? "partly"
+                                                          : "not reproduced",
+      "max |e| / RMS e after 1 s: NFSMC " + mrad(mn.max_abs_e_after) + " / " + mrad(mn.rms_e_after) + ", FSMC " +
+          mrad(mf.max_abs_e_after) + " / " + mrad(mf.rms_e_after) + ", SMC " + mrad(ms.max_abs_e_after) + " / " +
+          mrad(ms.rms_e_after) + " mrad; |e| < 10 mrad from t = " + sig(t_n) + " s (NFSMC), " + sig(t_f) +
+          " s (FSMC), " + sig(t_s) + " s (SMC)"};
 
   const std::vector<const PendulumCase*> preset = {&smc, &fsmc, &nfsmc}, steep = {&smc, &fsmc_s, &nfsmc_s};
   {
@@ -251,8 +259,11 @@ StudyDefinition ch7_nfsmc_study() {
                  {"nfsmc_error_like_fsmc_later", "7.6 text, Fig. 7.8",
                   "The NFSMC tracks better than the classical SMC and like the FSMC, at the cost of a slight delay in "
                   "the error decay.",
-                  "The network trained on s' resists the reaching phase too (its output grows with s − s(0)), which "
-                  "is the delay the thesis reports."},
+                  "Like the FSMC, the NFSMC has a smaller peak error than the SMC after the transient but a larger "
+                  "RMS error: inside the boundary layer the SMC's gain K/Ψ = 800 is steeper than the fuzzy "
+                  "surface's, so it holds s closer to zero on average. The NFSMC does track like the FSMC, and "
+                  "reaches a few ms later: the network trained on s' resists the reaching phase too (its output "
+                  "grows with s − s(0)), which is the delay the thesis reports."},
                  {"platform_network_smooths", "conclusion 9 (proposed, not shown in the thesis)",
                   "On the platform the NFSMC's networks remove the chattering of the fuzzy SMC without losing its "
                   "tracking.",

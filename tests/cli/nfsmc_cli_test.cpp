@@ -100,23 +100,38 @@ TEST_F(NfsmcCli, DesignSearchesNetworkSizeAndLearningRateWithTheSameFrontForAnyT
   EXPECT_EQ(net["init_scale"].get<double>(), 0.5);  // unsearched fields keep the base value
 }
 
-TEST_F(NfsmcCli, ANestedSearchKeyThatIsNoParameterIsRefused) {
-  json scenario = {
-      {"schema_version", 1},
-      {"name", "nfsmc-bad"},
-      {"simulation", {{"sample_period", 1e-3}, {"horizon", 0.1}}},
-      {"cases", {{{"name", "c"}, {"trajectory", {{"type", "ch5_fast"}}}}}},
-      {"design",
-       {{"controller", "task_nfsmc"},
-        {"params", nfsmc()},
-        {"search", {{"network.hiden", {{"lower", 1}, {"upper", 12}, {"integer", true}}}}},
-        {"objectives", {{{"metric", "rms_error"}}}},
-        {"ga", {{"population", 4}, {"generations", 1}}}}}};
-  write_file(dir_ / "s.json", scenario.dump());
-  const CommandResult r = run_sptune("design -q " + (dir_ / "s.json").string() + " --out " + (dir_ / "d").string());
-  EXPECT_EQ(r.exit_status, 2) << r.err;
-  EXPECT_NE(r.err.find("hiden"), std::string::npos) << r.err;
-  EXPECT_FALSE(std::filesystem::exists(dir_ / "d"));
+TEST_F(NfsmcCli, BadNestedOrIntegerSearchKeysAreRefusedNamingTheKey) {
+  struct Case {
+    json search;
+    std::string needle;
+  };
+  const json integer = {{"lower", 1}, {"upper", 12}, {"integer", true}};
+  const std::vector<Case> cases = {
+      {{{"network.hiden", integer}}, "hiden"},  // no such field: the loader names it
+      {{{"lambda.x", {{"lower", 1}, {"upper", 2}}}}, "/design/search/lambda.x"},  // a number has no fields
+      {{{"network.hidden", {{"lower", 0.6}, {"upper", 0.9}, {"integer", true}}}}, "no integer lies in"},
+      {{{"network.hidden", {{"lower", 1}, {"upper", 9}, {"integer", true}, {"log", true}}}}, "log"},
+      {{{"a~b", {{"lower", 1}, {"upper", 2}}}}, "/design/search/a~b"},
+      {{{"switching.rules", {{"lower", 0}, {"upper", 6}}}, {"switching.foo", {{"lower", 1}, {"upper", 2}}}},
+       "cannot be genes too"}};
+  for (const Case& c : cases) {
+    json scenario = {
+        {"schema_version", 1},
+        {"name", "nfsmc-bad"},
+        {"simulation", {{"sample_period", 1e-3}, {"horizon", 0.1}}},
+        {"cases", {{{"name", "c"}, {"trajectory", {{"type", "ch5_fast"}}}}}},
+        {"design",
+         {{"controller", "task_nfsmc"},
+          {"params", nfsmc()},
+          {"search", c.search},
+          {"objectives", {{{"metric", "rms_error"}}}},
+          {"ga", {{"population", 4}, {"generations", 1}}}}}};
+    write_file(dir_ / "s.json", scenario.dump());
+    const CommandResult r = run_sptune("design -q " + (dir_ / "s.json").string() + " --out " + (dir_ / "d").string());
+    EXPECT_EQ(r.exit_status, 2) << c.search.dump() << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.needle), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir_ / "d"));
+  }
 }
 
 }  // namespace

@@ -1,11 +1,15 @@
 // The per-sample calls of the metrics, the trace recorder, the leg sensor and
 // a controller must not touch the heap (STYLE §2): this binary counts every
-// operator new.
+// operator new, and (outside sanitizer builds, whose runtime owns malloc)
+// every malloc, through which Eigen's dynamic-size storage is allocated.
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <cstdlib>
+#include <memory>
 #include <new>
+
+#include <Eigen/Core>
 
 #include "lib/control/controller_registry.hpp"
 #include "lib/model/leg_kinematics.hpp"
@@ -22,16 +26,45 @@ namespace {
 std::atomic<long> g_allocations{0};
 }  // namespace
 
+#if defined(__SANITIZE_ADDRESS__)
 void* operator new(std::size_t n) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
   if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
   throw std::bad_alloc();
 }
+#else
+extern "C" void* __libc_malloc(std::size_t n);
+// Interposes glibc's malloc for the whole process; operator new below goes through it.
+extern "C" void* malloc(std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_malloc(n);
+}
+void* operator new(std::size_t n) {
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+#endif
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace sptune {
 namespace {
+
+// Keeps the compiler from dropping an allocation whose result is unused.
+void keep_alive(const void* p) { asm volatile("" : : "g"(p) : "memory"); }
+
+TEST(NoAllocation, TheCounterSeesEigenAndNew) {
+  // What the other tests rely on: both ways to the heap are counted.
+  const long before = g_allocations.load();
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(8);
+  keep_alive(v.data());
+#if !defined(__SANITIZE_ADDRESS__)
+  EXPECT_EQ(g_allocations.load() - before, 1);
+#endif
+  auto p = std::make_unique<int>(3);
+  keep_alive(p.get());
+  EXPECT_GT(g_allocations.load() - before, 0);
+}
 
 TEST(NoAllocation, MetricsAndTracePerSample) {
   MetricsOptions o;
@@ -117,7 +150,9 @@ TEST(NoAllocation, TaskNfsmcResetAndCompute) {
     in.pose = nominal.home_pose();
     in.pose(kX) = 0.009 * std::sin(in.t);
     in.rate = Vec6::Zero();
-    if (k == 0) ASSERT_EQ(c->reset(in), ControlStatus::ok);
+    if (k == 0) {
+      ASSERT_EQ(c->reset(in), ControlStatus::ok);
+    }
     ASSERT_EQ(c->compute(in, out), ControlStatus::ok);
   }
   EXPECT_EQ(g_allocations.load() - before, 0);
@@ -148,7 +183,9 @@ TEST(NoAllocation, LegSensorsWithAndWithoutPoseEstimate) {
       in.ref.rate = rate;
       in.legs_ref = leg_lengths(nominal, in.ref.pose);
       ASSERT_TRUE(sensor.measure(pose, rate, k == 0, in)) << sensor.error();
-      if (k == 0) ASSERT_EQ(c->reset(in), ControlStatus::ok);
+      if (k == 0) {
+      ASSERT_EQ(c->reset(in), ControlStatus::ok);
+    }
       ASSERT_EQ(c->compute(in, out), ControlStatus::ok) << cs.type;
     }
     EXPECT_EQ(g_allocations.load() - before, 0) << cs.type;

@@ -36,8 +36,8 @@ PendulumControlParams law(PendulumLaw l) {
 
 TEST(TwoLayerNetwork, DescentStepIsMinusTheFiniteDifferenceGradientOfHalfSdotSquared) {
   // J(W) = 1/2 s'(W)^2 with s' linear in the network output, s' = c - g y(W)
-  // (the sensitivity the training assumes); one step with rate 1 must move
-  // every weight by -dJ/dW.
+  // (the sensitivity the training assumes); one step with rate r must move
+  // every weight by -r dJ/dW.
   TwoLayerNetwork net(3, 4);
   RandomStream rng(7);
   net.initialise(rng, 0.8);
@@ -54,8 +54,9 @@ TEST(TwoLayerNetwork, DescentStepIsMinusTheFiniteDifferenceGradientOfHalfSdotSqu
   };
   const double y = net.forward(x);
   const double sdot = c - g * y;
-  net.descend(1.0, -g * sdot);  // dJ/dy = s' ds'/dy
-  const Eigen::VectorXd step = net.weights() - w;
+  const double rate = 0.37;
+  net.descend(rate, -g * sdot);  // dJ/dy = s' ds'/dy
+  const Eigen::VectorXd step = (net.weights() - w) / rate;
   for (Eigen::Index i = 0; i < w.size(); ++i) {
     const double h = 1e-6 * std::max(1.0, std::abs(w(i)));
     Eigen::VectorXd wp = w, wm = w;
@@ -76,6 +77,23 @@ TEST(TwoLayerNetwork, StartsAtZeroOutputAndTheSameSeedGivesTheSameWeights) {
   EXPECT_EQ(a.step(0.1, x), 0.0);
   b.reset(12, 1e-3);
   EXPECT_NE(a.network().weights(), b.network().weights());
+}
+
+TEST(SlidingNetwork, ARisingSlidingVariableRaisesTheOutput) {
+  // s' > 0 asks for more control (ds'/du < 0): after one training step the
+  // output at the same input is larger, and smaller for s' < 0.
+  for (double sign : {1.0, -1.0}) {
+    SlidingNetworkParams p;
+    p.learning_rate = 50.0;
+    SlidingNetwork net(p, 2);
+    net.reset(3, 1e-3);
+    const double x[2] = {0.3, -0.4};
+    net.step(0.0, x);
+    const double y1 = net.step(sign * 1e-3, x);  // trains on the first sample's output (0), s' = sign
+    const double y2 = net.step(sign * 2e-3, x);  // now the hidden layer learns too
+    EXPECT_GT(sign * y1, 0.0);
+    EXPECT_GT(sign * y2, sign * y1);
+  }
 }
 
 TEST(PendulumNfsmc, WithTheNetworkFrozenAtZeroIsTheFuzzySmcSampleForSample) {
