@@ -5,7 +5,8 @@
 namespace sptune {
 
 TaskNfsmc::TaskNfsmc(const Params& p, const Platform& nominal)
-    : p_(p), nominal_(nominal), switching_(*p.switching.system, p.s_scale, p.k) {
+    : p_(p), nominal_(nominal), switching_(*p.switching.system, p.s_scale, p.k),
+      inv_scale_(p.s_scale.value.cwiseInverse()) {
   nets_.reserve(6);
   for (int i = 0; i < 6; ++i) nets_.emplace_back(p.network, 2);
 }
@@ -22,9 +23,8 @@ ControlStatus TaskNfsmc::do_compute(const ControllerInput& in, ControllerOutput&
   force += switching_(s);
   const Vec6 e = in.ref.pose - in.pose, ed = in.ref.rate - in.rate;
   for (int i = 0; i < 6; ++i) {
-    const double inv = 1.0 / p_.s_scale(i);
-    const double x[2] = {p_.lambda(i) * e(i) * inv, ed(i) * inv};
-    force(i) += p_.network_scale(i) * nets_[i].step(s(i) * inv, x);
+    const double x[2] = {p_.lambda(i) * e(i) * inv_scale_(i), ed(i) * inv_scale_(i)};
+    force(i) += p_.network_scale(i) * nets_[i].step(s(i) * inv_scale_(i), x);
   }
   out.sliding = s;
   out.has_sliding = true;

@@ -58,6 +58,7 @@ class TaskNfsmc final : public Controller {
   Params p_;
   const Platform& nominal_;
   FuzzySwitching switching_;
+  Vec6 inv_scale_;  // 1 / s_scale
   std::vector<SlidingNetwork> nets_;
   DynamicsData d_;
 };

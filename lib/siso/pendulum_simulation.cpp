@@ -7,21 +7,18 @@
 #include "lib/config/input_error.hpp"
 #include "lib/sim/rk4_integrator.hpp"
 #include "lib/siso/held_input_plant.hpp"
+#include "lib/siso/sampled_run_check.hpp"
 
 namespace sptune::siso {
 
 void PendulumSimOptions::validate() const {
-  if (!(sample_period > 0.0) || !(sample_period <= 0.1)) throw InputError("ts", "must be in (0, 0.1] s");
-  if (!(horizon > 0.0) || !(horizon <= 1000.0)) throw InputError("horizon", "must be in (0, 1000] s");
-  if (horizon / sample_period > 1e8) throw InputError("ts", "more than 1e8 samples over the horizon");
-  if (!(rk4_max_step > 0.0)) throw InputError("rk4_max_step", "must be > 0");
+  check_sampled_run(sample_period, horizon, rk4_max_step, divergence_limit);
   if (!x0.allFinite()) throw InputError("x0", "must be finite");
   if (!std::isfinite(reference.amplitude) || !std::isfinite(reference.omega))
     throw InputError("reference", "amplitude and omega must be finite");
   if (!(transient >= 0.0) || !(transient < horizon)) throw InputError("transient", "must be in [0, horizon)");
   if (!(chattering_window > 0.0) || !(chattering_window <= horizon))
     throw InputError("chattering_window", "must be in (0, horizon]");
-  if (!(divergence_limit > 0.0)) throw InputError("divergence_limit", "must be > 0");
 }
 
 PendulumRun simulate_pendulum(const PendulumControlParams& params, const PendulumSimOptions& o) {

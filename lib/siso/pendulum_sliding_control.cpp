@@ -4,6 +4,9 @@
 #include <cmath>
 
 #include "lib/config/input_error.hpp"
+#include "lib/config/json_loader.hpp"
+#include "lib/config/json_saver.hpp"
+#include "lib/control/fuzzy_switching.hpp"
 
 namespace sptune::siso {
 
@@ -29,15 +32,12 @@ void PendulumControlParams::validate() const {
   positive("s_scale", s_scale);
   if (law == PendulumLaw::smc) return;
   if (!switching) throw InputError("switching", "the fuzzy laws need a switching system");
-  if (switching->input_count() != 1 || switching->output_count() != 1)
-    throw InputError("switching", "must have 1 input and 1 output (" + switching->origin() + ")");
-  if (!std::isfinite(switching->output_default(0)))
-    throw InputError("switching", "its output has no default (" + switching->origin() + ")");
+  FuzzySystemSpec spec;
+  spec.system = switching;
+  check_siso_switching(spec, FieldChecker(JsonPath{}), "switching");  // the platform FSMC's check
   if (law != PendulumLaw::nfsmc) return;
-  if (!(network.hidden >= 1 && network.hidden <= 64)) throw InputError("network.hidden", "must be in [1, 64]");
-  non_negative("network.learning_rate", network.learning_rate);
-  non_negative("network.init_scale", network.init_scale);
-  non_negative("network.sdot_filter", network.sdot_filter);
+  // The network's bounds as its field list declares them (a round trip through the loader).
+  load_from_json<SlidingNetworkParams>(save_value(network), JsonPath{"", "/network"});
   non_negative("network_scale", network_scale);
 }
 

@@ -8,6 +8,7 @@
 #include "lib/sim/cvode_integrator.hpp"
 #include "lib/sim/rk4_integrator.hpp"
 #include "lib/siso/held_input_plant.hpp"
+#include "lib/siso/sampled_run_check.hpp"
 
 namespace sptune::siso {
 
@@ -24,12 +25,8 @@ std::unique_ptr<PlantIntegrator> make_integrator(const SisoSimOptions& o) {
 }  // namespace
 
 void SisoSimOptions::validate() const {
-  if (!(sample_period > 0.0) || !(sample_period <= 0.1)) throw InputError("ts", "must be in (0, 0.1] s");
-  if (!(horizon > 0.0) || !(horizon <= 1000.0)) throw InputError("horizon", "must be in (0, 1000] s");
-  if (horizon / sample_period > 1e8) throw InputError("ts", "more than 1e8 samples over the horizon");
-  if (!(rk4_max_step > 0.0)) throw InputError("rk4_max_step", "must be > 0");
+  check_sampled_run(sample_period, horizon, rk4_max_step, divergence_limit);
   if (!(cvode_rtol > 0.0)) throw InputError("cvode_rtol", "must be > 0");
-  if (!(divergence_limit > 0.0)) throw InputError("divergence_limit", "must be > 0");
 }
 
 SisoRun simulate_siso(const SisoIsmcParams& params, const SisoSimOptions& o) {

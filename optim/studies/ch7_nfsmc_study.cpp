@@ -30,6 +30,7 @@ struct PendulumCase {
   PendulumLaw law;
   double s_scale;
   siso::PendulumRun run;
+  double settle = 0.0;  // |e| < 10 mrad from here on, s
 };
 
 std::shared_ptr<const FuzzySystem> ch7_switching() {
@@ -73,11 +74,11 @@ StudyResult run(const StudyContext& ctx) {
   const auto switching = ch7_switching();
   siso::PendulumSimOptions o;
   o.record = true;
-  std::vector<PendulumCase> cases = {{"smc", PendulumLaw::smc, 0.1, {}},
-                                     {"fsmc", PendulumLaw::fsmc, 0.1, {}},
-                                     {"nfsmc", PendulumLaw::nfsmc, 0.1, {}},
-                                     {"fsmc_steep", PendulumLaw::fsmc, kSteepScale, {}},
-                                     {"nfsmc_steep", PendulumLaw::nfsmc, kSteepScale, {}}};
+  std::vector<PendulumCase> cases = {{"smc", PendulumLaw::smc, 0.1, {}, 0.0},
+                                     {"fsmc", PendulumLaw::fsmc, 0.1, {}, 0.0},
+                                     {"nfsmc", PendulumLaw::nfsmc, 0.1, {}, 0.0},
+                                     {"fsmc_steep", PendulumLaw::fsmc, kSteepScale, {}, 0.0},
+                                     {"nfsmc_steep", PendulumLaw::nfsmc, kSteepScale, {}, 0.0}};
   ctx.say("pendulum benchmark: SMC, FSMC, NFSMC");
   StudyTable table{"Pendulum benchmark (7.27)-(7.30), Ts = 1 ms, 10 s",
                    {"controller", "s_scale", "ISE (rad²·s)", "max |e|, t ≥ 1 s (mrad)", "RMS e, t ≥ 1 s (mrad)",
@@ -94,10 +95,10 @@ StudyResult run(const StudyContext& ctx) {
     if (m.diverged) throw std::runtime_error("ch7-nfsmc: " + c.label + " diverged: " + m.failure);
     ctx.write(result, "pendulum-" + c.label + ".csv", trace_csv(c.run.trace, 0.0, o.horizon, kDecimation));
     ctx.write(result, "pendulum-" + c.label + "-zoom.csv", trace_csv(c.run.trace, kZoomFrom, kZoomTo, 1));
-    const double settle = settling_time(c.run.trace, 0.01);
+    c.settle = settling_time(c.run.trace, 0.01);
     table.rows.push_back({c.label, c.law == PendulumLaw::smc ? "— (Ψ = 0.05)" : sig(c.s_scale), sig(m.ise),
                           sig(m.max_abs_e_after * 1e3), sig(m.rms_e_after * 1e3), sig(m.tv_u), sig(m.chattering),
-                          sig(m.max_abs_u), sig(settle)});
+                          sig(m.max_abs_u), sig(c.settle)});
     result.details["pendulum"][c.label] = {{"s_scale", c.s_scale},
                                            {"ise", m.ise},
                                            {"max_abs_e_after_1s", m.max_abs_e_after},
@@ -105,7 +106,7 @@ StudyResult run(const StudyContext& ctx) {
                                            {"tv_u", m.tv_u},
                                            {"chattering", m.chattering},
                                            {"max_abs_u", m.max_abs_u},
-                                           {"settling_time_10mrad", settle}};
+                                           {"settling_time_10mrad", c.settle}};
   }
   result.tables.push_back(table);
   const auto find = [&](const std::string& label) -> const PendulumCase& {
@@ -141,8 +142,7 @@ StudyResult run(const StudyContext& ctx) {
           sig(mfs.chattering, 2) + ", NFSMC " + sig(mns.chattering) + " (" +
           sig(100.0 * (1.0 - mns.chattering / mfs.chattering)) + " % less)"};
   // Fig. 7.8: NFSMC better than SMC, same as FSMC, a slight delay in the error decay.
-  const double t_s = settling_time(smc.run.trace, 0.01), t_f = settling_time(fsmc.run.trace, 0.01),
-               t_n = settling_time(nfsmc.run.trace, 0.01);
+  const double t_s = smc.settle, t_f = fsmc.settle, t_n = nfsmc.settle;
   const bool better_than_smc = nf_beats_smc && mn.rms_e_after <= ms.rms_e_after;
   const bool same_as_fsmc = std::abs(mn.max_abs_e_after - mf.max_abs_e_after) < 0.25 * mf.max_abs_e_after &&
                             std::abs(mn.rms_e_after - mf.rms_e_after) < 0.25 * mf.rms_e_after;
