@@ -11,6 +11,7 @@
 #include <random>
 #include <sstream>
 
+#include "bench/ch5_fast_pair.hpp"
 #include "lib/control/controller_registry.hpp"
 #include "lib/fuzzy/compiled_fuzzy.hpp"
 #include "lib/scenario/prepared_scenario.hpp"
@@ -74,27 +75,8 @@ BENCHMARK(BM_PidTuner25Rules)->Unit(benchmark::kMillisecond)->Iterations(20);
 // fuzzy inferences a sample) against the task-space SMC with a boundary
 // layer (the same law with sat() instead).
 void BM_Ch5FastFsmcPiVsTaskSmc(benchmark::State& state) {
-  ScenarioSpec spec = embedded_scenario("simulate");
-  spec.cases[0].sample_period = 1e-4;
-  const PreparedScenario prepared = prepare_scenario(spec, "bench");
-  const PreparedCase& c = prepared.cases[0];
-  const auto fsmc_file = std::filesystem::path(SPTUNE_SCENARIO_DIR) / "thesis/controllers/task_fsmc_pi.json";
-  const ControllerSpec fsmc = load_from_json<ControllerSpec>(read_json_file(fsmc_file), JsonPath{fsmc_file.string(), ""});
-  const ControllerSpec smc{"task_smc", {{"lambda", 6}, {"k", 6000}, {"psi", 0.05}}};
-  ClosedLoopSimulator sim;
-  double wall[2] = {0.0, 0.0};
-  for (auto _ : state) {
-    for (int i = 0; i < 2; ++i) {
-      auto ctrl = make_controller(i == 0 ? fsmc : smc, prepared.nominal, {});
-      const SimSummary r = sim.run(c.setup(prepared.nominal), *ctrl, 1);
-      if (!r.ok()) state.SkipWithError(r.reason.c_str());
-      wall[i] += r.wall_seconds;
-    }
-  }
-  state.counters["fsmc_pi_s"] = wall[0] / static_cast<double>(state.iterations());
-  state.counters["task_smc_s"] = wall[1] / static_cast<double>(state.iterations());
-  state.counters["fsmc_pi_over_task_smc"] = wall[0] / wall[1];
-  state.SetLabel("5 s ch5_fast, rk4, Ts=0.1ms");
+  time_ch5_fast_pair(state, thesis_preset("task_fsmc_pi"), "fsmc_pi", {"task_smc", {{"lambda", 6}, {"k", 6000}, {"psi", 0.05}}},
+                     "task_smc");
 }
 BENCHMARK(BM_Ch5FastFsmcPiVsTaskSmc)->Unit(benchmark::kMillisecond)->Iterations(3);
 

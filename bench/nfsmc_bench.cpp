@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "bench/ch5_fast_pair.hpp"
 #include "lib/control/controller_registry.hpp"
 #include "lib/fuzzy/fuzzy_system.hpp"
 #include "lib/nn/sliding_network.hpp"
@@ -71,27 +72,9 @@ void BM_PendulumSample(benchmark::State& state) {
 BENCHMARK(BM_PendulumSample)->Unit(benchmark::kMillisecond)->Iterations(5);
 
 void BM_Ch5FastNfsmcVsIsmc(benchmark::State& state) {
-  ScenarioSpec spec = embedded_scenario("simulate");
-  spec.cases[0].sample_period = 1e-4;
-  const PreparedScenario prepared = prepare_scenario(spec, "bench");
-  const PreparedCase& c = prepared.cases[0];
-  const auto file = std::filesystem::path(SPTUNE_SCENARIO_DIR) / "thesis/controllers/task_nfsmc.json";
-  const ControllerSpec nfsmc = load_from_json<ControllerSpec>(read_json_file(file), JsonPath{file.string(), ""});
-  const ControllerSpec ismc = spec.controller.value();  // the thesis task-space ISMC (6.59)-(6.62)
-  ClosedLoopSimulator sim;
-  double wall[2] = {0.0, 0.0};
-  for (auto _ : state) {
-    for (int i = 0; i < 2; ++i) {
-      auto ctrl = make_controller(i == 0 ? nfsmc : ismc, prepared.nominal, {});
-      const SimSummary r = sim.run(c.setup(prepared.nominal), *ctrl, 1);
-      if (!r.ok()) state.SkipWithError(r.reason.c_str());
-      wall[i] += r.wall_seconds;
-    }
-  }
-  state.counters["task_nfsmc_s"] = wall[0] / static_cast<double>(state.iterations());
-  state.counters["task_ismc_s"] = wall[1] / static_cast<double>(state.iterations());
-  state.counters["nfsmc_over_ismc"] = wall[0] / wall[1];
-  state.SetLabel("5 s ch5_fast, 200 kg, rk4, Ts=0.1ms");
+  // The embedded scenario's own controller is the thesis task-space ISMC (6.59)-(6.62).
+  time_ch5_fast_pair(state, thesis_preset("task_nfsmc"), "task_nfsmc", embedded_scenario("simulate").controller.value(),
+                     "task_ismc");
 }
 BENCHMARK(BM_Ch5FastNfsmcVsIsmc)->Unit(benchmark::kMillisecond)->Iterations(3);
 
