@@ -6,6 +6,7 @@ add_executable(sptune
   validate_command.cpp
   model_command.cpp
   fk_command.cpp
+  fk_train_command.cpp
   schema_command.cpp
   simulate_command.cpp
   step_command.cpp

@@ -16,6 +16,7 @@ void add_summary_command(CLI::App& app, GlobalOptions& global);
 void add_validate_command(CLI::App& app, GlobalOptions& global);
 void add_model_command(CLI::App& app, GlobalOptions& global);
 void add_fk_command(CLI::App& app, GlobalOptions& global);
+void add_fk_train_command(CLI::App& app, GlobalOptions& global);
 void add_schema_command(CLI::App& app, GlobalOptions& global);
 void add_simulate_command(CLI::App& app, GlobalOptions& global);
 void add_step_command(CLI::App& app, GlobalOptions& global);

@@ -1,6 +1,8 @@
-// `sptune fk [REQUEST] [--scenario FILE]`: leg lengths -> pose by damped
-// Newton-Raphson. REQUEST is {"lengths":[6], "start":[6]} (start defaults to
-// the home pose). Prints converged, status, iterations, residual and, when
+// `sptune fk [REQUEST] [--scenario FILE] [--method nr|nn|hybrid] [--net FILE]`:
+// leg lengths -> pose by damped Newton-Raphson (nr, from "start", default the
+// home pose), by a trained network (nn), or by Newton-Raphson from the
+// network's estimate (hybrid; no start needed). REQUEST is
+// {"lengths":[6], "start":[6]}. Prints converged, status, iterations, residual and, when
 // converged, the pose. Otherwise there is no "pose" (a reader must not take
 // the start pose of a stalled solve for an answer): "last_iterate" and a
 // message instead, and exit 1.
@@ -10,6 +12,7 @@
 #include "lib/config/json_saver.hpp"
 #include "lib/model/forward_kinematics.hpp"
 #include "lib/model/platform.hpp"
+#include "lib/nn/network_forward_kinematics.hpp"
 
 namespace sptune::cli {
 namespace {
@@ -42,7 +45,16 @@ std::string not_converged_message(FkStatus s) {
   return "no pose";
 }
 
-void run_fk(const std::string& request_path, const std::string& scenario_path, GlobalOptions& global) {
+struct FkArgs {
+  std::string request;
+  std::string scenario;
+  std::string method = "nr";
+  std::string net;
+};
+
+void run_fk(const FkArgs& a, GlobalOptions& global) {
+  const std::string& request_path = a.request;
+  const std::string& scenario_path = a.scenario;
   const ScenarioSpec s = load_scenario_input(scenario_path, "platform").spec;
   const Platform platform = Platform::from_spec(s.platform, s.payload);
   std::string source;
@@ -52,9 +64,30 @@ void run_fk(const std::string& request_path, const std::string& scenario_path, G
   opt.max_iterations = req.max_iterations;
   opt.tolerance = req.tolerance;
   LegKinematics scratch;
-  const FkResult r = solve_forward_kinematics(platform, req.lengths, req.start.value_or(platform.home_pose()), opt,
-                                              scratch);
   nlohmann::json out;
+  out["method"] = a.method;
+  FkResult r;
+  if (a.method == "nr") {
+    if (!a.net.empty()) throw InputError("--net", "only --method nn or hybrid uses a network");
+    r = solve_forward_kinematics(platform, req.lengths, req.start.value_or(platform.home_pose()), opt, scratch);
+  } else {
+    if (a.net.empty()) throw InputError("--net", "--method " + a.method + " needs a trained network (sptune fk-train)");
+    if (req.start) throw InputError(source + ": /start", "a start pose is for --method nr; the network gives the start");
+    const FkNetwork net = load_fk_network_file(a.net);
+    net.check_platform(platform, a.net);
+    MlpWorkspace ws(net.mlp());
+    const FkMethod method = a.method == "nn" ? FkMethod::network : FkMethod::hybrid;
+    const NetworkFkResult nr = network_forward_kinematics(platform, net, method, req.lengths, opt, scratch, ws);
+    if (nr.leg_out_of_range >= 0) {
+      const int i = nr.leg_out_of_range;
+      throw InputError(source + ": /lengths/" + std::to_string(i),
+                       "leg " + std::to_string(i + 1) + " = " + std::to_string(req.lengths(i)) +
+                           " m is outside the network's training range [" + std::to_string(net.legs_lower()(i)) +
+                           ", " + std::to_string(net.legs_upper()(i)) + "] m; use --method nr");
+    }
+    r = nr.fk;
+    if (method == FkMethod::hybrid) out["network_pose"] = save_value(nr.network_pose);
+  }
   out["converged"] = r.ok();
   out["status"] = std::string(to_string(r.status));
   if (r.ok()) {
@@ -74,11 +107,13 @@ void run_fk(const std::string& request_path, const std::string& scenario_path, G
 
 void add_fk_command(CLI::App& app, GlobalOptions& global) {
   auto* cmd = app.add_subcommand("fk", "forward kinematics: leg lengths (JSON) -> pose");
-  auto request = std::make_shared<std::string>();
-  auto scenario = std::make_shared<std::string>();
-  cmd->add_option("request", *request, "JSON {\"lengths\":[6], \"start\":[6]} (default: stdin)");
-  cmd->add_option("-s,--scenario", *scenario, "scenario JSON (default: the embedded thesis platform)");
-  cmd->callback([request, scenario, &global] { run_fk(*request, *scenario, global); });
+  auto a = std::make_shared<FkArgs>();
+  cmd->add_option("request", a->request, "JSON {\"lengths\":[6], \"start\":[6]} (default: stdin)");
+  cmd->add_option("-s,--scenario", a->scenario, "scenario JSON (default: the embedded thesis platform)");
+  cmd->add_option("--method", a->method, "nr (Newton-Raphson) | nn (network) | hybrid (network, then Newton-Raphson)")
+      ->check(CLI::IsMember({"nr", "nn", "hybrid"}));
+  cmd->add_option("--net", a->net, "trained network file (sptune fk-train) for nn and hybrid");
+  cmd->callback([a, &global] { run_fk(*a, global); });
 }
 
 }  // namespace sptune::cli

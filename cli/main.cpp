@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   sptune::cli::add_validate_command(app, global);
   sptune::cli::add_model_command(app, global);
   sptune::cli::add_fk_command(app, global);
+  sptune::cli::add_fk_train_command(app, global);
   sptune::cli::add_schema_command(app, global);
   sptune::cli::add_simulate_command(app, global);
   sptune::cli::add_step_command(app, global);

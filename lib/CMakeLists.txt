@@ -44,6 +44,8 @@ add_library(sptune_core
   config/json_loader.cpp
   config/atomic_file.cpp
   config/csv_field.cpp
+  config/json_file.cpp
+  config/referenced_file.cpp
   fuzzy/fuzzy_text_check.cpp
   fuzzy/fuzzy_system.cpp
   fuzzy/compiled_fuzzy.cpp
@@ -51,6 +53,11 @@ add_library(sptune_core
   fuzzy/fuzzy_tuning.cpp
   nn/two_layer_network.cpp
   nn/sliding_network.cpp
+  nn/mlp.cpp
+  nn/mlp_training.cpp
+  nn/fk_network.cpp
+  nn/fk_training.cpp
+  nn/network_forward_kinematics.cpp
   model/rotation.cpp
   model/platform_spec.cpp
   model/platform.cpp
@@ -78,7 +85,7 @@ target_include_directories(sptune_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sptune>)
 target_link_libraries(sptune_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PkgConfig::fuzzylite
-                                  PRIVATE SUNDIALS::cvode_shared)
+                                  PRIVATE SUNDIALS::cvode_shared NLopt::nlopt OpenMP::OpenMP_CXX)
 sptune_warnings(sptune_core)
 install(TARGETS sptune_core EXPORT sptuneTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -38,6 +38,8 @@ add_library(sptune_optim
   studies/ch4_fuzzy_pid_study.cpp
   studies/ch5_fsmc_study.cpp
   studies/ch7_nfsmc_study.cpp
+  studies/ch3_fk_study.cpp
+  studies/fk_test_paths.cpp
   studies/study_design.cpp
 )
 add_library(sptune::optim ALIAS sptune_optim)

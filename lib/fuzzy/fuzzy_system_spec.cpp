@@ -1,10 +1,6 @@
 #include "lib/fuzzy/fuzzy_system_spec.hpp"
 
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-
-#include "lib/config/embedded_documents.hpp"
+#include "lib/config/referenced_file.hpp"
 #include "lib/config/json_saver.hpp"
 
 namespace sptune {
@@ -31,29 +27,8 @@ void FuzzySystemSpec::resolve(const FieldChecker& c) {
     } catch (const InputError& e) {
       c.fail("file", e.what());
     }
-    namespace fs = std::filesystem;
-    const std::string& document = c.path().file;
-    std::string text, origin;
-    if (const auto embedded = embedded_document_path(document); embedded && fs::path(name).is_relative()) {
-      // A document compiled into the binary names files compiled with it.
-      const std::string path = (fs::path(*embedded).parent_path() / name).lexically_normal().generic_string();
-      const auto doc = embedded_document(path);
-      if (!doc) c.fail("file", "no file \"" + path + "\" is compiled into sptune");
-      text = std::string(*doc);
-      origin = "<embedded " + path + ">";
-    } else {
-      fs::path path(name);
-      if (path.is_relative() && !document.empty() && document.front() != '<')
-        path = fs::path(document).parent_path() / path;
-      path = path.lexically_normal();
-      std::ifstream in(path, std::ios::binary);
-      if (!in) c.fail("file", "cannot open fuzzy system file \"" + path.string() + "\"");
-      std::ostringstream buf;
-      buf << in.rdbuf();
-      text = buf.str();
-      origin = path.string();
-    }
-    system = std::make_shared<const FuzzySystem>(FuzzySystem::parse(text, format, origin));
+    const ReferencedFile referenced = read_referenced_file(c, "file", name, "fuzzy system file");
+    system = std::make_shared<const FuzzySystem>(FuzzySystem::parse(referenced.text, format, referenced.origin));
   }
   // Saved inline: a written parameter file does not depend on where its
   // source files were.

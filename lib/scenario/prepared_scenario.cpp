@@ -39,6 +39,11 @@ PreparedCase prepare_case(const ScenarioSpec& spec, const CaseSpec& c, const Jso
   if (c.sample_period) p.options.sample_period = *c.sample_period;
   if (c.horizon) p.options.horizon = *c.horizon;
   if (c.measurement) p.options.measurement = *c.measurement;
+  if (const MeasurementSpec& m = p.options.measurement; m.uses_network() && m.fk_network) {
+    // The sensor's geometry is the nominal platform (no payload): refused here, before any simulation.
+    const JsonPath where = c.measurement ? at.key("measurement") : JsonPath{at.file, "/simulation/measurement"};
+    m.fk_network->check_platform(Platform::from_spec(spec.platform), where.key("network").where());
+  }
   if (p.options.sample_period > p.options.horizon)
     throw InputError(at.where(), "sample_period " + std::to_string(p.options.sample_period) +
                                      " s exceeds the horizon " + std::to_string(p.options.horizon) + " s");

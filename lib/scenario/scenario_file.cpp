@@ -1,8 +1,5 @@
 #include "lib/scenario/scenario_file.hpp"
 
-#include <fstream>
-#include <sstream>
-
 #include "lib/config/input_error.hpp"
 #include "lib/config/json_loader.hpp"
 #include "lib/config/json_schema.hpp"
@@ -12,42 +9,6 @@ namespace sptune {
 namespace {
 constexpr const char* kDefaultSource = "<embedded default scenario>";
 }  // namespace
-
-nlohmann::json parse_json_text(std::string_view text, const std::string& source) {
-  try {
-    return nlohmann::json::parse(text.begin(), text.end());
-  } catch (const nlohmann::json::parse_error& e) {
-    // Turn nlohmann's byte offset into line:column for the user.
-    std::size_t line = 1, col = 1;
-    for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        col = 1;
-      } else {
-        ++col;
-      }
-    }
-    std::string what = e.what();
-    const auto pos = what.find("syntax error");
-    if (pos != std::string::npos) what = what.substr(pos);
-    throw InputError(source, "malformed JSON at line " + std::to_string(line) + ", column " + std::to_string(col) +
-                                 ": " + what);
-  } catch (const nlohmann::json::exception& e) {
-    // e.g. a number literal that overflows a double: not a finite number.
-    std::string what = e.what();
-    const auto pos = what.find("] ");
-    throw InputError(source, "invalid JSON value (numbers must be finite doubles): " +
-                                 (pos == std::string::npos ? what : what.substr(pos + 2)));
-  }
-}
-
-nlohmann::json read_json_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), "cannot open file for reading");
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  return parse_json_text(buf.str(), path.string());
-}
 
 ScenarioSpec load_scenario(const nlohmann::json& doc, const std::string& source) {
   // A scenario without a platform runs on the thesis platform (the embedded default).

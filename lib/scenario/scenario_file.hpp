@@ -6,13 +6,10 @@
 #include <string>
 #include <string_view>
 
+#include "lib/config/json_file.hpp"  // parse_json_text, read_json_file
 #include "lib/scenario/scenario_spec.hpp"
 
 namespace sptune {
-
-// Parses JSON text; syntax errors become InputError naming `source`, line and column.
-nlohmann::json parse_json_text(std::string_view text, const std::string& source);
-nlohmann::json read_json_file(const std::filesystem::path& path);
 
 ScenarioSpec load_scenario(const nlohmann::json& doc, const std::string& source);
 ScenarioSpec load_scenario_file(const std::filesystem::path& path);

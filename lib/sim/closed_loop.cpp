@@ -97,6 +97,7 @@ SimSummary ClosedLoopSimulator::run(const SimulationSetup& setup, Controller& co
   in.ts = ts;
   in.seed = controller_seed;
   const bool joint_ref = controller.uses_joint_reference();
+  const bool estimated_pose = opt.measurement.mode != "ideal" && controller.uses_measured_pose();
   auto stop = [&](SimStatus status, std::string reason, double t) {
     out.status = status;
     out.reason = std::move(reason);
@@ -133,7 +134,10 @@ SimSummary ClosedLoopSimulator::run(const SimulationSetup& setup, Controller& co
     const Vec6 applied = saturate(backlash.apply(cmd.forces), setup.force_limit);
     const Vec6 dist = setup.disturbance_max > 0.0 ? disturbance.next() : Vec6::Zero();
     metrics.add_sample(t, in.ref, pose, applied, cmd.has_sliding ? &cmd.sliding : nullptr);
-    if (trace) trace->add_sample(t, in.ref, pose, applied, cmd.has_sliding ? &cmd.sliding : nullptr);
+    if (trace) {
+      trace->add_sample(t, in.ref, pose, applied, cmd.has_sliding ? &cmd.sliding : nullptr);
+      if (estimated_pose) trace->add_estimate(in.pose);
+    }
 
     plant.hold(applied, dist);
     integrator.reset(plant, t, y.data());
@@ -156,6 +160,7 @@ SimSummary ClosedLoopSimulator::run(const SimulationSetup& setup, Controller& co
   if (out.status == SimStatus::completed) out.stop_time = n_samples * ts;
   out.rhs_evaluations = integrator.rhs_evaluations() - rhs_before;
   out.metrics = metrics.result();
+  out.metrics.sensing = sensor.sensing_metrics();
   out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return out;
 }

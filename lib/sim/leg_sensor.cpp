@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "lib/config/input_error.hpp"
+
 namespace sptune {
 
 LegSensor::LegSensor(const MeasurementSpec& spec, const Platform& geometry, double sample_period,
@@ -17,6 +19,46 @@ LegSensor::LegSensor(const MeasurementSpec& spec, const Platform& geometry, doub
   // 1e-12 residual unreachable, so the tolerance follows the sensor.
   fk_options_.max_iterations = 20;
   fk_options_.tolerance = std::max(1e-12, 1e-3 * std::max(spec.noise_std, spec.quantum));
+  if (spec.uses_network()) {
+    if (!spec.fk_network) throw InputError("measurement/network", "mode " + spec.mode + " needs a loaded network");
+    spec.fk_network->check_platform(geometry, spec.network.value_or("measurement/network"));
+    method_ = spec.mode == "legs_nn" ? FkMethod::network : FkMethod::hybrid;
+    net_ws_.emplace(spec.fk_network->mlp());
+  }
+  sensing_.method = std::string(to_string(method_));
+}
+
+std::optional<SensingMetrics> LegSensor::sensing_metrics() const {
+  if (ideal_ || !estimate_pose_ || sensing_.estimates == 0) return std::nullopt;
+  SensingMetrics m = sensing_;
+  m.rms_position_error = std::sqrt(sq_position_error_ / (3.0 * m.estimates));
+  m.rms_angle_error = std::sqrt(sq_angle_error_ / (3.0 * m.estimates));
+  return m;
+}
+
+bool LegSensor::estimate_pose(const Vec6& q) {
+  if (method_ != FkMethod::newton) {
+    const NetworkFkResult r =
+        network_forward_kinematics(geometry_, *spec_.fk_network, method_, q, fk_options_, k_, *net_ws_);
+    if (r.ok()) {
+      estimate_ = r.fk.pose;
+      sensing_.newton_iterations += r.fk.iterations;
+      sensing_.max_newton_iterations = std::max(sensing_.max_newton_iterations, r.fk.iterations);
+      return true;
+    }
+    ++sensing_.fallbacks;
+    ++(r.leg_out_of_range >= 0 ? sensing_.fallback_out_of_range : sensing_.fallback_newton_failed);
+  }
+  const FkResult fk = solve_forward_kinematics(geometry_, q, estimate_, fk_options_, k_);
+  sensing_.newton_iterations += fk.iterations;
+  sensing_.max_newton_iterations = std::max(sensing_.max_newton_iterations, fk.iterations);
+  if (!fk.ok()) {
+    error_ = "forward kinematics failed (" + std::string(to_string(fk.status)) + ", residual " +
+             std::to_string(fk.residual) + " m)";
+    return false;
+  }
+  estimate_ = fk.pose;
+  return true;
 }
 
 Vec6 LegSensor::differentiate(const Vec6& now, Vec6& previous, Vec6& filtered, bool first) const {
@@ -57,17 +99,16 @@ bool LegSensor::measure(const Vec6& pose, const Vec6& rate, bool first, Controll
   in.legs = q;
   in.leg_rates = differentiate(q, prev_legs_, leg_rate_, first);
   if (!estimate_pose_) return true;
-  if (first) estimate_ = pose;  // the estimator is initialised at the known start pose
-  const FkResult fk = solve_forward_kinematics(geometry_, q, estimate_, fk_options_, k_);
-  fk_iterations_ += fk.iterations;
-  if (!fk.ok()) {
-    error_ = "forward kinematics failed (" + std::string(to_string(fk.status)) + ", residual " +
-             std::to_string(fk.residual) + " m)";
-    return false;
-  }
-  estimate_ = fk.pose;
-  in.pose = fk.pose;
-  in.rate = differentiate(fk.pose, prev_pose_, pose_rate_, first);
+  if (first) estimate_ = pose;  // Newton-Raphson is initialised at the known start pose
+  if (!estimate_pose(q)) return false;
+  const Vec6 err = estimate_ - pose;
+  ++sensing_.estimates;
+  sensing_.max_position_error = std::max(sensing_.max_position_error, err.head<3>().cwiseAbs().maxCoeff());
+  sensing_.max_angle_error = std::max(sensing_.max_angle_error, err.tail<3>().cwiseAbs().maxCoeff());
+  sq_position_error_ += err.head<3>().squaredNorm();
+  sq_angle_error_ += err.tail<3>().squaredNorm();
+  in.pose = estimate_;
+  in.rate = differentiate(estimate_, prev_pose_, pose_rate_, first);
   return true;
 }
 

@@ -68,6 +68,37 @@ struct SlidingMetrics {
   }
 };
 
+// How well the loop's pose estimate from leg lengths did (modes legs,
+// legs_nn, legs_hybrid, when the controller reads the pose).
+struct SensingMetrics {
+  std::string method;            // nr | nn | hybrid
+  int estimates = 0;
+  int newton_iterations = 0;     // over all estimates
+  int max_newton_iterations = 0; // in one estimate
+  int fallbacks = 0;             // estimates made by Newton-Raphson from the last estimate instead
+  int fallback_out_of_range = 0; // ... because a leg was outside the network's training range
+  int fallback_newton_failed = 0;// ... because Newton-Raphson from the network's pose failed (hybrid)
+  double max_position_error = 0.0;  // |estimate - true pose|, max over samples and x, y, z, m
+  double max_angle_error = 0.0;     // rad
+  double rms_position_error = 0.0;  // over samples and x, y, z, m
+  double rms_angle_error = 0.0;     // rad
+
+  template <class V>
+  void visit_fields(V& v) {
+    v.field("method", method);
+    v.field("estimates", estimates);
+    v.field("newton_iterations", newton_iterations);
+    v.field("max_newton_iterations", max_newton_iterations);
+    v.field("fallbacks", fallbacks);
+    v.field("fallback_out_of_range", fallback_out_of_range);
+    v.field("fallback_newton_failed", fallback_newton_failed);
+    v.field("max_position_error", max_position_error, {.unit = "m"});
+    v.field("max_angle_error", max_angle_error, {.unit = "rad"});
+    v.field("rms_position_error", rms_position_error, {.unit = "m"});
+    v.field("rms_angle_error", rms_angle_error, {.unit = "rad"});
+  }
+};
+
 struct SimMetrics {
   int samples = 0;
   double duration = 0.0;  // samples · Ts, s
@@ -80,6 +111,7 @@ struct SimMetrics {
   std::optional<StepMetrics> step;
   EffortMetrics effort;
   std::optional<SlidingMetrics> sliding;  // absent: the controller has none
+  std::optional<SensingMetrics> sensing;  // absent: ideal measurement, or no pose estimated
 
   template <class V>
   void visit_fields(V& v) {
@@ -96,6 +128,7 @@ struct SimMetrics {
     v.field("step", step);
     v.field("effort", effort);
     v.field("sliding", sliding);
+    v.field("sensing", sensing);
   }
 };
 

@@ -1,11 +1,29 @@
 #include "lib/sim/sim_options.hpp"
 
-#include "lib/config/name_choice.hpp"
+#include <filesystem>
+
+#include "lib/config/json_file.hpp"
 #include "lib/config/json_saver.hpp"
+#include "lib/config/name_choice.hpp"
+#include "lib/config/referenced_file.hpp"
 
 namespace sptune {
 
-void MeasurementSpec::check(const FieldChecker& c) const { check_choice(c, "mode", mode, {"ideal", "legs"}); }
+void MeasurementSpec::check(const FieldChecker& c) const {
+  check_choice(c, "mode", mode, {"ideal", "legs", "legs_nn", "legs_hybrid"});
+  if (uses_network() && !network) c.fail("network", "mode " + mode + " needs a trained network file (sptune fk-train)");
+  if (!uses_network() && network) c.fail("network", "only modes legs_nn and legs_hybrid use a network");
+}
+
+void MeasurementSpec::resolve(const FieldChecker& c) {
+  if (!network || fk_network) return;
+  const ReferencedFile file = read_referenced_file(c, "network", *network, "network file");
+  fk_network = std::make_shared<const FkNetwork>(
+      load_fk_network(parse_json_text(file.text, file.origin), JsonPath{file.origin, ""}));
+  // Saved as the file that was read: a copy of this document elsewhere
+  // (a run folder) still finds it.
+  network = file.origin.front() == '<' ? file.origin : std::filesystem::absolute(file.origin).lexically_normal().string();
+}
 
 void IntegratorSpec::check(const FieldChecker& c) const {
   check_choice(c, "method", method, {"rk4", "cvode_adams", "cvode_bdf"});
@@ -19,7 +37,15 @@ void SimOptions::validate() const {
   // Options built in code get the same checks as loaded ones.
   const JsonPath at{"", "/simulation"};
   SimOptions copy;
-  load_value(save_value(*this), at, copy, FieldDoc{});
+  nlohmann::json doc = save_value(*this);
+  if (measurement.uses_network()) {
+    // The network is checked where it is loaded; not read again for each simulation.
+    if (!measurement.fk_network)
+      throw InputError(at.key("measurement").key("network").where(), "the network was not loaded");
+    doc["measurement"].erase("network");
+    doc["measurement"]["mode"] = "legs";
+  }
+  load_value(doc, at, copy, FieldDoc{});
 }
 
 }  // namespace sptune

@@ -1,27 +1,34 @@
 #pragma once
 // Settings of one closed-loop simulation (SPEC section 4), loadable from JSON.
+#include <memory>
 #include <optional>
 #include <string>
 
 #include "lib/config/field_doc.hpp"
 #include "lib/config/json_loader.hpp"
+#include "lib/nn/fk_network.hpp"
 #include "lib/sim/metrics_options.hpp"
 
 namespace sptune {
 
-// How the controller sees the plant: `ideal` (true pose and rate) or `legs`
-// (leg-length sensors -> forward kinematics warm-started from the last
-// estimate -> filtered differentiation), with optional seeded noise and
-// quantisation of the leg lengths.
+// How the controller sees the plant: `ideal` (true pose and rate) or from
+// leg-length sensors (optional seeded noise and quantisation), forward
+// kinematics and filtered differentiation. The forward kinematics of `legs`
+// is Newton-Raphson warm-started from the last estimate; `legs_nn` a trained
+// network alone; `legs_hybrid` Newton-Raphson from the network's estimate
+// (thesis Fig. 5.4). The last two name the network file in `network`.
 struct MeasurementSpec {
   std::string mode = "ideal";
+  std::optional<std::string> network;  // file, relative to the document naming it
   double noise_std = 0.0;          // m, Gaussian, per leg and sample
   double quantum = 0.0;            // m, 0 = no quantisation
   double derivative_filter = 0.0;  // s, first-order low-pass time constant on differences (0 = none)
 
   template <class V>
   void visit_fields(V& v) {
-    v.field("mode", mode, {.description = "ideal | legs", .required = false});
+    v.field("mode", mode, {.description = "ideal | legs | legs_nn | legs_hybrid", .required = false});
+    v.field("network", network,
+            {.description = "forward-kinematics network file (sptune fk-train) of legs_nn and legs_hybrid, relative to this document"});
     v.field("noise_std", noise_std,
             {.description = "leg-length sensor noise (std)", .unit = "m", .bounds = Bounds::non_negative(), .required = false});
     v.field("quantum", quantum,
@@ -31,6 +38,11 @@ struct MeasurementSpec {
              .bounds = Bounds::non_negative(), .required = false});
   }
   void check(const FieldChecker& c) const;
+  void resolve(const FieldChecker& c);
+  bool uses_network() const { return mode == "legs_nn" || mode == "legs_hybrid"; }
+
+  // The loaded network (set by resolve). Shared: networks are immutable.
+  std::shared_ptr<const FkNetwork> fk_network;
 };
 
 // The plant integrator: fixed-step RK4 (fast, the design default) or CVODE.

@@ -46,6 +46,7 @@ void TraceRecorder::add_sample(double t, const Reference& ref, const Vec6& pose,
                                const Vec6* sliding) {
   const bool keep = seen_ % static_cast<std::size_t>(options_.decimation) == 0;
   ++seen_;
+  last_kept_ = keep;
   if (!keep) return;
   Row& r = rows_.emplace_back();
   r.t = t;
@@ -58,8 +59,15 @@ void TraceRecorder::add_sample(double t, const Reference& ref, const Vec6& pose,
   }
 }
 
+void TraceRecorder::add_estimate(const Vec6& estimated_pose) {
+  if (!last_kept_) return;
+  rows_.back().estimate = estimated_pose;
+  rows_.back().has_estimate = true;
+}
+
 std::string TraceRecorder::csv() const {
   const bool with_sliding = std::any_of(rows_.begin(), rows_.end(), [](const Row& r) { return r.has_sliding; });
+  const bool with_estimate = std::any_of(rows_.begin(), rows_.end(), [](const Row& r) { return r.has_estimate; });
   std::vector<std::string> header{"t"};
   auto add = [&header](std::string_view prefix, std::string_view name, std::string_view suffix) {
     std::string& h = header.emplace_back(prefix);
@@ -71,9 +79,11 @@ std::string TraceRecorder::csv() const {
   for (const char* n : {"1", "2", "3", "4", "5", "6"}) add("f", n, "");
   if (with_sliding)
     for (const char* n : kDofNames) add("s_", n, "");
+  if (with_estimate)
+    for (const char* n : kDofNames) add("", n, "_est");
   // The rows are numbers only (never quoted), so they are appended directly.
   std::string out = csv_line(header);
-  out.reserve(out.size() + rows_.size() * 24 * (with_sliding ? 31 : 25));
+  out.reserve(out.size() + rows_.size() * 24 * (25 + (with_sliding ? 6 : 0) + (with_estimate ? 6 : 0)));
   for (const Row& r : rows_) {
     append_number(out, r.t);
     append_vec(out, r.ref);
@@ -82,6 +92,10 @@ std::string TraceRecorder::csv() const {
     append_vec(out, r.forces);
     if (with_sliding) {
       if (r.has_sliding) append_vec(out, r.sliding);
+      else out += ",,,,,,";
+    }
+    if (with_estimate) {
+      if (r.has_estimate) append_vec(out, r.estimate);
       else out += ",,,,,,";
     }
     out += '\n';

@@ -44,11 +44,14 @@ class TraceRecorder {
 
   // Same arguments as MetricsAccumulator::add_sample.
   void add_sample(double t, const Reference& ref, const Vec6& pose, const Vec6& leg_forces, const Vec6* sliding);
+  // The pose the controller was given at the last add_sample (an estimate from leg lengths).
+  void add_estimate(const Vec6& estimated_pose);
 
   struct Row {
     double t = 0.0;
     Vec6 ref = Vec6::Zero(), pose = Vec6::Zero(), forces = Vec6::Zero(), sliding = Vec6::Zero();
-    bool has_sliding = false;
+    Vec6 estimate = Vec6::Zero();
+    bool has_sliding = false, has_estimate = false;
   };
 
   std::size_t size() const { return rows_.size(); }
@@ -57,13 +60,15 @@ class TraceRecorder {
 
   // Header `t,x_ref..gamma_ref,x..gamma,e_x..e_gamma,f1..f6[,s_x..s_gamma]`;
   // the s columns appear when any kept sample has a sliding variable (empty
-  // cells where one has none). Numbers in shortest round-trip form.
+  // cells where one has none); then `x_est..gamma_est` likewise when the
+  // pose was estimated from leg lengths. Numbers in shortest round-trip form.
   std::string csv() const;
   void write_csv(const std::filesystem::path& path) const;  // atomic; throws InputError
 
  private:
   TraceOptions options_;
   std::size_t seen_ = 0;  // samples offered since reset()
+  bool last_kept_ = false;
   std::vector<Row> rows_;
 };
 

@@ -7,7 +7,7 @@ namespace sptune {
 
 const std::vector<StudyDefinition>& thesis_studies() {
   static const std::vector<StudyDefinition> studies = {
-      ch4_fuzzy_pid_study(), ch5_step_study(), ch5_controllers_study(), ch5_hybrid_study(), ch5_fsmc_study(),
+      ch3_fk_study(), ch4_fuzzy_pid_study(), ch5_step_study(), ch5_controllers_study(), ch5_hybrid_study(), ch5_fsmc_study(),
       ch6_tables_study(),    ch6_siso_study(), ch6_moga_study(),        ch6_joint_vs_task_study(), ch7_nfsmc_study(),
   };
   return studies;

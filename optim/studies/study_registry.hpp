@@ -13,6 +13,7 @@ const std::vector<StudyDefinition>& thesis_studies();
 const StudyDefinition& find_study(const std::string& name);
 
 // One definition per study file.
+StudyDefinition ch3_fk_study();
 StudyDefinition ch5_step_study();
 StudyDefinition ch5_controllers_study();
 StudyDefinition ch5_hybrid_study();

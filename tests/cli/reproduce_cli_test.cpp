@@ -14,7 +14,7 @@
 namespace sptune::test {
 namespace {
 
-const char* kStudies[] = {"ch4-fuzzy-pid", "ch5-step", "ch5-controllers", "ch5-hybrid", "ch5-fsmc",
+const char* kStudies[] = {"ch3-fk", "ch4-fuzzy-pid", "ch5-step", "ch5-controllers", "ch5-hybrid", "ch5-fsmc",
                           "ch6-tables",    "ch6-siso", "ch6-moga",        "ch6-joint-vs-task", "ch7-nfsmc"};
 
 std::string slurp(const std::filesystem::path& p) {

@@ -9,7 +9,7 @@ if(NOT rc EQUAL 0)
   message(FATAL_ERROR "sptune design failed (${rc})")
 endif()
 file(GLOB_RECURSE scenarios ${ROOT}/scenarios/*.json)
-list(FILTER scenarios EXCLUDE REGEX "/schema/|/controllers/")
+list(FILTER scenarios EXCLUDE REGEX "/schema/|/controllers/|/fk/")  # fk/: test paths and networks, not scenarios
 execute_process(COMMAND ${PYTHON} ${ROOT}/tests/schema/validate.py ${ROOT}/scenarios/schema/gains.schema.json
                         ${work}/run/gains.json RESULT_VARIABLE rc1)
 execute_process(COMMAND ${PYTHON} ${ROOT}/tests/schema/validate.py ${ROOT}/scenarios/schema/scenario.schema.json

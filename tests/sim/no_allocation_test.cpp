@@ -15,6 +15,7 @@
 #include "lib/model/leg_kinematics.hpp"
 #include "lib/model/platform.hpp"
 #include "lib/scenario/scenario_file.hpp"
+#include "lib/nn/fk_training.hpp"
 #include "lib/sim/leg_sensor.hpp"
 #include "lib/sim/metrics_accumulator.hpp"
 #include "lib/sim/trace_recorder.hpp"
@@ -190,6 +191,35 @@ TEST(NoAllocation, LegSensorsWithAndWithoutPoseEstimate) {
     }
     EXPECT_EQ(g_allocations.load() - before, 0) << cs.type;
     EXPECT_EQ(sensor.fk_iterations() > 0, c->uses_measured_pose()) << cs.type;
+  }
+}
+
+TEST(NoAllocation, NetworkEstimatesInTheSampleLoop) {
+  // legs_nn and legs_hybrid: the network's forward pass and Newton-Raphson
+  // from it, per sample, with no allocation.
+  const Platform nominal = Platform::from_spec(default_scenario().platform);
+  FkTrainingOptions o;
+  o.hidden = {9, 7};
+  o.samples = 300;
+  o.test_samples = 50;
+  o.max_evaluations = 200;
+  const auto net = std::make_shared<const FkNetwork>(train_fk_network(nominal, o));
+  for (const char* mode : {"legs_nn", "legs_hybrid"}) {
+    MeasurementSpec spec;
+    spec.mode = mode;
+    spec.network = "net.json";
+    spec.fk_network = net;
+    spec.noise_std = 1e-6;
+    LegSensor sensor(spec, nominal, 1e-3, 3);
+    ControllerInput in;
+    Vec6 pose = nominal.home_pose(), rate = Vec6::Zero();
+    ASSERT_TRUE(sensor.measure(pose, rate, true, in)) << sensor.error();
+    const long before = g_allocations.load();
+    for (int k = 1; k < 100; ++k) {
+      pose(kX) = 0.01 * std::sin(k * 1e-2);
+      ASSERT_TRUE(sensor.measure(pose, rate, false, in)) << sensor.error();
+    }
+    EXPECT_EQ(g_allocations.load() - before, 0) << mode;
   }
 }
 
