@@ -30,6 +30,12 @@ find_package(SDPA REQUIRED)    # semidefinite programs (LMI designs)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(fuzzylite REQUIRED IMPORTED_TARGET fuzzylite)  # fuzzy inference, .fis/.fll
 
+# Eigen must not thread its own products: OpenMP is on in several targets,
+# and Eigen's threaded products split their sums by thread count, so results
+# would depend on --threads. The project's parallelism is over independent
+# work (simulations, loss chunks), each computed serially.
+add_compile_definitions(EIGEN_DONT_PARALLELIZE)
+
 if(SPTUNE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

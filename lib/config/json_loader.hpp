@@ -4,6 +4,7 @@
 // keys are errors with a "did you mean" suggestion.
 #include <Eigen/Core>
 #include <array>
+#include <climits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -121,9 +122,16 @@ void load_value(const nlohmann::json& j, const JsonPath& at, T& out, const Field
     out = v;
   } else if constexpr (std::is_same_v<T, int>) {
     if (!j.is_number_integer()) type_error("an integer");
-    double v = static_cast<double>(j.get<long long>());
+    // An unsigned value beyond long long, or any beyond int, is out of range (never wrapped).
+    if (j.is_number_unsigned() && j.get<unsigned long long>() > static_cast<unsigned long long>(INT_MAX))
+      throw InputError(at.where(), "value out of range: must be an int (at most " + std::to_string(INT_MAX) + ")");
+    const long long n = j.get<long long>();
+    if (n < INT_MIN || n > INT_MAX)
+      throw InputError(at.where(), "value out of range: must be an int (" + std::to_string(INT_MIN) + " to " +
+                                       std::to_string(INT_MAX) + ")");
+    const double v = static_cast<double>(n);
     if (!doc.bounds.contains(v)) throw InputError(at.where(), "value out of range: must be " + doc.bounds.describe());
-    out = static_cast<int>(v);
+    out = static_cast<int>(n);
   } else if constexpr (std::is_same_v<T, bool>) {
     if (!j.is_boolean()) type_error("true or false");
     out = j.get<bool>();

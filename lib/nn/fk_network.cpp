@@ -1,5 +1,6 @@
 #include "lib/nn/fk_network.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 

@@ -50,6 +50,7 @@ void FkTrainingOptions::validate() const {
   if (!(widen >= 0.0 && widen <= 1.0)) throw InputError("--widen", "must be in [0, 1]");
   if (max_evaluations < 1) throw InputError("--evaluations", "must be positive");
   if (memory < 1 || memory > 1000) throw InputError("--memory", "must be in [1, 1000]");
+  if (seed > 2147483647ULL) throw InputError("--seed", "must be in [0, 2147483647] (it is saved with the network)");
 }
 
 FkErrors fk_network_errors(const FkNetwork& net, const FkDataSet& data) {

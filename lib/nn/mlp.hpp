@@ -69,7 +69,7 @@ class Mlp {
   Eigen::MatrixXd out_linear_;
 };
 
-// Per-thread scratch of Mlp::evaluate: two vectors of the widest layer.
+// Per-thread scratch of Mlp::evaluate: two vectors of the widest layer and the normalised input.
 class MlpWorkspace {
  public:
   explicit MlpWorkspace(const Mlp& net) : a_(net.widest_layer()), b_(net.widest_layer()), u_(net.inputs()) {}

@@ -171,6 +171,7 @@ MlpTrainingSummary train_mlp(Mlp& net, const Eigen::MatrixXd& U, const Eigen::Ma
   // the evaluation count, not luck, decide the training length.
   while (o.evaluations < options.max_evaluations) {
     nlopt_opt opt = nlopt_create(NLOPT_LD_LBFGS, n);
+    if (opt == nullptr) throw std::runtime_error("train_mlp: NLopt could not create the L-BFGS optimiser");
     o.opt = opt;
     nlopt_set_min_objective(opt, objective, &o);
     nlopt_set_vector_storage(opt, static_cast<unsigned>(options.memory));
@@ -183,10 +184,13 @@ MlpTrainingSummary train_mlp(Mlp& net, const Eigen::MatrixXd& U, const Eigen::Ma
     nlopt_destroy(opt);
     summary.stop_reason = result_name(r);
     if (r == NLOPT_FORCED_STOP) summary.stop_reason = result_name(NLOPT_MAXEVAL_REACHED);
+    if (r < 0 && r != NLOPT_ROUNDOFF_LIMITED && r != NLOPT_FORCED_STOP)
+      throw std::runtime_error("train_mlp: L-BFGS failed (" + summary.stop_reason + ")");
     if (r == NLOPT_MAXEVAL_REACHED || r == NLOPT_FORCED_STOP || o.evaluations - before < 5 || (r < 0 && r != NLOPT_ROUNDOFF_LIMITED)) break;
     ++summary.restarts;
     std::copy(o.best.data(), o.best.data() + n, x.begin());
   }
+  if (o.evaluations == 0) throw std::runtime_error("train_mlp: L-BFGS made no evaluation");
   net.set_parameters(o.best);
   summary.evaluations = o.evaluations;
   summary.final_mse = o.best_value;

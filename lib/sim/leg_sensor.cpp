@@ -40,9 +40,9 @@ bool LegSensor::estimate_pose(const Vec6& q) {
   if (method_ != FkMethod::newton) {
     const NetworkFkResult r =
         network_forward_kinematics(geometry_, *spec_.fk_network, method_, q, fk_options_, k_, *net_ws_);
+    sensing_.newton_iterations += r.fk.iterations;  // a failed hybrid's iterations count too
     if (r.ok()) {
       estimate_ = r.fk.pose;
-      sensing_.newton_iterations += r.fk.iterations;
       sensing_.max_newton_iterations = std::max(sensing_.max_newton_iterations, r.fk.iterations);
       return true;
     }

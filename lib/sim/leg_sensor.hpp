@@ -23,10 +23,10 @@ namespace sptune {
 
 class LegSensor {
  public:
+  // Throws InputError when a network mode has no loaded network, or one
+  // trained for another platform.
   LegSensor(const MeasurementSpec& spec, const Platform& geometry, double sample_period, std::uint64_t seed,
             bool estimate_pose = true);
-
-  // Throws InputError when a network mode's network was trained for another platform.
 
   // Fills pose, rate, legs, leg_rates of `in` from the true state. Returns
   // false when forward kinematics fails; `error()` says why.

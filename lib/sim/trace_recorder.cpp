@@ -38,6 +38,7 @@ TraceRecorder::TraceRecorder(const TraceOptions& options) : options_(options) { 
 void TraceRecorder::reset(std::size_t expected_samples) {
   rows_.clear();
   seen_ = 0;
+  last_kept_ = false;
   const auto n = static_cast<std::size_t>(options_.decimation);
   rows_.reserve((expected_samples + n - 1) / n + 1);  // +1: the final sample, if the engine adds one
 }
@@ -60,7 +61,7 @@ void TraceRecorder::add_sample(double t, const Reference& ref, const Vec6& pose,
 }
 
 void TraceRecorder::add_estimate(const Vec6& estimated_pose) {
-  if (!last_kept_) return;
+  if (!last_kept_ || rows_.empty()) return;
   rows_.back().estimate = estimated_pose;
   rows_.back().has_estimate = true;
 }

@@ -209,7 +209,8 @@ StudyResult run(const StudyContext& ctx) {
   auto cell = [](const MethodErrors& m) {
     return sig(m.max_pos * 1e3) + " / " + sig(m.max_ang * 1e3) + (m.failures ? " (" + std::to_string(m.failures) + " failed)" : "");
   };
-  double nn_min = 1e300, nn_max = 0.0, nr_pitch = 0.0, nr_flat = 0.0, nn_faster = 0, hybrid_faster_cold = 0;
+  double nn_min = 1e300, nn_max = 0.0, nr_pitch = 0.0, nr_flat = 0.0;
+  int nn_faster = 0;
   nlohmann::json path_details = nlohmann::json::array();
   for (std::size_t p = 0; p < paths.paths.size(); ++p) {
     const FkTestPath& path = paths.paths[p];
@@ -259,7 +260,6 @@ StudyResult run(const StudyContext& ctx) {
     const double nr_err = nr_warm.failures ? 1e300 : nr_warm.max_pos;
     (path.pitches() ? nr_pitch : nr_flat) = std::max(path.pitches() ? nr_pitch : nr_flat, nr_err);
     nn_faster += nn.micros < nr_warm.micros ? 1 : 0;
-    hybrid_faster_cold += hybrid.micros < nr_cold.micros ? 1 : 0;
     path_details.push_back({{"path", path.name},
                             {"nr_warm", {nr_warm.max_pos, nr_warm.max_ang, nr_warm.failures, nr_warm.max_iterations}},
                             {"nr_cold", {nr_cold.max_pos, nr_cold.max_ang, nr_cold.failures, nr_cold.max_iterations}},
@@ -278,7 +278,7 @@ StudyResult run(const StudyContext& ctx) {
           (nr_flat >= 1e300 ? std::string("failed") : sig(nr_flat * 1e3) + " mm")};
   result.verdicts["nn_faster"] = {nn_faster == 7 ? "holds" : (nn_faster ? "partly" : "not reproduced"),
                                   "the network is faster than warm-started Newton-Raphson on " +
-                                      std::to_string(static_cast<int>(nn_faster)) + " of 7 paths"};
+                                      std::to_string(nn_faster) + " of 7 paths"};
 
   // --- The hybrid from a cold start on random workspace poses ---
   const int n_random = ctx.quick ? 1000 : 100000;

@@ -54,6 +54,12 @@ TEST(JsonFields, ErrorsNameFilePathAndRange) {
   EXPECT_NE(load_error(R"({"v":[1,2,3],"gian":2})").find("unknown key \"gian\" (did you mean \"gain\"?)"),
             std::string::npos);
   EXPECT_NE(load_error(R"({"v":[1,2,3],"n":[1.5]})").find("/n/0: expected an integer"), std::string::npos);
+  // Integers beyond int are refused, not wrapped (4294967308 would wrap to 12).
+  EXPECT_NE(load_error(R"({"v":[1,2,3],"n":[4294967308]})").find("/n/0: value out of range: must be an int"),
+            std::string::npos);
+  EXPECT_NE(load_error(R"({"v":[1,2,3],"n":[-4294967308]})").find("/n/0: value out of range"), std::string::npos);
+  EXPECT_NE(load_error(R"({"v":[1,2,3],"n":[18446744073709551615]})").find("/n/0: value out of range"),
+            std::string::npos);
 }
 
 TEST(JsonFields, BoundsRejectNonFiniteValues) {

@@ -82,6 +82,18 @@ TEST(Mlp, LossAndGradientAreTheSameForAnyThreadCount) {
   EXPECT_EQ(g1, g2);
 }
 
+TEST(Mlp, ALargeNetworksLossIsTheSameForAnyThreadCount) {
+  // 6-25-35-6 on 1200 samples: products large enough that a threaded Eigen
+  // product would split its sums differently by thread count.
+  Mlp net({6, 25, 35, 6});
+  initialise_mlp(net, 4);
+  const Eigen::MatrixXd U = random_matrix(6, 1200, 8), V = random_matrix(6, 1200, 9);
+  MlpBatchLoss one(net, U, V, 1), two(net, U, V, 2);
+  Eigen::VectorXd g1, g2;
+  EXPECT_EQ(one(net.parameters(), &g1), two(net.parameters(), &g2));
+  EXPECT_EQ(g1, g2);
+}
+
 TEST(Mlp, TrainingReducesTheLossAndIsDeterministic) {
   Mlp a({6, 6, 6}), b({6, 6, 6});
   const Eigen::MatrixXd U = random_matrix(6, 200, 7);
