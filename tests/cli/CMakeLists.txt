@@ -6,3 +6,6 @@ add_dependencies(cli_tests sptune)
 target_compile_definitions(cli_tests PRIVATE
   SPTUNE_EXE="$<TARGET_FILE:sptune>"
   SPTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(SPTUNE_SANITIZE)
+  target_compile_definitions(cli_tests PRIVATE SPTUNE_SANITIZED=1)
+endif()

@@ -57,6 +57,12 @@ TEST_F(ReproduceCli, QuickRunOfEveryStudyWritesItsRecordAndTheReport) {
 // Same seed => byte-identical study.json over two runs with 1 and 2 threads; a simulation study and two GA
 // studies (no plots: not what is compared).
 TEST_F(ReproduceCli, StudyRecordIsTheSameForAnyRunAndThreadCount) {
+#ifdef SPTUNE_SANITIZED
+  // Nine quick studies take over five minutes under AddressSanitizer; the
+  // Release suite checks determinism, and the quick run of every study above
+  // puts the same code under the sanitizers.
+  GTEST_SKIP() << "determinism is checked in the Release build";
+#endif
   const auto run = [&](const std::string& study, const std::string& args, const std::string& out) {
     const auto r = run_sptune("-q reproduce " + study + " --quick --no-plots " + args + " --out " + (dir_ / out).string());
     EXPECT_EQ(r.exit_status, 0) << r.err;
