@@ -53,12 +53,10 @@ struct FkArgs {
 };
 
 void run_fk(const FkArgs& a, GlobalOptions& global) {
-  const std::string& request_path = a.request;
-  const std::string& scenario_path = a.scenario;
-  const ScenarioSpec s = load_scenario_input(scenario_path, "platform").spec;
+  const ScenarioSpec s = load_scenario_input(a.scenario, "platform").spec;
   const Platform platform = Platform::from_spec(s.platform, s.payload);
   std::string source;
-  const nlohmann::json doc = read_json_input(request_path, source);
+  const nlohmann::json doc = read_json_input(a.request, source);
   const auto req = load_from_json<FkRequest>(doc, JsonPath{source, ""});
   FkOptions opt;
   opt.max_iterations = req.max_iterations;
@@ -87,6 +85,7 @@ void run_fk(const FkArgs& a, GlobalOptions& global) {
     }
     r = nr.fk;
     if (method == FkMethod::hybrid) out["network_pose"] = save_value(nr.network_pose);
+    if (method == FkMethod::network) r.residual = (leg_lengths(platform, r.pose) - req.lengths).cwiseAbs().maxCoeff();
   }
   out["converged"] = r.ok();
   out["status"] = std::string(to_string(r.status));

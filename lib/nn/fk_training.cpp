@@ -6,6 +6,7 @@
 
 #include "lib/config/input_error.hpp"
 #include "lib/model/leg_kinematics.hpp"
+#include "lib/model/pose_error_stats.hpp"
 #include "lib/model/random_stream.hpp"
 #include "lib/nn/mlp_training.hpp"
 
@@ -57,19 +58,20 @@ FkErrors fk_network_errors(const FkNetwork& net, const FkDataSet& data) {
   FkErrors e;
   MlpWorkspace ws(net.mlp());
   const Vec6& scale = net.mlp().output_scale();
-  double sq_norm = 0.0, sq_pos = 0.0, sq_ang = 0.0;
+  PoseErrorStats stats;
+  double sq_norm = 0.0;
   const auto n = data.poses.cols();
   for (Eigen::Index k = 0; k < n; ++k) {
     const Vec6 err = net.estimate(data.legs.col(k), ws) - data.poses.col(k);
     sq_norm += err.cwiseQuotient(scale).squaredNorm();
-    sq_pos += err.head<3>().squaredNorm();
-    sq_ang += err.tail<3>().squaredNorm();
-    e.max_position_error = std::max(e.max_position_error, err.head<3>().cwiseAbs().maxCoeff());
-    e.max_angle_error = std::max(e.max_angle_error, err.tail<3>().cwiseAbs().maxCoeff());
+    stats.add(err);
   }
   e.mse = sq_norm / (6.0 * n);
-  e.rms_position_error = std::sqrt(sq_pos / (3.0 * n));
-  e.rms_angle_error = std::sqrt(sq_ang / (3.0 * n));
+  e.physical_mse = stats.mse();
+  e.max_position_error = stats.max_position;
+  e.max_angle_error = stats.max_angle;
+  e.rms_position_error = stats.rms_position();
+  e.rms_angle_error = stats.rms_angle();
   return e;
 }
 

@@ -46,6 +46,7 @@ struct FkTrainingOptions {
 
 struct FkErrors {
   double mse = 0.0;                 // normalised outputs (as training sees them)
+  double physical_mse = 0.0;        // m² and rad², mean over samples and the six coordinates
   double max_position_error = 0.0;  // m, max over samples and x, y, z
   double max_angle_error = 0.0;     // rad
   double rms_position_error = 0.0;  // m, over samples and x, y, z

@@ -1,5 +1,7 @@
 #include "lib/nn/network_forward_kinematics.hpp"
 
+#include <limits>
+
 namespace sptune {
 
 std::string_view to_string(FkMethod m) {
@@ -27,8 +29,7 @@ NetworkFkResult network_forward_kinematics(const Platform& platform, const FkNet
   }
   r.fk.pose = r.network_pose;
   r.fk.iterations = 0;
-  compute_leg_kinematics(platform, r.fk.pose, scratch);
-  r.fk.residual = (scratch.lengths - legs).cwiseAbs().maxCoeff();
+  r.fk.residual = std::numeric_limits<double>::quiet_NaN();  // not computed: a loop has no use for it
   r.fk.status = FkStatus::converged;  // the network's answer, at its accuracy
   return r;
 }

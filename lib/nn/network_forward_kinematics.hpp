@@ -22,7 +22,8 @@ struct NetworkFkResult {
 };
 
 // network: the network's pose as the answer (status converged unless a leg
-// is out of range; residual = max |q(pose) - q|). hybrid: Newton-Raphson
+// is out of range; residual NaN: computing it would double the cost of an
+// estimate in the sample loop, so a caller that wants it evaluates q(pose)). hybrid: Newton-Raphson
 // from the network's pose with `options`. Nothing is estimated when a leg is
 // out of range (status degenerate).
 NetworkFkResult network_forward_kinematics(const Platform& platform, const FkNetwork& net, FkMethod method,

@@ -31,8 +31,10 @@ LegSensor::LegSensor(const MeasurementSpec& spec, const Platform& geometry, doub
 std::optional<SensingMetrics> LegSensor::sensing_metrics() const {
   if (ideal_ || !estimate_pose_ || sensing_.estimates == 0) return std::nullopt;
   SensingMetrics m = sensing_;
-  m.rms_position_error = std::sqrt(sq_position_error_ / (3.0 * m.estimates));
-  m.rms_angle_error = std::sqrt(sq_angle_error_ / (3.0 * m.estimates));
+  m.max_position_error = errors_.max_position;
+  m.max_angle_error = errors_.max_angle;
+  m.rms_position_error = errors_.rms_position();
+  m.rms_angle_error = errors_.rms_angle();
   return m;
 }
 
@@ -101,12 +103,8 @@ bool LegSensor::measure(const Vec6& pose, const Vec6& rate, bool first, Controll
   if (!estimate_pose_) return true;
   if (first) estimate_ = pose;  // Newton-Raphson is initialised at the known start pose
   if (!estimate_pose(q)) return false;
-  const Vec6 err = estimate_ - pose;
   ++sensing_.estimates;
-  sensing_.max_position_error = std::max(sensing_.max_position_error, err.head<3>().cwiseAbs().maxCoeff());
-  sensing_.max_angle_error = std::max(sensing_.max_angle_error, err.tail<3>().cwiseAbs().maxCoeff());
-  sq_position_error_ += err.head<3>().squaredNorm();
-  sq_angle_error_ += err.tail<3>().squaredNorm();
+  errors_.add(estimate_ - pose);
   in.pose = estimate_;
   in.rate = differentiate(estimate_, prev_pose_, pose_rate_, first);
   return true;

@@ -14,6 +14,7 @@
 
 #include "lib/control/controller.hpp"
 #include "lib/model/forward_kinematics.hpp"
+#include "lib/model/pose_error_stats.hpp"
 #include "lib/model/random_stream.hpp"
 #include "lib/nn/network_forward_kinematics.hpp"
 #include "lib/sim/sim_metrics.hpp"
@@ -55,7 +56,7 @@ class LegSensor {
   Vec6 prev_pose_ = Vec6::Zero(), pose_rate_ = Vec6::Zero();
   Vec6 prev_legs_ = Vec6::Zero(), leg_rate_ = Vec6::Zero();
   SensingMetrics sensing_;
-  double sq_position_error_ = 0.0, sq_angle_error_ = 0.0;
+  PoseErrorStats errors_;  // of the estimate against the true pose
   std::string error_;
 };
 

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "lib/model/leg_kinematics.hpp"
+#include "lib/model/pose_error_stats.hpp"
 #include "lib/model/random_stream.hpp"
 #include "lib/nn/fk_training.hpp"
 #include "lib/nn/network_forward_kinematics.hpp"
@@ -80,17 +81,11 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 struct MethodErrors {
-  double max_pos = 0.0, max_ang = 0.0;
+  PoseErrorStats errors;
   int failures = 0;          // no pose (Newton-Raphson did not converge)
   int max_iterations = 0;
   double micros = 0.0;       // per estimate
 };
-
-void add_error(MethodErrors& m, const Vec6& estimate, const Vec6& truth) {
-  const Vec6 e = estimate - truth;
-  m.max_pos = std::max(m.max_pos, e.head<3>().cwiseAbs().maxCoeff());
-  m.max_ang = std::max(m.max_ang, e.tail<3>().cwiseAbs().maxCoeff());
-}
 
 // One method over a path's poses: errors, then the time per estimate over
 // enough repetitions to last `min_seconds`.
@@ -106,7 +101,7 @@ MethodErrors run_method(const std::vector<Vec6>& poses, const std::vector<Vec6>&
       continue;
     }
     m.max_iterations = std::max(m.max_iterations, iterations);
-    add_error(m, pose, poses[k]);
+    m.errors.add(pose - poses[k]);
   }
   long n = 0;
   const auto t0 = std::chrono::steady_clock::now();
@@ -150,13 +145,6 @@ StudyResult run(const StudyContext& ctx) {
   std::uint64_t test_state = ctx.seed ^ 0x5eedf00dULL;
   const FkDataSet held_out =
       sample_fk_data(platform, ws_lo, ws_hi, ctx.quick ? 500 : 20000, "uniform", RandomStream::splitmix64(test_state));
-  auto physical_mse = [&](const FkNetwork& net) {
-    MlpWorkspace ws(net.mlp());
-    double sum = 0.0;
-    for (Eigen::Index k = 0; k < held_out.poses.cols(); ++k)
-      sum += (net.estimate(held_out.legs.col(k), ws) - held_out.poses.col(k)).squaredNorm();
-    return sum / (6.0 * static_cast<double>(held_out.poses.cols()));
-  };
   nlohmann::json size_details = nlohmann::json::array();
   for (const NetworkSize& s : kSizes) {
     ctx.say("training " + size_label(s.hidden));
@@ -164,7 +152,7 @@ StudyResult run(const StudyContext& ctx) {
     o.hidden = s.hidden;
     const FkNetwork net = train_fk_network(platform, o);
     const FkErrors e = fk_network_errors(net, held_out);
-    const double mse = physical_mse(net), secs = net.training()->seconds;
+    const double mse = e.physical_mse, secs = net.training()->seconds;
     const std::string id = size_id(s.hidden);
     result.measured["mse_" + id] = mse;
     result.measured["seconds_" + id] = secs;
@@ -207,7 +195,7 @@ StudyResult run(const StudyContext& ctx) {
                   "µs NR cold", "µs network", "µs hybrid"},
                  {}};
   auto cell = [](const MethodErrors& m) {
-    return sig(m.max_pos * 1e3) + " / " + sig(m.max_ang * 1e3) + (m.failures ? " (" + std::to_string(m.failures) + " failed)" : "");
+    return sig(m.errors.max_position * 1e3) + " / " + sig(m.errors.max_angle * 1e3) + (m.failures ? " (" + std::to_string(m.failures) + " failed)" : "");
   };
   double nn_min = 1e300, nn_max = 0.0, nr_pitch = 0.0, nr_flat = 0.0;
   int nn_faster = 0;
@@ -246,25 +234,25 @@ StudyResult run(const StudyContext& ctx) {
     };
     const MethodErrors nn = by_network(FkMethod::network), hybrid = by_network(FkMethod::hybrid);
     const std::string n = std::to_string(p + 1);
-    result.measured["nn_pos_" + n] = nn.max_pos * 1e3;
-    result.measured["nn_ang_" + n] = nn.max_ang * 1e3;
-    result.measured["nr_pos_" + n] = nr_warm.max_pos * 1e3;
-    result.measured["nr_ang_" + n] = nr_warm.max_ang * 1e3;
+    result.measured["nn_pos_" + n] = nn.errors.max_position * 1e3;
+    result.measured["nn_ang_" + n] = nn.errors.max_angle * 1e3;
+    result.measured["nr_pos_" + n] = nr_warm.errors.max_position * 1e3;
+    result.measured["nr_ang_" + n] = nr_warm.errors.max_angle * 1e3;
     result.measured["nr_ms_" + n] = nr_warm.micros * 1e-3;
     result.measured["nn_ms_" + n] = nn.micros * 1e-3;
     t34.rows.push_back({path.name, cell(nr_warm), cell(nr_cold), cell(nn),
                         cell(hybrid) + " (" + std::to_string(hybrid.max_iterations) + ")", sig(nr_warm.micros),
                         sig(nr_cold.micros), sig(nn.micros), sig(hybrid.micros)});
-    nn_min = std::min(nn_min, nn.max_pos);
-    nn_max = std::max(nn_max, nn.max_pos);
-    const double nr_err = nr_warm.failures ? 1e300 : nr_warm.max_pos;
+    nn_min = std::min(nn_min, nn.errors.max_position);
+    nn_max = std::max(nn_max, nn.errors.max_position);
+    const double nr_err = nr_warm.failures ? 1e300 : nr_warm.errors.max_position;
     (path.pitches() ? nr_pitch : nr_flat) = std::max(path.pitches() ? nr_pitch : nr_flat, nr_err);
     nn_faster += nn.micros < nr_warm.micros ? 1 : 0;
     path_details.push_back({{"path", path.name},
-                            {"nr_warm", {nr_warm.max_pos, nr_warm.max_ang, nr_warm.failures, nr_warm.max_iterations}},
-                            {"nr_cold", {nr_cold.max_pos, nr_cold.max_ang, nr_cold.failures, nr_cold.max_iterations}},
-                            {"network", {nn.max_pos, nn.max_ang}},
-                            {"hybrid", {hybrid.max_pos, hybrid.max_ang, hybrid.failures, hybrid.max_iterations}}});
+                            {"nr_warm", {nr_warm.errors.max_position, nr_warm.errors.max_angle, nr_warm.failures, nr_warm.max_iterations}},
+                            {"nr_cold", {nr_cold.errors.max_position, nr_cold.errors.max_angle, nr_cold.failures, nr_cold.max_iterations}},
+                            {"network", {nn.errors.max_position, nn.errors.max_angle}},
+                            {"hybrid", {hybrid.errors.max_position, hybrid.errors.max_angle, hybrid.failures, hybrid.max_iterations}}});
   }
   result.tables.push_back(t34);
   result.details["paths"] = path_details;
