@@ -18,6 +18,7 @@ add_executable(sptune
   ga_bench_command.cpp
   compare_lmi_command.cpp
   reproduce_command.cpp
+  verify_command.cpp
 )
 target_link_libraries(sptune PRIVATE sptune_optim sptune_core sptune_ga_openmp CLI11::CLI11)
 sptune_warnings(sptune)

@@ -7,7 +7,8 @@
 set(SPTUNE_EMBEDDED_SCENARIOS
   "platform=thesis/platform.json"
   "simulate=thesis/ch5_fast_loaded.json"
-  "design=examples/robust_task_ismc.json")
+  "design=examples/robust_task_ismc.json"
+  "verify=thesis/verify_task_ismc.json")
 # Every thesis preset too, named by its path ("thesis/ch5_fast_cases",
 # "thesis/controllers/task_smc"): the studies of `sptune reproduce` run from
 # any folder with the scenarios they were committed with.

@@ -41,10 +41,19 @@ add_library(sptune_optim
   studies/ch3_fk_study.cpp
   studies/fk_test_paths.cpp
   studies/study_design.cpp
+  verify/distribution.cpp
+  verify/uncertain_parameter.cpp
+  verify/uncertainty_spec.cpp
+  verify/clopper_pearson.cpp
+  verify/sample_statistics.cpp
+  verify/verification_problem.cpp
+  verify/verification_run.cpp
+  verify/verification_report.cpp
 )
 add_library(sptune::optim ALIAS sptune_optim)
+find_package(Boost 1.74 REQUIRED)  # header-only Boost.Math: beta and normal quantiles
 set_target_properties(sptune_optim PROPERTIES EXPORT_NAME optim)
-target_link_libraries(sptune_optim PUBLIC sptune_core sptune_ga sptune_ga_openmp PRIVATE NLopt::nlopt SLICOT::slicot SDPA::sdpa OpenMP::OpenMP_CXX)
+target_link_libraries(sptune_optim PUBLIC sptune_core sptune_ga sptune_ga_openmp PRIVATE Boost::headers NLopt::nlopt SLICOT::slicot SDPA::sdpa OpenMP::OpenMP_CXX)
 sptune_warnings(sptune_optim)
 install(TARGETS sptune_optim EXPORT sptuneTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -12,6 +12,22 @@
 
 namespace sptune {
 
+// The true plant's masses relative to the scenario platform, which stays
+// the model that model-based controllers know: a nominal-model mismatch.
+// Each scale multiplies the part's mass and inertias (the same shape, denser).
+struct PlantMassScale {
+  double legs = 1.0;      // both parts of every leg
+  double platform = 1.0;  // the moving platform's body (not the payload)
+
+  template <class V>
+  void visit_fields(V& v) {
+    v.field("legs", legs, {.description = "true leg masses / modelled", .bounds = Bounds::closed(0.01, 100), .required = false});
+    v.field("platform", platform,
+            {.description = "true platform mass / modelled", .bounds = Bounds::closed(0.01, 100), .required = false});
+  }
+  bool operator==(const PlantMassScale&) const = default;
+};
+
 struct CaseSpec {
   std::string name;
   TrajectorySpec trajectory;
@@ -23,6 +39,8 @@ struct CaseSpec {
   std::optional<MeasurementSpec> measurement;
   std::optional<double> sample_period;     // absent: the scenario's simulation settings
   std::optional<double> horizon;
+  std::optional<int> computation_delay;   // absent: the scenario's simulation settings
+  std::optional<PlantMassScale> plant_mass_scale;  // absent: the plant is the model
 
   template <class V>
   void visit_fields(V& v) {
@@ -38,6 +56,11 @@ struct CaseSpec {
     v.field("measurement", measurement);
     v.field("sample_period", sample_period, {.unit = "s", .bounds = Bounds::closed(1e-6, 0.1)});
     v.field("horizon", horizon, {.unit = "s", .bounds = Bounds::closed(1e-6, 3600)});
+    v.field("computation_delay", computation_delay,
+            {.description = "samples between measurement and actuation (absent = the scenario's)", .unit = "samples",
+             .bounds = Bounds::closed(0, kMaxComputationDelay)});
+    v.field("plant_mass_scale", plant_mass_scale,
+            {.description = "true leg and platform masses relative to the modelled ones (a model mismatch)"});
   }
 };
 

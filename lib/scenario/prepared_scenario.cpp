@@ -24,8 +24,28 @@ const PreparedCase* PreparedScenario::find(const std::string& name) const {
   return nullptr;
 }
 
+namespace {
+
+PlatformSpec true_platform(const PlatformSpec& model, const std::optional<PlantMassScale>& scale) {
+  if (!scale) return model;
+  PlatformSpec p = model;
+  auto scale_part = [](LegPartSpec& part, double f) {
+    part.mass *= f;
+    part.transverse_inertia *= f;
+    part.axial_inertia *= f;
+  };
+  scale_part(p.legs.lower, scale->legs);  // the six legs are alike
+  scale_part(p.legs.upper, scale->legs);
+  p.body.mass *= scale->platform;
+  p.body.inertia *= scale->platform;
+  return p;
+}
+
+}  // namespace
+
 PreparedCase prepare_case(const ScenarioSpec& spec, const CaseSpec& c, const JsonPath& at) {
-  PreparedCase p{c.name, Platform::from_spec(spec.platform, c.payload), nullptr, {}, 0.0, 0.0, {}, {}};
+  PreparedCase p{c.name, Platform::from_spec(true_platform(spec.platform, c.plant_mass_scale), c.payload), nullptr,
+                 {}, 0.0, 0.0, {}, {}};
   try {
     p.trajectory = make_trajectory(c.trajectory, spec.platform.home_pose);
   } catch (const InputError& e) {
@@ -38,6 +58,7 @@ PreparedCase prepare_case(const ScenarioSpec& spec, const CaseSpec& c, const Jso
   p.options = spec.simulation;
   if (c.sample_period) p.options.sample_period = *c.sample_period;
   if (c.horizon) p.options.horizon = *c.horizon;
+  if (c.computation_delay) p.options.computation_delay = *c.computation_delay;
   if (c.measurement) p.options.measurement = *c.measurement;
   if (const MeasurementSpec& m = p.options.measurement; m.uses_network() && m.fk_network) {
     // The sensor's geometry is the nominal platform (no payload): refused here, before any simulation.

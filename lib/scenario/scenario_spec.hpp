@@ -28,6 +28,7 @@ struct ScenarioSpec {
   SimOptions simulation;
   std::vector<CaseSpec> cases;
   std::optional<nlohmann::json> design;  // read by optim/ (DesignSpec), which lib/ does not know
+  std::optional<nlohmann::json> uncertainty;  // read by optim/ (UncertaintySpec) for `sptune verify`
 
   template <class V>
   void visit_fields(V& v) {
@@ -43,6 +44,8 @@ struct ScenarioSpec {
     v.field("simulation", simulation, {.description = "default simulation settings of the cases", .required = false});
     v.field("cases", cases, {.description = "simulation cases", .required = false});
     v.field("design", design, {.description = "the design problem of `sptune design` (docs/design.md)"});
+    v.field("uncertainty", uncertainty,
+            {.description = "what `sptune verify` draws each Monte-Carlo sample from (docs/verify.md)"});
   }
   void check(const FieldChecker& c) const;
 };

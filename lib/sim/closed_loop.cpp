@@ -1,5 +1,6 @@
 #include "lib/sim/closed_loop.hpp"
 
+#include <array>
 #include <cmath>
 
 #include "lib/config/input_error.hpp"
@@ -98,6 +99,11 @@ SimSummary ClosedLoopSimulator::run(const SimulationSetup& setup, Controller& co
   in.seed = controller_seed;
   const bool joint_ref = controller.uses_joint_reference();
   const bool estimated_pose = opt.measurement.mode != "ideal" && controller.uses_measured_pose();
+  // Commands in flight: slot k mod (d+1) holds the command computed at k, and
+  // slot (k+1) mod (d+1) the one computed at k-d. Before d samples have passed
+  // the first command acts (the loop starts as if it had been holding it).
+  const int delay = opt.computation_delay;
+  std::array<Vec6, kMaxComputationDelay + 1> in_flight;
   auto stop = [&](SimStatus status, std::string reason, double t) {
     out.status = status;
     out.reason = std::move(reason);
@@ -131,7 +137,11 @@ SimSummary ClosedLoopSimulator::run(const SimulationSetup& setup, Controller& co
            "controller: " + std::string(to_string(cs)), t);
       break;
     }
-    const Vec6 applied = saturate(backlash.apply(cmd.forces), setup.force_limit);
+    const std::size_t slots = static_cast<std::size_t>(delay) + 1;
+    if (k == 0) in_flight.fill(cmd.forces);
+    in_flight[static_cast<std::size_t>(k) % slots] = cmd.forces;
+    const Vec6& acting = in_flight[static_cast<std::size_t>(k + 1) % slots];
+    const Vec6 applied = saturate(backlash.apply(acting), setup.force_limit);
     const Vec6 dist = setup.disturbance_max > 0.0 ? disturbance.next() : Vec6::Zero();
     metrics.add_sample(t, in.ref, pose, applied, cmd.has_sliding ? &cmd.sliding : nullptr);
     if (trace) {

@@ -64,6 +64,8 @@ struct IntegratorSpec {
   bool operator==(const IntegratorSpec&) const = default;
 };
 
+inline constexpr int kMaxComputationDelay = 8;
+
 struct SimOptions {
   double sample_period = 1e-4;  // Ts, s
   double horizon = 5.0;         // s
@@ -72,6 +74,9 @@ struct SimOptions {
   MetricsOptions metrics;
   double safety_margin = 0.5;  // stop when the pose leaves the workspace widened by this x its span
   int intersample_points = 0;  // extra error evaluations between samples (fine grid)
+  // Samples between measuring and applying: 1 = the command computed from
+  // sample k acts from k+1 on (a controller that needs its whole period).
+  int computation_delay = 0;
 
   template <class V>
   void visit_fields(V& v) {
@@ -86,6 +91,10 @@ struct SimOptions {
              .required = false});
     v.field("intersample_points", intersample_points,
             {.description = "error evaluations between control samples", .bounds = Bounds::closed(0, 100), .required = false});
+    v.field("computation_delay", computation_delay,
+            {.description = "control samples between a measurement and the command computed from it acting "
+                            "(1: computed at k, applied from k+1; docs/simulation.md)",
+             .unit = "samples", .bounds = Bounds::closed(0, kMaxComputationDelay), .required = false});
   }
   void check(const FieldChecker& c) const;
   // Runs every check of the field lists on options built in code; throws InputError.

@@ -48,6 +48,58 @@ TEST(ClosedLoop, ComputedTorquePdFollowsLinearSecondOrderErrorDynamics) {
   EXPECT_EQ(checked, 1000);
 }
 
+// The perfect-model PD's error e = x_d - x per DOF, sampled exactly: the
+// held force gives a constant acceleration a over each period (up to the
+// model's variation over 1 mm), e_{k+1} = e_k + Ts e'_k - Ts^2/2 a,
+// e'_{k+1} = e'_k - Ts a, with a = kp e_j + kd e'_j from the sample j the
+// acting command was computed at: j = k without delay, j = max(k - d, 0)
+// with d samples of computation delay (docs/simulation.md).
+std::vector<double> delayed_pd_error(double e0, double kp, double kd, double ts, int delay, int samples) {
+  std::vector<double> e(samples), de(samples);
+  e[0] = e0;
+  de[0] = 0.0;
+  for (int k = 0; k + 1 < samples; ++k) {
+    const int j = std::max(k - delay, 0);
+    const double a = kp * e[j] + kd * de[j];
+    e[k + 1] = e[k] + ts * de[k] - 0.5 * ts * ts * a;
+    de[k + 1] = de[k] - ts * a;
+  }
+  return e;
+}
+
+TEST(ClosedLoop, OneSampleComputationDelayGivesTheDelayedErrorDynamics) {
+  const json home = {0, 0, 1.563, 0, 0, 0};
+  const double ts = 0.01, w = 20.0, zeta = 0.7, e0 = 1e-3;
+  const int samples = 100;
+  const auto undelayed = delayed_pd_error(e0, w * w, 2 * zeta * w, ts, 0, samples);
+  const auto delayed = delayed_pd_error(e0, w * w, 2 * zeta * w, ts, 1, samples);
+  double separation = 0.0;
+  for (int k = 0; k < samples; ++k) separation = std::max(separation, std::abs(delayed[k] - undelayed[k]));
+  ASSERT_GT(separation, 0.1 * e0);  // the delay matters at these gains: the test can tell
+  for (int delay : {0, 1}) {
+    test::SimRig rig(json{{"type", "custom"}, {"times", {0, 10}}, {"poses", {home, home}}});
+    rig.setup.initial_pose = rig.nominal.home_pose() - e0 * Vec6::Unit(kY);
+    rig.setup.options.sample_period = ts;
+    rig.setup.options.horizon = samples * ts;
+    rig.setup.options.computation_delay = delay;
+    TraceRecorder trace;
+    const SimSummary r = rig.run("computed_torque_pd", {{"kp", w * w}, {"kd", 2 * zeta * w}}, 1, &trace);
+    ASSERT_TRUE(r.ok()) << r.reason;
+    const auto& predicted = delay ? delayed : undelayed;
+    std::istringstream csv(trace.csv());
+    std::string line;
+    std::getline(csv, line);
+    int k = 0;
+    for (; std::getline(csv, line); ++k) {
+      std::vector<double> v;
+      std::stringstream ls(line);
+      for (std::string cell; std::getline(ls, cell, ',');) v.push_back(cell.empty() ? 0.0 : std::stod(cell));
+      EXPECT_NEAR(v[1 + kY] - v[7 + kY], predicted[k], 0.005 * e0) << "delay " << delay << ", sample " << k;
+    }
+    EXPECT_EQ(k, samples);
+  }
+}
+
 TEST(ClosedLoop, HalvingTsHalvesComputedTorqueTrackingError) {
   // The perfect-model PD's steady error is the zero-order-hold error: O(Ts).
   std::vector<double> err;
