@@ -150,8 +150,10 @@ void plot_verification(const std::filesystem::path& dir, const VerificationProbl
         " completed samples'\nset xlabel '" + axis + "'\nset ylabel 'samples'\nset style fill solid 0.5\n"
         "set arrow from p95, graph 0 to p95, graph 1 nohead lc rgb 'red' lw 2\n"
         "set label 'P95' at p95, graph 0.95 offset 0.5,0 tc rgb 'red'\n"
-        "plot '" + csv + "' every ::1 using (strcol(" + status_col + ") eq 'completed' ? lo + w * (floor((" + value +
-        " - lo) / w) + 0.5) : 1/0):(1.0) smooth freq with boxes notitle\n";
+        // Unfinished samples weigh 0 (an undefined point would split the smoothing into pieces).
+        "ok(c) = strcol(" + status_col + ") eq 'completed'\n"
+        "plot '" + csv + "' every ::1 using (ok(0) ? lo + w * (floor((" + value +
+        " - lo) / w) + 0.5) : lo + 0.5 * w):(ok(0) ? 1.0 : 0.0) smooth freq with boxes notitle\n";
     render(script, "histogram-" + slug(labels[i]) + ".svg");
   }
   for (std::size_t j = 0; j < d; ++j) {

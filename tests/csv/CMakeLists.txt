@@ -1,4 +1,4 @@
-# Every CSV output kind (design, simulate, compare-lmi) read by a real CSV
+# Every CSV output kind (design, simulate, verify, compare-lmi) read by a real CSV
 # parser: Python's csv module under /usr/bin/python3.
 add_test(NAME csv.outputs_have_consistent_fields
          COMMAND ${CMAKE_COMMAND} -DSPTUNE=$<TARGET_FILE:sptune> -DROOT=${PROJECT_SOURCE_DIR}

@@ -1,4 +1,4 @@
-# Runs a small design, a short simulation and a short compare-lmi, then reads
+# Runs a small design, a short simulation, a short verify and a short compare-lmi, then reads
 # every CSV they wrote with Python's csv module (check_csv_fields.py): header
 # and rows must have the same number of fields.
 set(work ${BINARY}/csv-check)
@@ -12,11 +12,13 @@ function(run_sptune)
 endfunction()
 run_sptune(design ${ROOT}/tests/schema/small_design.json -q --no-refine --out ${work}/design)
 run_sptune(simulate --horizon 0.2 --ts 1e-3 -q --out ${work}/simulate)
+run_sptune(-q verify -n 4 --no-sensitivity --out ${work}/verify)
 run_sptune(-q compare-lmi --horizon 2 --population 8 --generations 2 --thesis-generations 2
            --refine-evaluations 0 --out ${work}/compare-lmi)
 # Every kind of CSV sptune writes must be among those checked.
 foreach(expected design/pareto.csv design/history.csv design/trace-no_load.csv simulate/trace.csv
-                 compare-lmi/sptune_ga_front.csv compare-lmi/trace_lqr.csv)
+                 compare-lmi/sptune_ga_front.csv compare-lmi/trace_lqr.csv
+                 verify/samples.csv verify/trace-worst-uncertain.csv)
   if(NOT EXISTS ${work}/${expected})
     message(FATAL_ERROR "expected output ${expected} was not written")
   endif()
