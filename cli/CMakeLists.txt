@@ -19,7 +19,9 @@ add_executable(sptune
   compare_lmi_command.cpp
   reproduce_command.cpp
   verify_command.cpp
+  mpi_run.cpp
 )
-target_link_libraries(sptune PRIVATE sptune_optim sptune_core sptune_ga_openmp CLI11::CLI11)
+# MPI first: sequential MUMPS (through SDPA) exports MPI_ stubs (ga/mpi_evaluator.hpp).
+target_link_libraries(sptune PRIVATE sptune_ga_mpi sptune_optim sptune_core sptune_ga_openmp CLI11::CLI11)
 sptune_warnings(sptune)
 install(TARGETS sptune RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -10,6 +10,8 @@
 #include "cli/cli_input.hpp"
 #include "cli/commands.hpp"
 #include "cli/gnuplot_svg.hpp"
+#include "cli/mpi_run.hpp"
+#include "ga/mpi_evaluator.hpp"
 #include "cli/run_folder.hpp"
 #include "ga/stop_signal.hpp"
 #include "lib/config/atomic_file.hpp"
@@ -30,6 +32,7 @@ struct DesignArgs {
   int threads = 0;
   bool no_refine = false;
   bool progress = false;
+  bool mpi = false;
   std::vector<double> prefer;
 };
 
@@ -96,6 +99,10 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
   const auto cases = case_indices(spec, design, source);
   const PreparedScenario prepared = prepare_scenario(spec, source);
   const DesignProblem problem(design, prepared, cases, a.seed, spec.name);
+  const MpiRun mpi(a.mpi, a.threads, global.quiet);
+  if (mpi.worker()) return mpi.serve(problem);  // rank 0 writes everything
+  const auto evaluator = mpi.evaluator();        // releases the workers however this ends
+  mpi.describe(static_cast<std::size_t>(design.ga.population));
   if (!a.resume.empty() && !std::filesystem::exists(a.resume))
     throw InputError(a.resume, "checkpoint file not found");
   const auto dir = prepare_run_folder(a.out, "design", spec.name);
@@ -106,6 +113,7 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
   DesignRunOptions opt;
   opt.seed = a.seed;
   opt.threads = a.threads;
+  opt.evaluator = evaluator.get();
   opt.checkpoint_path = (dir / "checkpoint.json").string();
   opt.resume_from = a.resume;
   std::atomic<bool> stop{false};
@@ -119,7 +127,17 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
                  design.ga.generations, g.evaluations, g.front_size, g.hypervolume, eta);
     std::fflush(stderr);
   };
-  const DesignResult r = run_design(problem, opt);
+  DesignResult r;
+  try {
+    r = run_design(problem, opt);
+  } catch (const ga::MpiTaskError& e) {
+    if (show) std::fprintf(stderr, "\n");
+    std::cerr << "sptune: error: the evaluation failed on " << e.what() << "\n"
+              << "sptune: the last complete generation is in " << opt.checkpoint_path
+              << "; resume with --resume (on any number of ranks)\n";
+    global.exit_status = 1;
+    return;
+  }
   if (show) std::fprintf(stderr, "\n");
 
   write_pareto_csv(dir / "pareto.csv", problem, r);
@@ -209,6 +227,8 @@ void add_design_command(CLI::App& app, GlobalOptions& global) {
   cmd->add_option("--prefer", a->prefer, "objective weights for the chosen point, e.g. 1,0.2 (default: the knee)")
       ->delimiter(',');
   cmd->add_flag("--progress", a->progress, "show the progress line even when stderr is not a terminal");
+  cmd->add_flag("--mpi", a->mpi,
+                "under mpirun: rank 0 runs the design, the other ranks evaluate (--threads each); docs/cluster.md");
   cmd->callback([a, &global] { run_design_command(*a, global); });
 }
 

@@ -7,6 +7,10 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/mpi_run.hpp"
+#include "cli/run_folder.hpp"
+#include "lib/config/atomic_file.hpp"
+#include "lib/config/csv_field.hpp"
 #include "ga/config_error.hpp"
 #include "ga/hypervolume.hpp"
 #include "ga/nsga2.hpp"
@@ -24,17 +28,55 @@ struct GaBenchRequest {
   std::uint64_t seed = 1;
   // The test functions take microseconds, far less than waking a thread team.
   int threads = 1;
+  bool mpi = false;
+  std::string out;  // pareto.csv / pareto.json of the final first front
 };
 
-void run_ga_bench(const GaBenchRequest& req) {
+std::string full(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+// The final first front: pareto.csv (x..., f...) and pareto.json, in population order.
+void write_front(const std::string& out, const ga::Problem& problem, const ga::Nsga2Result& result,
+                 const GaBenchRequest& req) {
+  const auto dir = prepare_run_folder(out, "ga-bench", req.problem);
+  const std::size_t n = problem.genes().size(), m = problem.num_objectives();
+  std::vector<std::string> header;
+  for (std::size_t i = 0; i < n; ++i) header.push_back("x" + std::to_string(i));
+  for (std::size_t i = 0; i < m; ++i) header.push_back("f" + std::to_string(i));
+  std::string csv = csv_line(header);
+  nlohmann::json front = nlohmann::json::array();
+  for (std::size_t row : result.population.front()) {
+    std::vector<std::string> cells;
+    const auto x = result.population.x(row);
+    const auto f = result.population.f(row);
+    for (double v : x) cells.push_back(full(v));
+    for (double v : f) cells.push_back(full(v));
+    csv += csv_line(cells);
+    front.push_back({{"x", std::vector<double>(x.begin(), x.end())}, {"f", std::vector<double>(f.begin(), f.end())}});
+  }
+  const nlohmann::json doc = {{"problem", req.problem},     {"seed", req.seed},
+                              {"population", req.population}, {"generations", result.summary.generations},
+                              {"front", front}};
+  write_file_atomically(dir / "pareto.csv", csv);
+  write_file_atomically(dir / "pareto.json", doc.dump(2) + "\n");
+}
+
+void run_ga_bench(const GaBenchRequest& req, const GlobalOptions& global) {
   try {
     const auto problem = ga::make_test_problem(req.problem);
+    const MpiRun mpi(req.mpi, req.threads, global.quiet);
+    if (mpi.worker()) return mpi.serve(*problem);
+    const auto evaluator = mpi.evaluator();
+    mpi.describe(req.population);
     ga::Nsga2Options options;
     options.population = req.population;
     options.termination.max_generations = req.generations;
     options.seed = req.seed;
-    ga::OpenMpEvaluator evaluator(req.threads);
-    const auto result = ga::run_nsga2(*problem, evaluator, options);
+    const auto result = ga::run_nsga2(*problem, *evaluator, options);
+    if (!req.out.empty()) write_front(req.out, *problem, result, req);
     const auto reference = problem->reference_point();
     nlohmann::json out;
     out["problem"] = req.problem;
@@ -42,7 +84,8 @@ void run_ga_bench(const GaBenchRequest& req) {
     out["population"] = req.population;
     out["generations"] = result.summary.generations;
     out["evaluations"] = result.summary.evaluations;
-    out["threads"] = evaluator.threads();
+    out["threads"] = req.threads;
+    out["evaluator"] = evaluator->name();
     out["reference_point"] = reference;
     out["hypervolume"] = ga::hypervolume(result.population.front_objectives(), reference);
     out["front_size"] = result.population.front().size();
@@ -57,7 +100,7 @@ void run_ga_bench(const GaBenchRequest& req) {
 
 }  // namespace
 
-void add_ga_bench_command(CLI::App& app, GlobalOptions&) {
+void add_ga_bench_command(CLI::App& app, GlobalOptions& global) {
   auto* cmd = app.add_subcommand("ga-bench", "run NSGA-II on a test problem (ZDT, DTLZ2, ...), print one JSON line");
   auto req = std::make_shared<GaBenchRequest>();
   cmd->add_option("--problem", req->problem, "test problem")
@@ -74,7 +117,9 @@ void add_ga_bench_command(CLI::App& app, GlobalOptions&) {
                   "OpenMP threads for the evaluations (0: the OpenMP default; test problems are too cheap to gain)")
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();
-  cmd->callback([req] { run_ga_bench(*req); });
+  cmd->add_flag("--mpi", req->mpi, "under mpirun: rank 0 runs the engine, the other ranks evaluate");
+  cmd->add_option("-o,--out", req->out, "write the final first front as DIR/pareto.csv and DIR/pareto.json");
+  cmd->callback([req, &global] { run_ga_bench(*req, global); });
 }
 
 }  // namespace sptune::cli

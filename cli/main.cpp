@@ -2,11 +2,22 @@
 // Exit status: 0 success, 1 a computation failed (reported), 2 bad input.
 #include <iostream>
 
+#include <cstring>
+
 #include "cli/commands.hpp"
+#include "cli/mpi_run.hpp"
 #include "lib/config/input_error.hpp"
 #include "lib/version.hpp"
 
 int main(int argc, char** argv) {
+  if (const int ranks = sptune::cli::launcher_ranks(); ranks > 1) {
+    bool mpi = false;
+    for (int i = 1; i < argc; ++i) mpi = mpi || std::strcmp(argv[i], "--mpi") == 0;
+    if (!mpi) {
+      std::cerr << "sptune: error: " << sptune::cli::mpirun_without_flag_message(ranks) << '\n';
+      return 2;
+    }
+  }
   CLI::App app{"sptune: design robust controllers for Stewart platform manipulators"};
   app.set_version_flag("--version", std::string("sptune ") + sptune::kVersion);
   sptune::cli::GlobalOptions global;

@@ -12,6 +12,7 @@
 #include "cli/cli_input.hpp"
 #include "cli/commands.hpp"
 #include "cli/gnuplot_svg.hpp"
+#include "cli/mpi_run.hpp"
 #include "cli/run_folder.hpp"
 #include "cli/simulation_runner.hpp"
 #include "lib/config/atomic_file.hpp"
@@ -35,6 +36,7 @@ struct VerifyArgs {
   int threads = 0;
   bool no_sensitivity = false;
   bool progress = false;
+  bool mpi = false;
 };
 
 bool is_gains_file(const nlohmann::json& doc) {
@@ -219,6 +221,12 @@ void run_verify(const VerifyArgs& a, GlobalOptions& global) {
   }
   const auto cases = verified_cases(in.spec, u, u_at);
   const VerificationProblem problem(in.spec, in.source, u, cases, in.controller);
+  const MpiRun mpi(a.mpi, a.threads, global.quiet);
+  if (mpi.worker()) return mpi.serve(problem);  // rank 0 writes everything
+  const auto evaluator = mpi.evaluator();        // releases the workers however this ends
+  // Batches big enough to keep every worker busy (the results do not depend on the batch size).
+  const std::size_t batch = 50 * static_cast<std::size_t>(std::max(1, mpi.ranks() - 1));
+  mpi.describe(std::min<std::size_t>(batch, static_cast<std::size_t>(u.samples)));
   const auto dir = prepare_run_folder(a.out, "verify", in.spec.name);
 
   const bool show = !global.quiet && (a.progress || ::isatty(2));
@@ -227,6 +235,8 @@ void run_verify(const VerifyArgs& a, GlobalOptions& global) {
   opt.samples = u.samples;
   opt.seed = a.seed;
   opt.threads = a.threads;
+  opt.evaluator = evaluator.get();
+  opt.batch = batch;
   opt.sensitivity = !a.no_sensitivity;
   opt.on_progress = [&](long done, long total) {
     if (!show) return;
@@ -312,6 +322,7 @@ void add_verify_command(CLI::App& app, GlobalOptions& global) {
   cmd->add_option("-o,--out", a->out, "output folder (default runs/<time>-verify-<name>)");
   cmd->add_flag("--no-sensitivity", a->no_sensitivity, "skip the gain sensitivity");
   cmd->add_flag("--progress", a->progress, "progress line even when stderr is not a terminal");
+  cmd->add_flag("--mpi", a->mpi, "under mpirun: rank 0 runs the verification, the other ranks evaluate samples");
   cmd->callback([a, &global] { run_verify(*a, global); });
 }
 

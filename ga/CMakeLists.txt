@@ -42,5 +42,14 @@ set_target_properties(sptune_ga_openmp PROPERTIES EXPORT_NAME ga_openmp)
 target_link_libraries(sptune_ga_openmp PUBLIC sptune_ga OpenMP::OpenMP_CXX)
 sptune_warnings(sptune_ga_openmp)
 
+# The MPI task farm (Open MPI); only the CLI links it.
+set(MPI_CXX_SKIP_MPICXX ON)  # the C API only, not the deprecated C++ bindings
+find_package(MPI COMPONENTS CXX REQUIRED)
+add_library(sptune_ga_mpi mpi_evaluator.cpp)
+add_library(sptune::ga_mpi ALIAS sptune_ga_mpi)
+set_target_properties(sptune_ga_mpi PROPERTIES EXPORT_NAME ga_mpi)
+target_link_libraries(sptune_ga_mpi PUBLIC sptune_ga_openmp MPI::MPI_CXX)
+sptune_warnings(sptune_ga_mpi)
+
 install(TARGETS sptune_ga sptune_ga_openmp EXPORT sptuneTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

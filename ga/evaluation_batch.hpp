@@ -14,6 +14,7 @@ struct EvaluationBatch {
   std::uint64_t generation = 0;
   std::vector<double> decisions;     // size() * dimension
   std::vector<std::uint64_t> seeds;  // one per individual, fixed before dispatch
+  std::size_t first_index = 0;       // index of row 0 in the engine's batch (an evaluator's chunk of it)
 
   std::size_t size() const { return seeds.size(); }
   std::span<const double> x(std::size_t i) const { return {decisions.data() + i * dimension, dimension}; }

@@ -30,7 +30,7 @@ void OpenMpEvaluator::evaluate(const Problem& problem, const EvaluationBatch& ba
           have_workspace = true;
         }
         const auto k = static_cast<std::size_t>(i);
-        const EvaluationContext context{batch.seeds[k], batch.generation, k, workspace.get()};
+        const EvaluationContext context{batch.seeds[k], batch.generation, batch.first_index + k, workspace.get()};
         problem.evaluate(batch.x(k), context, results.f(k), results.g(k));
       } catch (...) {
 #pragma omp critical(sptune_ga_openmp_error)

@@ -56,9 +56,9 @@ DesignResult run_design(const DesignProblem& problem, const DesignRunOptions& o)
   opt.resume_from = o.resume_from;
   opt.stop_flag = o.stop_flag;
   opt.on_generation = o.on_generation;
-  ga::OpenMpEvaluator evaluator(o.threads);
+  ga::OpenMpEvaluator openmp(o.threads);
   try {
-    out.ga = ga::run_nsga2(problem, evaluator, opt);
+    out.ga = ga::run_nsga2(problem, o.evaluator ? *o.evaluator : openmp, opt);
   } catch (const ga::CheckpointError& e) {  // the user's --resume file: bad input, not a crash
     throw InputError(e.file(), e.reason());
   }

@@ -16,6 +16,7 @@ namespace sptune {
 struct DesignRunOptions {
   std::uint64_t seed = 1;
   int threads = 0;  // 0: all cores
+  ga::Evaluator* evaluator = nullptr;  // e.g. the MPI farm; null: OpenMP with `threads`
   std::string checkpoint_path;
   std::string resume_from;
   const std::atomic<bool>* stop_flag = nullptr;

@@ -13,7 +13,6 @@
 namespace sptune {
 namespace {
 
-constexpr std::size_t kChunk = 50;  // samples per batch: the progress line's step
 
 std::string number(double v) {
   char buf[40];
@@ -54,11 +53,13 @@ VerificationResult run_verification(const VerificationProblem& problem, const Ve
     r.samples[j].seed = sample_seed(o.seed, j);
     r.samples[j].values = problem.draw(r.samples[j].seed);
   }
-  for (std::size_t first = 0; first < n; first += kChunk) {
-    const std::size_t count = std::min(kChunk, n - first);
+  const std::size_t chunk = std::max<std::size_t>(1, o.batch);
+  for (std::size_t first = 0; first < n; first += chunk) {
+    const std::size_t count = std::min(chunk, n - first);
     ga::EvaluationBatch batch;
     batch.dimension = d;
-    batch.generation = first / kChunk;
+    batch.generation = first / chunk;
+    batch.first_index = 0;
     for (std::size_t j = first; j < first + count; ++j) {
       batch.decisions.insert(batch.decisions.end(), r.samples[j].values.begin(), r.samples[j].values.end());
       batch.seeds.push_back(r.samples[j].seed);

@@ -21,6 +21,7 @@ struct VerifyOptions {
   std::uint64_t seed = 1;
   int threads = 0;                      // OpenMP evaluator when `evaluator` is null
   ga::Evaluator* evaluator = nullptr;   // e.g. MPI; null: OpenMP with `threads`
+  std::size_t batch = 50;               // samples per batch (the progress line's step); results do not depend on it
   bool sensitivity = true;
   std::function<void(long done, long total)> on_progress;  // after each chunk (may be empty)
 };

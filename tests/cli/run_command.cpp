@@ -34,10 +34,12 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
   out << text;
 }
 
-CommandResult run_sptune(const std::string& args, const std::string& input) {
+CommandResult run_sptune(const std::string& args, const std::string& input) { return run_sptune_under("", args, input); }
+
+CommandResult run_sptune_under(const std::string& launcher, const std::string& args, const std::string& input) {
   const auto dir = make_temp_dir("run");
   write_file(dir / "stdin", input);
-  const std::string cmd = std::string(SPTUNE_EXE) + " " + args + " < " + (dir / "stdin").string() + " > " +
+  const std::string cmd = launcher + (launcher.empty() ? "" : " ") + std::string(SPTUNE_EXE) + " " + args + " < " + (dir / "stdin").string() + " > " +
                           (dir / "stdout").string() + " 2> " + (dir / "stderr").string();
   const int raw = std::system(cmd.c_str());
   CommandResult r;

@@ -13,6 +13,8 @@ struct CommandResult {
 
 // `args` is appended to the binary's path as shell words; `input` goes to stdin.
 CommandResult run_sptune(const std::string& args, const std::string& input = "");
+// The same started by `launcher` (shell words before the binary, e.g. "mpirun -n 3").
+CommandResult run_sptune_under(const std::string& launcher, const std::string& args, const std::string& input = "");
 
 // A fresh folder under the system temp dir, removed by the caller's fixture.
 std::filesystem::path make_temp_dir(const std::string& tag);

@@ -17,7 +17,7 @@ if(TARGET sptune)
                      "-DREGEX=${regex}" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
   endfunction()
   ga_cli_test(BenchPrintsOneJsonLine 0
-    "^{\"engine_seconds\":[0-9.e-]+,\"evaluations\":420,\"front_size\":[0-9]+,\"generations\":20,\"hypervolume\":0[.][0-9]+,.*\"problem\":\"zdt1\",\"reference_point\":\\[1[.]1,1[.]1\\],\"seed\":7,.*\"wall_seconds\":[0-9.e-]+}\n$"
+    "^{\"engine_seconds\":[0-9.e-]+,\"evaluations\":420,\"evaluator\":\"openmp[(]1[)]\",\"front_size\":[0-9]+,\"generations\":20,\"hypervolume\":0[.][0-9]+,.*\"problem\":\"zdt1\",\"reference_point\":\\[1[.]1,1[.]1\\],\"seed\":7,.*\"wall_seconds\":[0-9.e-]+}\n$"
     ga-bench --problem zdt1 --pop 20 --generations 20 --seed 7)
   ga_cli_test(BenchOddPopulationIsBadInput 2 "population = 7: must be an even number >= 4"
     ga-bench --problem zdt1 --pop 7 --generations 5)
