@@ -11,6 +11,7 @@
 #include "cli/run_folder.hpp"
 #include "lib/config/atomic_file.hpp"
 #include "lib/config/csv_field.hpp"
+#include "lib/config/number_text.hpp"
 #include "ga/config_error.hpp"
 #include "ga/hypervolume.hpp"
 #include "ga/nsga2.hpp"
@@ -32,12 +33,6 @@ struct GaBenchRequest {
   std::string out;  // pareto.csv / pareto.json of the final first front
 };
 
-std::string full(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
 // The final first front: pareto.csv (x..., f...) and pareto.json, in population order.
 void write_front(const std::string& out, const ga::Problem& problem, const ga::Nsga2Result& result,
                  const GaBenchRequest& req) {
@@ -52,8 +47,8 @@ void write_front(const std::string& out, const ga::Problem& problem, const ga::N
     std::vector<std::string> cells;
     const auto x = result.population.x(row);
     const auto f = result.population.f(row);
-    for (double v : x) cells.push_back(full(v));
-    for (double v : f) cells.push_back(full(v));
+    for (double v : x) cells.push_back(exact_number(v));
+    for (double v : f) cells.push_back(exact_number(v));
     csv += csv_line(cells);
     front.push_back({{"x", std::vector<double>(x.begin(), x.end())}, {"f", std::vector<double>(f.begin(), f.end())}});
   }

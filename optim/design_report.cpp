@@ -1,23 +1,17 @@
 #include "optim/design_report.hpp"
 
-#include <charconv>
 #include <cstdio>
 #include <string>
 #include <vector>
 
 #include "lib/config/atomic_file.hpp"
 #include "lib/config/csv_field.hpp"
+#include "lib/config/number_text.hpp"
 #include "lib/control/controller_registry.hpp"
 #include "optim/front_choice.hpp"
 
 namespace sptune {
 namespace {
-
-std::string num(double v) {
-  char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
-}
 
 // {"<objective label>": value, ...}
 nlohmann::json objectives_json(const DesignProblem& problem, const std::vector<double>& values) {
@@ -48,9 +42,9 @@ void write_pareto_csv(const std::filesystem::path& path, const DesignProblem& pr
   const auto& pop = r.ga.population;
   for (std::size_t i : r.front) {
     std::vector<std::string> row;
-    for (double x : pop.x(i)) row.push_back(num(x));
-    for (double f : pop.f(i)) row.push_back(num(f));
-    row.insert(row.end(), {num(pop.violation[i]), i == r.chosen ? "1" : "0"});
+    for (double x : pop.x(i)) row.push_back(exact_number(x));
+    for (double f : pop.f(i)) row.push_back(exact_number(f));
+    row.insert(row.end(), {exact_number(pop.violation[i]), i == r.chosen ? "1" : "0"});
     s += csv_line(row);
   }
   write_file_atomically(path, s);
@@ -122,8 +116,8 @@ nlohmann::json gains_json(const DesignProblem& problem, const DesignResult& r, c
 void write_history_csv(const std::filesystem::path& path, const DesignResult& r) {
   std::string s = csv_line({"generation", "evaluations", "hypervolume", "front_size", "wall_seconds", "engine_seconds"});
   for (const auto& h : r.ga.summary.history)
-    s += csv_line({std::to_string(h.generation), std::to_string(h.evaluations), num(h.hypervolume),
-                   std::to_string(h.front_size), num(h.wall_seconds), num(h.engine_seconds)});
+    s += csv_line({std::to_string(h.generation), std::to_string(h.evaluations), exact_number(h.hypervolume),
+                   std::to_string(h.front_size), exact_number(h.wall_seconds), exact_number(h.engine_seconds)});
   write_file_atomically(path, s);
 }
 

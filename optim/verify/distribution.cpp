@@ -6,15 +6,12 @@
 #include <numeric>
 
 #include "lib/config/name_choice.hpp"
+#include "lib/config/number_text.hpp"
 
 namespace sptune {
 
 namespace {
-std::string num(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+std::string num(double v) { return sig(v, 6); }
 }  // namespace
 
 void DistributionSpec::check(const FieldChecker& c) const {

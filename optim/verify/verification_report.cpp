@@ -5,18 +5,13 @@
 
 #include "lib/config/csv_field.hpp"
 #include "lib/config/json_saver.hpp"
+#include "lib/config/number_text.hpp"
 #include "optim/verify/uncertain_parameter.hpp"
 
 namespace sptune {
 namespace {
 
 nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
-std::string full(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
 
 std::string worst_status(const SampleRecord& s) {
   for (SimStatus st : s.statuses)
@@ -112,8 +107,8 @@ std::string samples_csv(const VerificationProblem& p, const VerificationResult& 
   for (std::size_t j = 0; j < r.samples.size(); ++j) {
     const SampleRecord& s = r.samples[j];
     std::vector<std::string> row = {std::to_string(j), std::to_string(s.seed)};
-    for (double v : s.values) row.push_back(full(v));
-    for (double v : s.metrics) row.push_back(std::isfinite(v) ? full(v) : "");
+    for (double v : s.values) row.push_back(exact_number(v));
+    for (double v : s.metrics) row.push_back(std::isfinite(v) ? exact_number(v) : "");
     row.insert(row.end(), {worst_status(s), s.failed ? "1" : "0", s.failure});
     out += csv_line(row);
   }

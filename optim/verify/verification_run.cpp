@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "ga/openmp_evaluator.hpp"
+#include "lib/config/number_text.hpp"
 #include "optim/studies/simulation_batch.hpp"
 #include "optim/objective_catalogue.hpp"
 #include "optim/verify/clopper_pearson.hpp"
@@ -13,12 +14,6 @@
 namespace sptune {
 namespace {
 
-
-std::string number(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
 
 }  // namespace
 
@@ -91,7 +86,7 @@ VerificationResult run_verification(const VerificationProblem& problem, const Ve
       const auto at = static_cast<std::size_t>(std::find(labels.begin(), labels.end(), label) - labels.begin());
       if (!(s.metrics[at] <= l.max)) {
         s.failed = true;
-        s.failure = label + " = " + number(s.metrics[at]) + " > " + number(l.max);
+        s.failure = label + " = " + sig(s.metrics[at], 4) + " > " + sig(l.max, 4);
         break;
       }
     }

@@ -16,13 +16,6 @@
 namespace sptune::test {
 namespace {
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::string mpirun(int ranks, const std::string& env = "") {
   return "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 " + env +
          " mpirun --oversubscribe -n " + std::to_string(ranks);
@@ -54,7 +47,7 @@ TEST_F(MpiCli, DesignOnTwoAndThreeRanksGivesTheFrontOfOneThread) {
     ASSERT_EQ(r.exit_status, 0) << r.err;
     EXPECT_NE(r.err.find("sptune: MPI: " + std::to_string(ranks) + " ranks"), std::string::npos) << r.err;
     for (const char* file : {"pareto.csv", "pareto.json", "gains.json"})  // history.csv holds wall times
-      EXPECT_EQ(slurp(dir_ / "one" / file), slurp(std::filesystem::path(o) / file)) << file << ", " << ranks << " ranks";
+      EXPECT_EQ(read_file(dir_ / "one" / file), read_file(std::filesystem::path(o) / file)) << file << ", " << ranks << " ranks";
   }
 }
 
@@ -67,7 +60,7 @@ TEST_F(MpiCli, GaBenchOnTwoAndThreeRanksGivesTheFrontOfOneThread) {
     ASSERT_EQ(r.exit_status, 0) << r.err;
     EXPECT_NE(nlohmann::json::parse(r.out)["evaluator"].get<std::string>().find("mpi("), std::string::npos) << r.out;
     for (const char* file : {"pareto.csv", "pareto.json"})
-      EXPECT_EQ(slurp(dir_ / "one" / file), slurp(std::filesystem::path(o) / file)) << file << ", " << ranks << " ranks";
+      EXPECT_EQ(read_file(dir_ / "one" / file), read_file(std::filesystem::path(o) / file)) << file << ", " << ranks << " ranks";
   }
 }
 
@@ -77,7 +70,7 @@ TEST_F(MpiCli, VerifyOnThreeRanksGivesTheBytesOfOneThread) {
   const auto r = run_sptune_under(mpirun(3), "-q " + args + " --mpi --out " + out("three"));
   ASSERT_EQ(r.exit_status, 0) << r.err;
   for (const char* file : {"verify.json", "samples.csv", "worst-sample.json"})
-    EXPECT_EQ(slurp(dir_ / "one" / file), slurp(dir_ / "three" / file)) << file;
+    EXPECT_EQ(read_file(dir_ / "one" / file), read_file(dir_ / "three" / file)) << file;
 }
 
 TEST_F(MpiCli, AWorkerThatDiesEndsTheJobAndResumeFinishesTheUninterruptedFront) {
@@ -89,7 +82,7 @@ TEST_F(MpiCli, AWorkerThatDiesEndsTheJobAndResumeFinishesTheUninterruptedFront) 
   EXPECT_NE(r.exit_status, 0);
   EXPECT_NE(r.err.find("MPI rank 1: injected fault at generation 2"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir_ / "killed" / "pareto.csv"));
-  const auto checkpoint = nlohmann::json::parse(slurp(dir_ / "killed" / "checkpoint.json"));
+  const auto checkpoint = nlohmann::json::parse(read_file(dir_ / "killed" / "checkpoint.json"));
   EXPECT_EQ(checkpoint["state"]["generation"].get<int>(), 1);  // the last complete generation, whole
   // Resume without MPI, and on two ranks: the uninterrupted run's front.
   const std::string cp = out("killed") + "/checkpoint.json";
@@ -98,8 +91,8 @@ TEST_F(MpiCli, AWorkerThatDiesEndsTheJobAndResumeFinishesTheUninterruptedFront) 
   const auto two = run_sptune_under(mpirun(2), "-q design " + kDesign + " --no-refine --mpi --resume " + cp + " --out " + out("two"));
   ASSERT_EQ(two.exit_status, 0) << two.err;
   for (const char* file : {"pareto.csv", "pareto.json"}) {
-    EXPECT_EQ(slurp(dir_ / "whole" / file), slurp(dir_ / "alone" / file)) << file;
-    EXPECT_EQ(slurp(dir_ / "whole" / file), slurp(dir_ / "two" / file)) << file;
+    EXPECT_EQ(read_file(dir_ / "whole" / file), read_file(dir_ / "alone" / file)) << file;
+    EXPECT_EQ(read_file(dir_ / "whole" / file), read_file(dir_ / "two" / file)) << file;
   }
 }
 
@@ -110,7 +103,7 @@ TEST_F(MpiCli, AWorkerThatThrowsEndsTheJobNamingRankAndCandidate) {
   EXPECT_NE(r.err.find("the evaluation failed on MPI rank 2, generation 1, candidate"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("injected exception"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("resume with --resume"), std::string::npos) << r.err;
-  EXPECT_EQ(nlohmann::json::parse(slurp(dir_ / "threw" / "checkpoint.json"))["state"]["generation"].get<int>(), 0);
+  EXPECT_EQ(nlohmann::json::parse(read_file(dir_ / "threw" / "checkpoint.json"))["state"]["generation"].get<int>(), 0);
 }
 
 TEST_F(MpiCli, LauncherMisusesAreRefusedOrStated) {
@@ -128,7 +121,7 @@ TEST_F(MpiCli, LauncherMisusesAreRefusedOrStated) {
   const auto many = run_sptune_under(mpirun(6), args + " --mpi --out " + out("six"));
   ASSERT_EQ(many.exit_status, 0) << many.err;
   EXPECT_NE(many.err.find("some workers stay idle"), std::string::npos) << many.err;
-  EXPECT_EQ(slurp(dir_ / "one" / "pareto.csv"), slurp(dir_ / "six" / "pareto.csv"));
+  EXPECT_EQ(read_file(dir_ / "one" / "pareto.csv"), read_file(dir_ / "six" / "pareto.csv"));
 }
 
 }  // namespace

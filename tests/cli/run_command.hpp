@@ -19,5 +19,7 @@ CommandResult run_sptune_under(const std::string& launcher, const std::string& a
 // A fresh folder under the system temp dir, removed by the caller's fixture.
 std::filesystem::path make_temp_dir(const std::string& tag);
 void write_file(const std::filesystem::path& path, const std::string& text);
+// The whole file, bytes as they are ("" when it cannot be read).
+std::string read_file(const std::filesystem::path& path);
 
 }  // namespace sptune::test

@@ -15,13 +15,6 @@ namespace {
 
 using nlohmann::json;
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // A short loaded ch5_fast case at Ts = 1 ms with the thesis ISMC.
 json short_scenario(const json& parameters, const json& extra = json::object()) {
   json s = {{"schema_version", 1},
@@ -43,7 +36,7 @@ json short_scenario(const json& parameters, const json& extra = json::object()) 
 // An RFC 4180 reader (quoted fields with doubled quotes; no newlines inside).
 std::vector<std::vector<std::string>> read_csv(const std::filesystem::path& p) {
   std::vector<std::vector<std::string>> rows;
-  std::istringstream in(slurp(p));
+  std::istringstream in(read_file(p));
   for (std::string line; std::getline(in, line);) {
     std::vector<std::string> row(1);
     bool quoted = false;
@@ -97,7 +90,7 @@ TEST_F(VerifyCli, PointUncertaintyGivesExactlyTheMetricsOfSimulate) {
     const auto s = run_sptune("-q simulate " + (dir_ / "s.json").string() + " --seed " + seed + " --out " +
                               (dir_ / ("sim" + seed)).string());
     ASSERT_EQ(s.exit_status, 0) << s.err;
-    const auto m = json::parse(slurp(dir_ / ("sim" + seed) / "metrics.json"))["cases"][0]["metrics"];
+    const auto m = json::parse(read_file(dir_ / ("sim" + seed) / "metrics.json"))["cases"][0]["metrics"];
     EXPECT_EQ(std::stod(rows[j][peak]), m["effort"]["peak_force"].get<double>()) << "sample " << j;
     double worst_rms = 0.0, worst_orientation = 0.0;
     for (const char* dof : {"x", "y", "z"}) worst_rms = std::max(worst_rms, m["rms_error"][dof].get<double>());
@@ -106,12 +99,12 @@ TEST_F(VerifyCli, PointUncertaintyGivesExactlyTheMetricsOfSimulate) {
     EXPECT_EQ(std::stod(rows[j][rms]), worst_rms) << "sample " << j;
     EXPECT_EQ(std::stod(rows[j][orientation]), worst_orientation) << "sample " << j;
   }
-  const auto report = json::parse(slurp(dir_ / "v" / "verify.json"));
+  const auto report = json::parse(read_file(dir_ / "v" / "verify.json"));
   const auto seed = report["worst_sample"]["seed"].get<std::uint64_t>();
   const auto s = run_sptune("-q simulate " + (dir_ / "s.json").string() + " --seed " + std::to_string(seed) + " --out " +
                             (dir_ / "simw").string());
   ASSERT_EQ(s.exit_status, 0) << s.err;
-  const auto m = json::parse(slurp(dir_ / "simw" / "metrics.json"))["cases"][0]["metrics"];
+  const auto m = json::parse(read_file(dir_ / "simw" / "metrics.json"))["cases"][0]["metrics"];
   double worst_rms = 0.0;
   for (const char* dof : {"x", "y", "z"}) worst_rms = std::max(worst_rms, m["rms_error"][dof].get<double>());
   EXPECT_EQ(report["worst_sample"]["metrics"]["worst rms_error[x,y,z]"].get<double>(), worst_rms);
@@ -130,8 +123,8 @@ TEST_F(VerifyCli, SameSeedSameBytesForAnyThreadCountAndTheWorstSampleReruns) {
     const auto v = run_sptune("-q verify " + (dir_ / "s.json").string() + " -n 12 --seed 5 --threads " +
                               std::to_string(t) + " --out " + out.string());
     ASSERT_EQ(v.exit_status, 0) << v.err;
-    bytes[t - 1] = slurp(out / "verify.json");
-    csv[t - 1] = slurp(out / "samples.csv");
+    bytes[t - 1] = read_file(out / "verify.json");
+    csv[t - 1] = read_file(out / "samples.csv");
   }
   EXPECT_EQ(bytes[0], bytes[1]);
   EXPECT_EQ(csv[0], csv[1]);
@@ -146,9 +139,9 @@ TEST_F(VerifyCli, SameSeedSameBytesForAnyThreadCountAndTheWorstSampleReruns) {
   const auto s = run_sptune("-q simulate " + (dir_ / "t1" / "worst-sample.json").string() + " --seed " +
                             std::to_string(seed) + " --out " + (dir_ / "w").string());
   ASSERT_LE(s.exit_status, 1) << s.err;
-  const auto m = json::parse(slurp(dir_ / "w" / "metrics.json"))["cases"][0]["metrics"];
+  const auto m = json::parse(read_file(dir_ / "w" / "metrics.json"))["cases"][0]["metrics"];
   EXPECT_EQ(report["worst_sample"]["metrics"]["worst peak_force"].get<double>(), m["effort"]["peak_force"].get<double>());
-  EXPECT_TRUE(json::parse(slurp(dir_ / "t1" / "run.json"))["worst_sample_rerun_identical"].get<bool>());
+  EXPECT_TRUE(json::parse(read_file(dir_ / "t1" / "run.json"))["worst_sample_rerun_identical"].get<bool>());
 }
 
 TEST_F(VerifyCli, BadInputFailsBeforeAnythingRuns) {
