@@ -13,6 +13,7 @@
 #include "cli/mpi_run.hpp"
 #include "ga/mpi_evaluator.hpp"
 #include "cli/run_folder.hpp"
+#include "cli/simulation_runner.hpp"
 #include "ga/stop_signal.hpp"
 #include "lib/config/atomic_file.hpp"
 #include "lib/config/name_choice.hpp"
@@ -35,25 +36,6 @@ struct DesignArgs {
   bool mpi = false;
   std::vector<double> prefer;
 };
-
-std::vector<std::size_t> case_indices(const ScenarioSpec& s, const DesignSpec& d, const std::string& source) {
-  std::vector<std::size_t> out;
-  std::vector<std::string> names;
-  for (const auto& c : s.cases) names.push_back(c.name);
-  if (d.cases.empty()) {
-    for (std::size_t i = 0; i < s.cases.size(); ++i) out.push_back(i);
-  }
-  for (std::size_t j = 0; j < d.cases.size(); ++j) {
-    const auto it = std::find(names.begin(), names.end(), d.cases[j]);
-    if (it == names.end()) {
-      throw InputError(JsonPath{source, "/design/cases/" + std::to_string(j)}.where(),
-                       unknown_name_message("case", d.cases[j], names));
-    }
-    out.push_back(static_cast<std::size_t>(it - names.begin()));
-  }
-  if (out.empty()) throw InputError(JsonPath{source, "/cases"}.where(), "the design needs at least one case");
-  return out;
-}
 
 std::string objectives_text(const std::vector<std::string>& labels, const std::vector<double>& f) {
   std::string s;
@@ -96,7 +78,7 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
     design.prefer = a.prefer;
     design.check(FieldChecker(JsonPath{"--prefer", ""}));  // one non-negative weight per objective
   }
-  const auto cases = case_indices(spec, design, source);
+  const auto cases = case_indices(spec, design.cases, JsonPath{source, "/design/cases"}, "the design needs at least one case");
   const PreparedScenario prepared = prepare_scenario(spec, source);
   const DesignProblem problem(design, prepared, cases, a.seed, spec.name);
   const MpiRun mpi(a.mpi, a.threads, global.quiet);

@@ -54,9 +54,10 @@ struct VerifyInput {
 VerifyInput load_input(const VerifyArgs& a, bool quiet) {
   VerifyInput in;
   JsonPath controller_at;
-  if (!a.input.empty() && is_gains_file(read_json_file(a.input))) {
+  const nlohmann::json doc = a.input.empty() ? nlohmann::json() : read_json_file(a.input);  // read once
+  if (is_gains_file(doc)) {
+    const nlohmann::json& gains = doc;
     if (!a.controller.empty()) throw InputError("--controller", "the input " + a.input + " already is a gains file");
-    const nlohmann::json gains = read_json_file(a.input);
     if (a.scenario.empty()) {
       // The gains of a design run on the embedded default scenario verify on it.
       const ScenarioSpec designed = embedded_scenario("design");
@@ -74,33 +75,23 @@ VerifyInput load_input(const VerifyArgs& a, bool quiet) {
     if (!quiet && gains.value("scenario_hash", "") != hash)
       std::cerr << "sptune: note: " << a.input << " was designed on another version of the scenario (or another one); "
                 << "verifying on " << in.source << "\n";
-    in.controller = choose_controller(in.spec, in.source, a.input, controller_at);
+    controller_at = JsonPath{a.input, "/controller"};
+    in.controller = load_from_json<ControllerSpec>(gains["controller"], controller_at);
     in.controller_source = a.input;
   } else {
     if (!a.scenario.empty())
       throw InputError("--scenario", "give the scenario as the argument; --scenario goes with a gains file");
-    auto s = load_scenario_input(a.input, "verify");
-    in.spec = std::move(s.spec);
-    in.source = std::move(s.source);
+    if (a.input.empty()) {
+      in.spec = embedded_scenario("verify");
+      in.source = embedded_scenario_source("verify");
+    } else {
+      in.spec = load_scenario(doc, a.input);
+      in.source = a.input;
+    }
     in.controller = choose_controller(in.spec, in.source, a.controller, controller_at);
     in.controller_source = a.controller.empty() ? in.source + " (controller)" : a.controller;
   }
   return in;
-}
-
-std::vector<std::size_t> verified_cases(const ScenarioSpec& s, const UncertaintySpec& u, const JsonPath& at) {
-  std::vector<std::string> names;
-  for (const auto& c : s.cases) names.push_back(c.name);
-  std::vector<std::size_t> out;
-  if (u.cases.empty())
-    for (std::size_t i = 0; i < s.cases.size(); ++i) out.push_back(i);
-  for (std::size_t j = 0; j < u.cases.size(); ++j) {
-    const auto it = std::find(names.begin(), names.end(), u.cases[j]);
-    if (it == names.end()) throw InputError(at.key("cases").index(j).where(), unknown_name_message("case", u.cases[j], names));
-    out.push_back(static_cast<std::size_t>(it - names.begin()));
-  }
-  if (out.empty()) throw InputError(JsonPath{at.file, "/cases"}.where(), "the scenario has no cases to verify");
-  return out;
 }
 
 std::string slug(const std::string& label) {
@@ -111,10 +102,6 @@ std::string slug(const std::string& label) {
   }
   while (!s.empty() && s.back() == '-') s.pop_back();
   return s;
-}
-
-bool completed(const SampleRecord& s) {
-  return std::all_of(s.statuses.begin(), s.statuses.end(), [](SimStatus st) { return st == SimStatus::completed; });
 }
 
 void plot_verification(const std::filesystem::path& dir, const VerificationProblem& p, const VerificationResult& r,
@@ -136,7 +123,7 @@ void plot_verification(const std::filesystem::path& dir, const VerificationProbl
     double lo = s.max;
     const double hi = s.max;
     for (const SampleRecord& x : r.samples)
-      if (std::isfinite(x.metrics[i]) && completed(x)) lo = std::min(lo, x.metrics[i]);
+      if (std::isfinite(x.metrics[i]) && x.finished()) lo = std::min(lo, x.metrics[i]);
     // Spreads over decades (a bimodal robustness result) are binned in log10.
     const bool log = lo > 0.0 && hi > 100.0 * lo;
     const auto t = [&](double v) { return log ? std::log10(v) : v; };
@@ -219,7 +206,7 @@ void run_verify(const VerifyArgs& a, GlobalOptions& global) {
     for (CaseSpec& c : in.spec.cases) c.computation_delay.reset();
     u.parameters.erase("computation_delay");
   }
-  const auto cases = verified_cases(in.spec, u, u_at);
+  const auto cases = case_indices(in.spec, u.cases, u_at.key("cases"), "the scenario has no cases to verify");
   const VerificationProblem problem(in.spec, in.source, u, cases, in.controller);
   const MpiRun mpi(a.mpi, a.threads, global.quiet);
   if (mpi.worker()) return mpi.serve(problem);  // rank 0 writes everything

@@ -64,12 +64,7 @@ CandidateResult DesignProblem::evaluate_params(const nlohmann::json& params, Clo
     peak = std::max(peak, s.metrics.effort.peak_force);
     std::vector<double> values(m);
     for (std::size_t i = 0; i < m; ++i) values[i] = objective_value(spec_.objectives[i], s.metrics);
-    for (std::size_t i = 0; i < m; ++i) {
-      if (spec_.objectives[i].aggregate == "mean")
-        r.objectives[i] += values[i] / static_cast<double>(cases_.size());
-      else
-        r.objectives[i] = std::max(r.objectives[i], values[i]);
-    }
+    for (std::size_t i = 0; i < m; ++i) aggregate_objective(spec_.objectives[i], values[i], cases_.size(), r.objectives[i]);
     r.per_case.push_back(std::move(values));
     r.summaries.push_back(std::move(s));
   }

@@ -59,4 +59,11 @@ std::string objective_label(const ObjectiveSpec& o) {
   return o.aggregate + " " + o.metric + (per_dof ? "[" + dofs + "]" : "");
 }
 
+void aggregate_objective(const ObjectiveSpec& objective, double value, std::size_t cases, double& into) {
+  if (objective.aggregate == "mean")
+    into += value / static_cast<double>(cases);
+  else
+    into = std::max(into, value);
+}
+
 }  // namespace sptune

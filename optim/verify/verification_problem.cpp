@@ -119,13 +119,8 @@ SampleOutcome VerificationProblem::run_sample(std::span<const double> values, st
     const PreparedCase c = prepare_case(s, s.cases[k], JsonPath{source_, "/cases/" + std::to_string(cases_[k])});
     auto controller = make_controller(controller_, nominal_, JsonPath{source_, "/controller"});
     SimSummary r = sim.run(c.setup(nominal_), *controller, case_seed(seed, k), traces ? &(*traces)[k] : nullptr);
-    for (std::size_t i = 0; i < metrics_.size(); ++i) {
-      const double v = objective_value(metrics_[i], r.metrics);
-      if (metrics_[i].aggregate == "mean")
-        out.metrics[i] += v / static_cast<double>(s.cases.size());
-      else
-        out.metrics[i] = std::max(out.metrics[i], v);
-    }
+    for (std::size_t i = 0; i < metrics_.size(); ++i)
+      aggregate_objective(metrics_[i], objective_value(metrics_[i], r.metrics), s.cases.size(), out.metrics[i]);
     out.summaries.push_back(std::move(r));
   }
   return out;

@@ -13,11 +13,7 @@ namespace {
 
 nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
-std::string worst_status(const SampleRecord& s) {
-  for (SimStatus st : s.statuses)
-    if (st != SimStatus::completed) return std::string(to_string(st));
-  return "completed";
-}
+std::string worst_status(const SampleRecord& s) { return std::string(to_string(s.status())); }
 
 }  // namespace
 

@@ -73,6 +73,10 @@ VerificationResult run_verification(const VerificationProblem& problem, const Ve
 
   const auto labels = problem.metric_labels();
   const auto& limits = problem.uncertainty().limits;
+  std::vector<std::size_t> limit_column;  // each limit's metric among the evaluated ones
+  for (const LimitSpec& l : limits)
+    limit_column.push_back(static_cast<std::size_t>(
+        std::find(labels.begin(), labels.end(), objective_label(l.objective())) - labels.begin()));
   for (SampleRecord& s : r.samples) {
     for (std::size_t k = 0; k < s.statuses.size() && !s.failed; ++k)
       if (s.statuses[k] != SimStatus::completed) {
@@ -81,12 +85,11 @@ VerificationResult run_verification(const VerificationProblem& problem, const Ve
       }
     if (s.failed) continue;
     ++r.completed;
-    for (const LimitSpec& l : limits) {
-      const std::string label = objective_label(l.objective());
-      const auto at = static_cast<std::size_t>(std::find(labels.begin(), labels.end(), label) - labels.begin());
-      if (!(s.metrics[at] <= l.max)) {
+    for (std::size_t j = 0; j < limits.size(); ++j) {
+      const std::size_t at = limit_column[j];
+      if (!(s.metrics[at] <= limits[j].max)) {
         s.failed = true;
-        s.failure = label + " = " + sig(s.metrics[at], 4) + " > " + sig(l.max, 4);
+        s.failure = labels[at] + " = " + sig(s.metrics[at], 4) + " > " + sig(limits[j].max, 4);
         break;
       }
     }
@@ -96,9 +99,7 @@ VerificationResult run_verification(const VerificationProblem& problem, const Ve
   for (std::size_t i = 0; i < m; ++i) {
     std::vector<double> v;
     for (const SampleRecord& s : r.samples)
-      if (s.statuses.end() == std::find_if(s.statuses.begin(), s.statuses.end(),
-                                           [](SimStatus st) { return st != SimStatus::completed; }))
-        v.push_back(s.metrics[i]);
+      if (s.finished()) v.push_back(s.metrics[i]);
     r.statistics.push_back(summarise(std::move(v)));
   }
   // The worst sample: the first that failed, else the largest first metric.
@@ -141,11 +142,8 @@ VerificationResult run_verification(const VerificationProblem& problem, const Ve
       for (std::size_t k = 0; k < prepared.cases.size(); ++k) {
         const SimSummary& s = outcomes[ci * prepared.cases.size() + k].summary;
         ok = ok && s.ok();
-        for (std::size_t i = 0; i < m; ++i) {
-          const double x = objective_value(metric_specs[i], s.metrics);
-          v[i] = metric_specs[i].aggregate == "mean" ? v[i] + x / static_cast<double>(prepared.cases.size())
-                                                     : std::max(v[i], x);
-        }
+        for (std::size_t i = 0; i < m; ++i)
+          aggregate_objective(metric_specs[i], objective_value(metric_specs[i], s.metrics), prepared.cases.size(), v[i]);
       }
       return v;
     };

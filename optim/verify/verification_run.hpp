@@ -33,6 +33,14 @@ struct SampleRecord {
   std::vector<SimStatus> statuses;  // per case
   bool failed = false;
   std::string failure;  // "" or why: "loaded_200kg: diverged", "max_error[x,y,z] = 0.0061 > 0.005"
+
+  // The first case's status that is not `completed`, else `completed`.
+  SimStatus status() const {
+    for (SimStatus st : statuses)
+      if (st != SimStatus::completed) return st;
+    return SimStatus::completed;
+  }
+  bool finished() const { return status() == SimStatus::completed; }
 };
 
 struct GainSensitivity {
