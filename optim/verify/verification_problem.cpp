@@ -30,7 +30,9 @@ VerificationProblem::VerificationProblem(const ScenarioSpec& scenario, std::stri
       controller_(std::move(controller)),
       nominal_(Platform::from_spec(scenario.platform)),
       metrics_(uncertainty.evaluated_metrics()) {
-  scenario_.design.reset();
+  // Held parsed in uncertainty_, so not copied into every sample's scenario.
+  // The design section stays: the sensitivity varies its searched gains.
+  scenario_.uncertainty.reset();
   for (const auto& p : uncertain_parameters())
     if (uncertainty_.parameters.count(p.name)) names_.push_back(p.name);
   const JsonPath at{source_, "/uncertainty/parameters"};

@@ -6,6 +6,7 @@
 
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "tests/cli/run_command.hpp"
@@ -142,6 +143,19 @@ TEST_F(VerifyCli, SameSeedSameBytesForAnyThreadCountAndTheWorstSampleReruns) {
   const auto m = json::parse(read_file(dir_ / "w" / "metrics.json"))["cases"][0]["metrics"];
   EXPECT_EQ(report["worst_sample"]["metrics"]["worst peak_force"].get<double>(), m["effort"]["peak_force"].get<double>());
   EXPECT_TRUE(json::parse(read_file(dir_ / "t1" / "run.json"))["worst_sample_rerun_identical"].get<bool>());
+}
+
+TEST_F(VerifyCli, SensitivityVariesTheDesignSectionsSearchedGains) {
+  json s = short_scenario({{"payload_mass", {{"distribution", "uniform"}, {"min", 150.0}, {"max", 250.0}}}});
+  s["design"] = {{"controller", "task_ismc"}, {"search", {{"k", {{"lower", 100}, {"upper", 20000}}},
+                                                          {"kp", {{"lower", 1000}, {"upper", 200000}}}}}};
+  write_file(dir_ / "s.json", s.dump(2));
+  const auto v = run_sptune("-q verify " + (dir_ / "s.json").string() + " -n 2 --out " + (dir_ / "v").string());
+  ASSERT_EQ(v.exit_status, 0) << v.err;
+  std::set<std::string> gains;
+  const json report = json::parse(read_file(dir_ / "v" / "verify.json"));
+  for (const auto& g : report["sensitivity"]["ranked"]) gains.insert(g["gain"].get<std::string>());
+  EXPECT_EQ(gains, (std::set<std::string>{"k", "kp"}));
 }
 
 TEST_F(VerifyCli, BadInputFailsBeforeAnythingRuns) {
