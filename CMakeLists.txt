@@ -14,6 +14,7 @@ endif()
 option(SPTUNE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SPTUNE_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(SPTUNE_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(SPTUNE_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang only)" OFF)
 
 include(GNUInstallDirs)
 include(cmake/Warnings.cmake)
@@ -39,6 +40,15 @@ add_compile_definitions(EIGEN_DONT_PARALLELIZE)
 if(SPTUNE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(SPTUNE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SPTUNE_FUZZ needs clang (libFuzzer); configure with CMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage counters in all code, which guide libFuzzer through the loaders;
+  # only the harnesses link the fuzzer driver (tests/fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # Headers are included from the repository root ("lib/model/kinematics.hpp",

@@ -1,7 +1,12 @@
 # The `sptune` command-line program: thin subcommands over the libraries.
+# The input side of the subcommands, which the fuzz harnesses (tests/fuzz/)
+# run too: scenario and controller choice, and the model and fk requests.
+add_library(sptune_cli_input STATIC cli_input.cpp simulation_runner.cpp model_request.cpp fk_request.cpp)
+target_link_libraries(sptune_cli_input PUBLIC sptune_optim sptune_core)
+sptune_warnings(sptune_cli_input)
+
 add_executable(sptune
   main.cpp
-  cli_input.cpp
   summary_command.cpp
   validate_command.cpp
   model_command.cpp
@@ -12,7 +17,6 @@ add_executable(sptune
   step_command.cpp
   design_command.cpp
   export_command.cpp
-  simulation_runner.cpp
   run_folder.cpp
   gnuplot_svg.cpp
   ga_bench_command.cpp
@@ -22,6 +26,6 @@ add_executable(sptune
   mpi_run.cpp
 )
 # MPI first: sequential MUMPS (through SDPA) exports MPI_ stubs (ga/mpi_evaluator.hpp).
-target_link_libraries(sptune PRIVATE sptune_ga_mpi sptune_optim sptune_core sptune_ga_openmp CLI11::CLI11)
+target_link_libraries(sptune PRIVATE sptune_ga_mpi sptune_cli_input sptune_optim sptune_core sptune_ga_openmp CLI11::CLI11)
 sptune_warnings(sptune)
 install(TARGETS sptune RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

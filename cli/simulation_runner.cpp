@@ -9,21 +9,23 @@
 #include "lib/config/json_loader.hpp"
 #include "lib/config/json_saver.hpp"
 #include "lib/scenario/scenario_file.hpp"
+#include "optim/gains_file.hpp"
 
 namespace sptune::cli {
 
+ControllerSpec load_controller_document(const nlohmann::json& doc, const std::string& source, JsonPath& at) {
+  // A gains.json of sptune design carries its controller under "controller".
+  if (is_gains_document(doc)) {
+    at = JsonPath{source, "/controller"};
+    return load_gains(doc, source).controller;
+  }
+  at = JsonPath{source, ""};
+  return load_from_json<ControllerSpec>(doc, at);
+}
+
 ControllerSpec choose_controller(const ScenarioSpec& s, const std::string& source, const std::string& controller_file,
                                  JsonPath& at) {
-  if (!controller_file.empty()) {
-    const nlohmann::json doc = read_json_file(controller_file);
-    // A gains.json of sptune design carries its controller under "controller".
-    if (doc.is_object() && doc.contains("schema_version") && doc.contains("controller")) {
-      at = JsonPath{controller_file, "/controller"};
-      return load_from_json<ControllerSpec>(doc["controller"], at);
-    }
-    at = JsonPath{controller_file, ""};
-    return load_from_json<ControllerSpec>(doc, at);
-  }
+  if (!controller_file.empty()) return load_controller_document(read_json_file(controller_file), controller_file, at);
   if (!s.controller)
     throw InputError(JsonPath{source, ""}.where(), "the scenario has no \"controller\"; give one with --controller FILE");
   at = JsonPath{source, "/controller"};

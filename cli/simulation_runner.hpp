@@ -11,6 +11,10 @@
 
 namespace sptune::cli {
 
+// A controller file's document, or a gains.json of `sptune design` (its
+// controller); `at` is set to where the controller spec lies in `source`.
+ControllerSpec load_controller_document(const nlohmann::json& doc, const std::string& source, JsonPath& at);
+
 // --controller FILE if given, else the scenario's controller.
 ControllerSpec choose_controller(const ScenarioSpec& s, const std::string& source, const std::string& controller_file,
                                  JsonPath& controller_at);

@@ -142,14 +142,28 @@ void save_checkpoint(const std::string& path, const Checkpoint& c) {
 }
 
 Checkpoint load_checkpoint(const std::string& path) {
-  const Reader r(path);
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw CheckpointError(path, "cannot open the file");
   std::stringstream buffer;
   buffer << in.rdbuf();
+  return parse_checkpoint(buffer.str(), path);
+}
+
+Checkpoint parse_checkpoint(std::string_view text, const std::string& path) {
+  const Reader r(path);
+  // A checkpoint is four levels deep; anything much deeper is not one, and
+  // is refused while parsing, before anything recurses over it.
+  constexpr int max_depth = 64;
+  const json::parser_callback_t depth_check = [&](int depth, json::parse_event_t event, json&) {
+    if ((event == json::parse_event_t::object_start || event == json::parse_event_t::array_start) &&
+        depth >= max_depth)
+      throw CheckpointError(path, "not an sptune GA checkpoint (JSON nested deeper than " +
+                                      std::to_string(max_depth) + " levels)");
+    return true;
+  };
   json doc;
   try {
-    doc = json::parse(buffer.str());
+    doc = json::parse(text.begin(), text.end(), depth_check);
   } catch (const json::exception& e) {
     throw CheckpointError(path, std::string("truncated or not valid JSON: ") + e.what());
   }
@@ -178,6 +192,11 @@ Checkpoint load_checkpoint(const std::string& path) {
       r.fail(w + "/kind", e.what());
     }
     c.genes.push_back(g);
+  }
+  try {
+    validate_genes(c.genes);
+  } catch (const ConfigError& e) {
+    r.fail("/problem/genes", e.what());
   }
 
   const json& set = r.at(doc, "settings", "");
@@ -214,8 +233,19 @@ Checkpoint load_checkpoint(const std::string& path) {
   r.rows(r.at(pop, "constraints", "/state/population"), n, c.num_constraints, c.population.constraints,
          "/state/population/constraints");
   c.population.resize(n);
+  // Decisions are what the engine varies next: each must lie inside its gene
+  // (and on an integer for an integer gene), as the engine itself keeps them.
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = 0; k < c.genes.size(); ++k) {
+      const double x = c.population.decisions[i * c.genes.size() + k];
+      const Gene& g = c.genes[k];
+      if (!(x >= g.lower && x <= g.upper) || (g.kind == GeneKind::integer && x != std::round(x)))
+        r.fail("/state/population/decisions/" + std::to_string(i) + "/" + std::to_string(k),
+               "value " + format_number(x) + " is outside its gene [" + format_number(g.lower) + ", " +
+                   format_number(g.upper) + "] " + std::string(to_string(g.kind)));
+    }
   const json& hist = r.at(st, "history", "/state");
-  if (!hist.is_array() || hist.size() != c.generation + 1)
+  if (!hist.is_array() || hist.empty() || hist.size() - 1 != c.generation)
     r.fail("/state/history", "expected an array of generation + 1 = " + std::to_string(c.generation + 1) + " records");
   for (std::size_t i = 0; i < hist.size(); ++i) {
     const std::string w = "/state/history/" + std::to_string(i);

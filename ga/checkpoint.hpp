@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "ga/checkpoint_error.hpp"
@@ -57,6 +58,8 @@ void save_checkpoint(const std::string& path, const Checkpoint& checkpoint);
 // Throws CheckpointError for a missing, unreadable, truncated, foreign or
 // unsupported file, naming the JSON field at fault.
 Checkpoint load_checkpoint(const std::string& path);
+// The same for a checkpoint's text; `path` names it in the errors.
+Checkpoint parse_checkpoint(std::string_view text, const std::string& path);
 // Throws CheckpointError (on options.resume_from) naming the first field where
 // the checkpoint and this problem/options differ (problem name, dimensions,
 // genes, operator settings, seed, ...).

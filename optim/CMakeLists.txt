@@ -10,6 +10,7 @@ add_library(sptune_optim
   refinement.cpp
   design_run.cpp
   design_report.cpp
+  gains_file.cpp
   lqr.cpp
   lmi/affine_matrix.cpp
   lmi/lmi_problem.cpp

@@ -8,8 +8,17 @@
 namespace sptune {
 
 nlohmann::json parse_json_text(std::string_view text, const std::string& source) {
+  // The parser itself keeps its own stack; the depth is checked as it goes so
+  // that a hostile document is refused before anything recurses over it.
+  using Event = nlohmann::json::parse_event_t;
+  const nlohmann::json::parser_callback_t depth_check = [&](int depth, Event event, nlohmann::json&) {
+    // `depth` of a container's start is the number of containers around it.
+    if ((event == Event::object_start || event == Event::array_start) && depth >= kMaxJsonDepth)
+      throw InputError(source, "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+    return true;
+  };
   try {
-    return nlohmann::json::parse(text.begin(), text.end());
+    return nlohmann::json::parse(text.begin(), text.end(), depth_check);
   } catch (const nlohmann::json::parse_error& e) {
     // Turn nlohmann's byte offset into line:column for the user.
     std::size_t line = 1, col = 1;

@@ -113,11 +113,15 @@ VerificationResult run_verification(const VerificationProblem& problem, const Ve
     r.worst_reason = "no sample failed: the largest " + labels[0];
   }
 
-  if (o.sensitivity) {
-    r.step = problem.uncertainty().sensitivity_step;
-    const auto gains = sensitivity_gains(problem.scenario(), problem.controller());
-    // One batch: the nominal controller, then each gain scaled down and up,
-    // on the unperturbed cases with the verification seed.
+  {
+    // One batch: the nominal controller (the "nominal" column, always), then
+    // for the sensitivity each gain scaled down and up, on the unperturbed
+    // cases with the verification seed.
+    std::vector<std::string> gains;
+    if (o.sensitivity) {
+      r.step = problem.uncertainty().sensitivity_step;
+      gains = sensitivity_gains(problem.scenario(), problem.controller());
+    }
     std::vector<ControllerSpec> controllers{problem.controller()};
     for (const std::string& g : gains)
       for (double f : {1.0 - r.step, 1.0 + r.step}) {

@@ -175,6 +175,48 @@ TEST_F(CliTest, ModelRejectsBadRequests) {
   EXPECT_NE(r.err.find("not reachable"), std::string::npos) << r.err;
 }
 
+TEST_F(CliTest, HugeOrDeepRequestsAreBadInputNotAnswers) {
+  // Forces of 1e308 N overflow the accelerations: once printed as nulls with exit 0.
+  CommandResult r = run_sptune("model", R"({"pose":[0,0,1.6,0,0,0],"forces":[1e308,1e308,1e308,1e308,1e308,1e308]})");
+  EXPECT_EQ(r.exit_status, 2) << r.out;
+  EXPECT_NE(r.err.find("not finite"), std::string::npos) << r.err;
+  // A tolerance so loose that the start pose itself would pass: once "converged" at any lengths.
+  r = run_sptune("fk", R"({"lengths":[1.7,1.8,1.75,1.72,1.78,1.9],"tolerance":1e308})");
+  EXPECT_EQ(r.exit_status, 2) << r.out;
+  EXPECT_NE(r.err.find("<stdin>: /tolerance"), std::string::npos) << r.err;
+  // 10^6 nested arrays once overflowed the stack (SIGSEGV) where the document was copied.
+  const std::string deep = std::string(1000000, '[') + std::string(1000000, ']');
+  for (const char* command : {"model", "fk"}) {
+    r = run_sptune(command, "{\"pose\": " + deep + "}");
+    EXPECT_EQ(r.exit_status, 2) << command;
+    EXPECT_NE(r.err.find("<stdin>: JSON nested deeper than 256 levels"), std::string::npos) << r.err;
+  }
+  r = run_sptune("validate " + write("deep.json", "{\"description\": " + deep + "}"));
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.err.find("deep.json: JSON nested deeper than 256 levels"), std::string::npos) << r.err;
+}
+
+TEST_F(CliTest, ExportRefusesWronglyTypedGainsAsBadInput) {
+  // Each once ended in "internal error", exit 1.
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {R"({"schema_version": "1", "controller": {"type": "task_ismc"}})", "/schema_version"},
+      {R"({"schema_version": 1, "controller": [1, 2]})", "/controller"},
+      {R"({"schema_version": 1, "controller": {"type": 7}})", "/controller/type"},
+      {R"({"schema_version": 1, "controller": {"type": "task_ismc", "params": 3}})", "/controller/params"},
+      {R"({"schema_version": 1, "controller": {"type": "task_ismc"}, "seed": "one"})", "/seed"},
+      {R"({"schema_version": 1, "controller": {"type": "task_ismc"}, "scenario": 5})", "/scenario"},
+  };
+  for (const auto& [text, where] : cases) {
+    const std::string path = write("gains.json", text);
+    for (const char* format : {"json", "header"}) {
+      const CommandResult r = run_sptune("export " + path + " --format " + format);
+      EXPECT_EQ(r.exit_status, 2) << text << "\n" << r.err;
+      EXPECT_NE(r.err.find(path + ": " + where), std::string::npos) << text << "\n" << r.err;
+      EXPECT_TRUE(r.out.empty()) << r.out;
+    }
+  }
+}
+
 TEST_F(CliTest, ModelPrintsDynamicsAndStaticForcesHold) {
   const std::string state = R"("pose":[0.02,-0.01,1.65,0.05,-0.03,0.02],"rate":[0.1,0,-0.05,0.2,0,0.1])";
   const CommandResult r = run_sptune("model", "{" + state + "}");

@@ -114,3 +114,26 @@ TEST(JsonFields, CommittedSchemaIsUpToDate) {
 
 }  // namespace
 }  // namespace sptune
+
+namespace sptune {
+namespace {
+
+TEST(JsonFile, DeepNestingIsRefusedWhileParsingNamingTheLimit) {
+  // 10^6 levels once overflowed the stack where the document was copied;
+  // now the parser refuses it at the limit, and documents below it still load.
+  const std::string deep = "{\"a\": " + std::string(1000000, '[') + std::string(1000000, ']') + "}";
+  try {
+    (void)parse_json_text(deep, "deep.json");
+    FAIL() << "a document nested a million levels deep was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("deep.json: JSON nested deeper than 256 levels"), std::string::npos) << e.what();
+  }
+  const std::string ok = std::string(kMaxJsonDepth, '[') + std::string(kMaxJsonDepth, ']');
+  const nlohmann::json doc = parse_json_text(ok, "ok.json");
+  const nlohmann::json copy = doc;  // copies recurse: fine at this depth
+  EXPECT_EQ(copy, doc);
+  EXPECT_THROW((void)parse_json_text("[" + ok + "]", "over.json"), InputError);
+}
+
+}  // namespace
+}  // namespace sptune

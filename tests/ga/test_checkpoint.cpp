@@ -3,6 +3,7 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 #include <string>
@@ -152,6 +153,26 @@ TEST_F(GaCheckpoint, CorruptFilesAreRejectedWithTheReason) {
   doc = nlohmann::json::parse(std::ifstream(path("good.json")));
   doc["state"]["rng"] = "xoshiro256** 12";
   EXPECT_NE(write(doc.dump()).find("/state/rng"), std::string::npos);
+
+  // Decisions are checked against their genes (here [0, 1]), and so are the genes themselves.
+  doc = nlohmann::json::parse(std::ifstream(path("good.json")));
+  doc["state"]["population"]["decisions"][2][1] = 1e308;
+  EXPECT_NE(write(doc.dump()).find("/state/population/decisions/2/1: value 1e+308 is outside its gene [0, 1]"),
+            std::string::npos);
+  doc = nlohmann::json::parse(std::ifstream(path("good.json")));
+  doc["state"]["population"]["decisions"][0][0] = "nan";
+  EXPECT_NE(write(doc.dump()).find("/state/population/decisions/0/0"), std::string::npos);
+  doc = nlohmann::json::parse(std::ifstream(path("good.json")));
+  doc["problem"]["genes"][0]["lower"] = 2.0;
+  EXPECT_NE(write(doc.dump()).find("/problem/genes"), std::string::npos);
+  // A generation count that wraps the history check around.
+  doc = nlohmann::json::parse(std::ifstream(path("good.json")));
+  doc["state"]["generation"] = std::numeric_limits<std::uint64_t>::max();
+  doc["state"]["history"] = nlohmann::json::array();
+  EXPECT_NE(write(doc.dump()).find("/state/history"), std::string::npos);
+  // Deep nesting is refused while parsing, before anything recurses over it.
+  EXPECT_NE(write(std::string(300000, '[') + std::string(300000, ']')).find("nested deeper than 64 levels"),
+            std::string::npos);
 
   o.resume_from = path("does_not_exist.json");
   EXPECT_NE(error_of(problem, o).find("cannot open"), std::string::npos);

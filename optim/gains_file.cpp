@@ -1,0 +1,44 @@
+#include "optim/gains_file.hpp"
+
+#include "lib/config/input_error.hpp"
+#include "lib/config/json_loader.hpp"
+#include "optim/design_report.hpp"
+
+namespace sptune {
+namespace {
+
+std::string optional_text(const nlohmann::json& doc, const char* key, const std::string& source) {
+  const auto it = doc.find(key);
+  if (it == doc.end()) return "";
+  if (!it->is_string()) throw InputError(JsonPath{source, std::string("/") + key}.where(), "expected a string");
+  return it->get<std::string>();
+}
+
+}  // namespace
+
+bool is_gains_document(const nlohmann::json& doc) {
+  return doc.is_object() && doc.contains("schema_version") && doc.contains("controller");
+}
+
+GainsFile load_gains(const nlohmann::json& doc, const std::string& source) {
+  const std::string what =
+      "not an sptune gains file (schema_version " + std::to_string(kGainsSchemaVersion) + " with a controller)";
+  if (!is_gains_document(doc)) throw InputError(source, what);
+  const nlohmann::json& version = doc["schema_version"];
+  if (!version.is_number_integer() || version.get<long long>() != kGainsSchemaVersion)
+    throw InputError(JsonPath{source, "/schema_version"}.where(),
+                     (version.is_number_integer() ? "version " + version.dump()
+                                                  : std::string("a version of type ") + version.type_name()) +
+                         " is not supported: " + what);
+  GainsFile g;
+  g.controller = load_from_json<ControllerSpec>(doc["controller"], JsonPath{source, "/controller"});
+  g.scenario = optional_text(doc, "scenario", source);
+  g.scenario_hash = optional_text(doc, "scenario_hash", source);
+  if (const auto it = doc.find("seed"); it != doc.end()) {
+    if (!it->is_number_unsigned()) throw InputError(JsonPath{source, "/seed"}.where(), "expected a non-negative integer");
+    g.seed = it->get<std::uint64_t>();
+  }
+  return g;
+}
+
+}  // namespace sptune
