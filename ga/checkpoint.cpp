@@ -129,16 +129,28 @@ void save_checkpoint(const std::string& path, const Checkpoint& c) {
           {"constraints", rows(p.constraints, p.num_constraints, p.size())}}},
         {"history", history}}}};
 
+  // The previous checkpoint is replaced only by a whole new one: a write that
+  // fails (disk full, file-size limit) removes the temporary and leaves it.
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp, std::ios::trunc);
+    if (!out) throw CheckpointError(path, "cannot write " + tmp + " (is the folder writable?)");
     out << doc.dump(1) << '\n';
     out.flush();
-    if (!out) throw ConfigError("checkpoint_path '" + path + "': cannot write " + tmp);
+    if (!out) {
+      out.close();
+      std::error_code ignored;
+      std::filesystem::remove(tmp, ignored);
+      throw CheckpointError(path, "writing the checkpoint failed (disk full?); the previous checkpoint is intact");
+    }
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
-  if (ec) throw ConfigError("checkpoint_path '" + path + "': cannot rename " + tmp + ": " + ec.message());
+  if (ec) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    throw CheckpointError(path, "cannot rename " + tmp + " over it: " + ec.message());
+  }
 }
 
 Checkpoint load_checkpoint(const std::string& path) {

@@ -53,7 +53,8 @@ struct Checkpoint {
   std::vector<GenerationRecord> history;
 };
 
-// Throws ConfigError when the file cannot be written.
+// Throws CheckpointError (a ConfigError) when the file cannot be written;
+// the file at `path` is then what it was before.
 void save_checkpoint(const std::string& path, const Checkpoint& checkpoint);
 // Throws CheckpointError for a missing, unreadable, truncated, foreign or
 // unsupported file, naming the JSON field at fault.

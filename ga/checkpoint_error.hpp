@@ -1,6 +1,7 @@
 #pragma once
-// A checkpoint that cannot be resumed from: unreadable, truncated, not a
-// checkpoint, another format version, or written by another run. It is a
+// A checkpoint that cannot be resumed from (unreadable, truncated, not a
+// checkpoint, another format version, or written by another run) or cannot
+// be written (the disk refused it). It is a
 // ConfigError that keeps the file apart from the reason, so a layer above ga/
 // (which may not see sptune::InputError) can report it as bad input naming
 // the file.

@@ -59,7 +59,7 @@ DesignResult run_design(const DesignProblem& problem, const DesignRunOptions& o)
   ga::OpenMpEvaluator openmp(o.threads);
   try {
     out.ga = ga::run_nsga2(problem, o.evaluator ? *o.evaluator : openmp, opt);
-  } catch (const ga::CheckpointError& e) {  // the user's --resume file: bad input, not a crash
+  } catch (const ga::CheckpointError& e) {  // the --resume file, or a checkpoint the disk refused: exit 2
     throw InputError(e.file(), e.reason());
   }
 

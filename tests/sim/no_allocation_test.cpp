@@ -1,5 +1,6 @@
-// The per-sample calls of the metrics, the trace recorder, the leg sensor and
-// a controller must not touch the heap (STYLE §2): this binary counts every
+// The sample loop, and the per-sample calls of the metrics, the trace recorder,
+// the leg sensor and the controllers, must not touch the heap (STYLE §2):
+// this binary counts every
 // operator new, and (outside sanitizer builds, whose runtime owns malloc)
 // every malloc, through which Eigen's dynamic-size storage is allocated.
 #include <gtest/gtest.h>
@@ -12,6 +13,8 @@
 #include <Eigen/Core>
 
 #include "lib/control/controller_registry.hpp"
+#include "lib/scenario/prepared_scenario.hpp"
+#include "lib/sim/closed_loop.hpp"
 #include "lib/model/leg_kinematics.hpp"
 #include "lib/model/platform.hpp"
 #include "lib/scenario/scenario_file.hpp"
@@ -27,7 +30,16 @@ namespace {
 std::atomic<long> g_allocations{0};
 }  // namespace
 
+// GCC says so with a macro, clang with a feature test.
 #if defined(__SANITIZE_ADDRESS__)
+#define SPTUNE_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define SPTUNE_ASAN 1
+#endif
+#endif
+
+#if defined(SPTUNE_ASAN)
 void* operator new(std::size_t n) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
   if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
@@ -59,7 +71,7 @@ TEST(NoAllocation, TheCounterSeesEigenAndNew) {
   const long before = g_allocations.load();
   Eigen::VectorXd v = Eigen::VectorXd::Zero(8);
   keep_alive(v.data());
-#if !defined(__SANITIZE_ADDRESS__)
+#if !defined(SPTUNE_ASAN)
   EXPECT_EQ(g_allocations.load() - before, 1);
 #endif
   auto p = std::make_unique<int>(3);
@@ -221,6 +233,50 @@ TEST(NoAllocation, NetworkEstimatesInTheSampleLoop) {
     }
     EXPECT_EQ(g_allocations.load() - before, 0) << mode;
   }
+}
+
+TEST(NoAllocation, TheSampleLoopAllocatesNothingPerSample) {
+  // A whole closed-loop run allocates only in its setup (the controller's
+  // reset, the metrics' buffers, the trace's reserve): a run ten times longer
+  // makes exactly as many allocations, for each integrator, with a trace and
+  // without, with a one-sample computation delay and without.
+  const ScenarioSpec spec = embedded_scenario("simulate");  // thesis/ch5_fast_loaded: ISMC, 200 kg, disturbance
+  const PreparedScenario prepared = prepare_scenario(spec, "simulate");
+  ASSERT_FALSE(prepared.cases.empty());
+  ASSERT_TRUE(spec.controller.has_value());
+  ClosedLoopSimulator sim;
+  for (const char* method : {"rk4", "cvode_adams", "cvode_bdf"})
+    for (const int delay : {0, 1})
+      for (const bool traced : {false, true}) {
+        auto allocations_of_run = [&](double horizon) {
+          SimulationSetup setup = prepared.cases.front().setup(prepared.nominal);
+          setup.options.integrator.method = method;
+          setup.options.computation_delay = delay;
+          setup.options.sample_period = 1e-3;
+          setup.options.horizon = horizon;
+          auto controller = make_controller(*spec.controller, prepared.nominal, JsonPath{"simulate", "/controller"});
+          TraceRecorder trace({.decimation = 10});
+          const long before = g_allocations.load();
+          const SimSummary r = sim.run(setup, *controller, 7, traced ? &trace : nullptr);
+          const long count = g_allocations.load() - before;
+          EXPECT_TRUE(r.ok()) << method << ": " << r.reason;
+          EXPECT_EQ(r.samples, std::lround(horizon / setup.options.sample_period)) << method;
+          return count;
+        };
+        (void)allocations_of_run(0.05);  // the simulator makes its integrator once per method
+        const long short_run = allocations_of_run(0.1), long_run = allocations_of_run(1.0);
+        const std::string what = std::string(method) + ", delay " + std::to_string(delay) + (traced ? ", traced" : "") +
+                                 ": 900 more samples made " + std::to_string(long_run - short_run) + " more allocations";
+        if (std::string(method) == "cvode_bdf") {
+          // SUNDIALS 6 clones BDF's saved Jacobian (a dense SUNMatrix: 4 mallocs) in
+          // cvLsInitialize, which the first CVode call after each CVodeReInit runs;
+          // sptune restarts CVODE every sample, where the held force jumps. Bounded
+          // here so nothing else joins it (docs/reliability.md).
+          EXPECT_LE(long_run - short_run, 4 * 900) << what;
+        } else {
+          EXPECT_EQ(long_run, short_run) << what;
+        }
+      }
 }
 
 }  // namespace
