@@ -219,7 +219,9 @@ TEST_F(GaCheckpoint, MismatchedProblemOrSettingsAreRejectedNamingTheField) {
 TEST_F(GaCheckpoint, UnwritablePathIsAConfigError) {
   auto o = options(1);
   o.checkpoint_path = path("no/such/dir/c.json");
-  EXPECT_NE(error_of(Zdt(1, 5), o).find("checkpoint_path"), std::string::npos);
+  const std::string e = error_of(Zdt(1, 5), o);
+  EXPECT_NE(e.find(path("no/such/dir/c.json")), std::string::npos) << e;
+  EXPECT_NE(e.find("cannot write"), std::string::npos) << e;
 }
 
 }  // namespace
