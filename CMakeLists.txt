@@ -15,6 +15,7 @@ option(SPTUNE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SPTUNE_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(SPTUNE_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(SPTUNE_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang only)" OFF)
+option(SPTUNE_SANITIZE_THREAD "Build with ThreadSanitizer (clang and libomp; the OpenMP evaluator's tests)" OFF)
 
 include(GNUInstallDirs)
 include(cmake/Warnings.cmake)
@@ -40,6 +41,15 @@ add_compile_definitions(EIGEN_DONT_PARALLELIZE)
 if(SPTUNE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(SPTUNE_SANITIZE_THREAD)
+  if(SPTUNE_SANITIZE OR NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SPTUNE_SANITIZE_THREAD needs clang (whose libomp TSan understands through Archer) "
+                        "and cannot be combined with SPTUNE_SANITIZE")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 if(SPTUNE_FUZZ)

@@ -11,6 +11,7 @@ add_library(sptune_optim
   design_run.cpp
   design_report.cpp
   gains_file.cpp
+  simulation_batch.cpp
   lqr.cpp
   lmi/affine_matrix.cpp
   lmi/lmi_problem.cpp
@@ -20,11 +21,31 @@ add_library(sptune_optim
   siso/siso_design_problems.cpp
   siso/lmi_comparison.cpp
   siso/lmi_comparison_files.cpp
+  verify/distribution.cpp
+  verify/uncertain_parameter.cpp
+  verify/uncertainty_spec.cpp
+  verify/clopper_pearson.cpp
+  verify/sample_statistics.cpp
+  verify/verification_problem.cpp
+  verify/verification_run.cpp
+  verify/verification_report.cpp
+)
+add_library(sptune::optim ALIAS sptune_optim)
+find_package(Boost 1.74 REQUIRED)  # header-only Boost.Math: beta and normal quantiles
+set_target_properties(sptune_optim PROPERTIES EXPORT_NAME optim)
+target_link_libraries(sptune_optim PUBLIC sptune_core sptune_ga sptune_ga_openmp PRIVATE Boost::headers NLopt::nlopt SLICOT::slicot SDPA::sdpa OpenMP::OpenMP_CXX)
+sptune_warnings(sptune_optim)
+install(TARGETS sptune_optim EXPORT sptuneTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+
+# sptune_studies: the thesis studies of `sptune reproduce` (optim/studies/),
+# apart so that what needs only the design and verification problems (the
+# fuzz harnesses) does not build them.
+add_library(sptune_studies
   studies/study_context.cpp
   studies/study_record.cpp
   studies/study_plot.cpp
   studies/thesis_presets.cpp
-  studies/simulation_batch.cpp
   studies/controller_comparison.cpp
   studies/percent_error_table.cpp
   studies/reproduction_report.cpp
@@ -42,19 +63,10 @@ add_library(sptune_optim
   studies/ch3_fk_study.cpp
   studies/fk_test_paths.cpp
   studies/study_design.cpp
-  verify/distribution.cpp
-  verify/uncertain_parameter.cpp
-  verify/uncertainty_spec.cpp
-  verify/clopper_pearson.cpp
-  verify/sample_statistics.cpp
-  verify/verification_problem.cpp
-  verify/verification_run.cpp
-  verify/verification_report.cpp
 )
-add_library(sptune::optim ALIAS sptune_optim)
-find_package(Boost 1.74 REQUIRED)  # header-only Boost.Math: beta and normal quantiles
-set_target_properties(sptune_optim PROPERTIES EXPORT_NAME optim)
-target_link_libraries(sptune_optim PUBLIC sptune_core sptune_ga sptune_ga_openmp PRIVATE Boost::headers NLopt::nlopt SLICOT::slicot SDPA::sdpa OpenMP::OpenMP_CXX)
-sptune_warnings(sptune_optim)
-install(TARGETS sptune_optim EXPORT sptuneTargets
+add_library(sptune::studies ALIAS sptune_studies)
+set_target_properties(sptune_studies PROPERTIES EXPORT_NAME studies)
+target_link_libraries(sptune_studies PUBLIC sptune_optim PRIVATE OpenMP::OpenMP_CXX)
+sptune_warnings(sptune_studies)
+install(TARGETS sptune_studies EXPORT sptuneTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -8,6 +8,8 @@
 #include <sstream>
 #include <vector>
 
+#include <fl/Headers.h>
+
 #include "lib/config/input_error.hpp"
 
 namespace sptune {
@@ -90,6 +92,23 @@ std::string unquote(std::string_view v) {
   return std::string(v);
 }
 
+// fuzzylite's own translation of the [System] method names (MATLAB's or its
+// class names). Its importer builds the norms before it meets an unknown one
+// and then throws without freeing them, so the names are checked first.
+class FisMethodNames : public fl::FisImporter {
+ public:
+  // "" when `value` names a method fuzzylite has; else what is wrong.
+  std::string problem(const std::string& key, const std::string& value) const {
+    if (value.empty()) return "";
+    fl::FactoryManager& f = *fl::FactoryManager::instance();
+    bool known = true;
+    if (key == "AndMethod" || key == "ImpMethod") known = f.tnorm()->hasConstructor(translateTNorm(value));
+    else if (key == "OrMethod" || key == "AggMethod") known = f.snorm()->hasConstructor(translateSNorm(value));
+    else if (key == "DefuzzMethod") known = f.defuzzifier()->hasConstructor(translateDefuzzifier(value));
+    return known ? "" : "unknown " + key + " '" + value + "'";
+  }
+};
+
 }  // namespace
 
 std::size_t line_containing(std::string_view text, std::string_view needle) {
@@ -140,6 +159,9 @@ void check_fis_text(std::string_view text, const std::string& origin) {
     const std::string_view value = trim(l.substr(eq + 1));
     if (section.empty()) fail(origin, line.number, "\"" + key + "\" before the first section ([System] expected)");
     if (section == "System") {
+      if (const std::string wrong = FisMethodNames().problem(key, unquote(value)); !wrong.empty())
+        fail(origin, line.number, wrong + " (MATLAB's names: min, prod, max, probor, sum, centroid, bisector, mom, lom, "
+                                          "som, wtaver, wtsum)");
       if (key == "NumInputs" || key == "NumOutputs") {
         int v = 0;
         if (!parse_count(std::string(value), 1, kMaxCount, v))
@@ -242,6 +264,36 @@ const std::map<std::string, int>& fll_term_types() {
 
 }  // namespace
 
+namespace {
+
+// The norms, activation and defuzzifier an FLL file names, checked against
+// fuzzylite's factories: its importer, like the .fis one, leaks what it built
+// when a later name or parameter is wrong. "" when fine.
+std::string fll_method_problem(const std::string& key, const std::string& value) {
+  fl::FactoryManager& f = *fl::FactoryManager::instance();
+  const auto w = words(value);
+  if (w.empty() || w[0] == "none") return "";
+  bool known = true;
+  if (key == "conjunction" || key == "implication") known = f.tnorm()->hasConstructor(w[0]);
+  else if (key == "disjunction" || key == "aggregation") known = f.snorm()->hasConstructor(w[0]);
+  else if (key == "activation") known = f.activation()->hasConstructor(w[0]);
+  else if (key == "defuzzifier") known = f.defuzzifier()->hasConstructor(w[0]);
+  else return "";
+  if (!known) return "unknown " + key + " \"" + w[0] + "\"";
+  const bool norm = key != "activation" && key != "defuzzifier";
+  double v = 0;
+  if (norm && w.size() > 1) return key + " takes a name only, got \"" + value + "\"";
+  if (key == "defuzzifier" && w.size() > 1 &&
+      (w.size() > 2 || !(parse_number(w[1], v) || w[1] == "Automatic" || w[1] == "TakagiSugeno" || w[1] == "Tsukamoto")))
+    return "defuzzifier takes a name and a resolution or a type, got \"" + value + "\"";
+  if (key == "activation")
+    for (std::size_t i = 1; i < w.size(); ++i)
+      if (!parse_number(w[i], v)) return "parameter \"" + w[i] + "\" of the activation is not a number";
+  return "";
+}
+
+}  // namespace
+
 void check_fll_text(std::string_view text, const std::string& origin) {
   struct Variable {
     bool input = true;
@@ -260,6 +312,7 @@ void check_fll_text(std::string_view text, const std::string& origin) {
       fail(origin, line.number, "expected \"key: value\", got \"" + std::string(l) + "\"");
     const std::string key(trim(l.substr(0, colon)));
     const std::string value(trim(l.substr(colon + 1)));
+    if (const std::string wrong = fll_method_problem(key, value); !wrong.empty()) fail(origin, line.number, wrong);
     if (key == "Engine") {
       seen_engine = true;
     } else if (key == "InputVariable" || key == "OutputVariable") {

@@ -18,7 +18,7 @@
 #include "lib/nn/network_forward_kinematics.hpp"
 #include "optim/studies/figure_format.hpp"
 #include "optim/studies/fk_test_paths.hpp"
-#include "optim/studies/simulation_batch.hpp"
+#include "optim/simulation_batch.hpp"
 #include "optim/studies/study_plot.hpp"
 #include "optim/studies/study_registry.hpp"
 #include "optim/studies/thesis_presets.hpp"

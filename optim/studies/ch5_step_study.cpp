@@ -8,7 +8,7 @@
 
 #include "lib/config/json_saver.hpp"
 #include "optim/studies/figure_format.hpp"
-#include "optim/studies/simulation_batch.hpp"
+#include "optim/simulation_batch.hpp"
 #include "optim/studies/study_plot.hpp"
 #include "optim/studies/study_registry.hpp"
 #include "optim/studies/thesis_presets.hpp"

@@ -15,7 +15,7 @@
 #include "optim/design_run.hpp"
 #include "optim/studies/controller_comparison.hpp"
 #include "optim/studies/figure_format.hpp"
-#include "optim/studies/simulation_batch.hpp"
+#include "optim/simulation_batch.hpp"
 #include "optim/studies/study_design.hpp"
 #include "optim/studies/study_plot.hpp"
 #include "optim/studies/study_registry.hpp"

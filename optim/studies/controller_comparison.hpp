@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "lib/scenario/prepared_scenario.hpp"
-#include "optim/studies/simulation_batch.hpp"
+#include "optim/simulation_batch.hpp"
 #include "optim/studies/study.hpp"
 
 namespace sptune {

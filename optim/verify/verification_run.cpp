@@ -7,7 +7,7 @@
 
 #include "ga/openmp_evaluator.hpp"
 #include "lib/config/number_text.hpp"
-#include "optim/studies/simulation_batch.hpp"
+#include "optim/simulation_batch.hpp"
 #include "optim/objective_catalogue.hpp"
 #include "optim/verify/clopper_pearson.hpp"
 

@@ -159,6 +159,32 @@ TEST(FuzzyEdgeCases, FisCountsAndSectionsAreChecked) {
   EXPECT_NE(refusal(edited(fis, "[Output1]", "[Input1]"), FuzzyFormat::fis).find("appears twice"), std::string::npos);
 }
 
+TEST(FuzzyEdgeCases, UnknownMethodNamesAreRefusedBeforeFuzzyliteBuildsAnything) {
+  // fuzzylite's importers leak the norms they built when a later method name
+  // or parameter is wrong (found by tests/fuzz, corpus regression-fis-*,
+  // regression-fll-*): these are refused first, naming the line. The ASan
+  // suite's leak check fails this test if any reaches fuzzylite again.
+  const std::string fis = shipped("ch7_fsmc_switching.fis");
+  EXPECT_NE(refusal(edited(fis, "AggMethod='max'", "AggMethod='nope'"), FuzzyFormat::fis).find("unknown AggMethod 'nope'"),
+            std::string::npos);
+  EXPECT_NE(refusal(edited(fis, "ImpMethod='min'", "ImpMethod='max'"), FuzzyFormat::fis).find("unknown ImpMethod"),
+            std::string::npos);
+  EXPECT_NE(refusal(edited(fis, "DefuzzMethod='centroid'", "DefuzzMethod='middle'"), FuzzyFormat::fis)
+                .find("unknown DefuzzMethod"),
+            std::string::npos);
+  EXPECT_EQ(refusal(edited(fis, "AndMethod='min'", "AndMethod='prod'"), FuzzyFormat::fis), "");
+  const std::string fll = kOneInFll;
+  EXPECT_NE(refusal(edited(fll, "Centroid 100", "Centroid 10conjunction1"), FuzzyFormat::fll)
+                .find("defuzzifier takes a name and a resolution or a type"),
+            std::string::npos);
+  EXPECT_NE(refusal(edited(fll, "conjunction: Minimum", "conjunction: Minimal"), FuzzyFormat::fll)
+                .find("unknown conjunction \"Minimal\""),
+            std::string::npos);
+  EXPECT_NE(refusal(edited(fll, "conjunction: Minimum", "conjunction: Minimum 3"), FuzzyFormat::fll)
+                .find("takes a name only"),
+            std::string::npos);
+}
+
 TEST(FuzzyEdgeCases, VariablesOfOneNameAreRefused) {
   // Found by fuzzing: an input and an output both named U made the rules
   // ambiguous, and the evaluator and fuzzylite read them differently.

@@ -7,7 +7,16 @@ sptune_add_test(ga_tests
   LIBS sptune_ga nlohmann_json::nlohmann_json)
 target_compile_definitions(ga_tests PRIVATE SPTUNE_GA_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../ga")
 
-sptune_add_test(ga_openmp_tests SOURCES test_determinism.cpp LIBS sptune_ga_openmp)
+# Also the ThreadSanitizer suite (preset tsan, label "tsan"): the evaluator's
+# workers on shared problems, and a canary that must be caught racing.
+sptune_add_test(ga_openmp_tests SOURCES test_determinism.cpp LIBS sptune_ga_openmp LABELS tsan)
+if(SPTUNE_SANITIZE_THREAD)
+  add_executable(tsan_canary tsan_canary.cpp)
+  target_link_libraries(tsan_canary PRIVATE OpenMP::OpenMP_CXX)
+  add_test(NAME GaTsan.CanaryRaceIsReported COMMAND tsan_canary)
+  set_tests_properties(GaTsan.CanaryRaceIsReported PROPERTIES LABELS tsan
+                       PASS_REGULAR_EXPRESSION "WARNING: ThreadSanitizer: data race")
+endif()
 
 # `sptune ga-bench`: one JSON line on success, exit status 2 on bad input.
 if(TARGET sptune)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs a copy of tools/quickstart with cmake, ctest, dpkg-query and the sptune
 # binary replaced by recorders: `run` must build only the CLI target (tests and
-# benchmarks cost minutes the main job does not need), `test` must build all.
+# benchmarks cost minutes the main job does not need), `test` must build all and
+# run every suite (release, debug, fuzz, tsan).
 # Usage: quickstart_targets_test.sh SOURCE_DIR
 set -euo pipefail
 source_dir="$1"
@@ -30,7 +31,13 @@ grep -q '^sptune design' "$log" || fail "run: sptune design was not started"
 : > "$log"
 PATH="$work/bin:$PATH" bash "$work/repo/tools/quickstart" test > /dev/null
 builds="$(grep '^cmake --build' "$log" || true)"
-[[ "$(grep -c -- '--preset release' <<< "$builds")" -ge 1 && "$(grep -c -- '--preset debug' <<< "$builds")" -ge 1 ]] ||
-  fail "test: expected a release and a debug build"
+for preset in release debug fuzz tsan; do
+  grep -q -- "--preset $preset\b" <<< "$builds" || fail "test: no $preset build"
+done
+# Release and debug build every target; the fuzz and tsan presets name their own.
 if grep -q -- '--target' <<< "$builds"; then fail "test: must build every target"; fi
+tests="$(grep '^ctest' "$log" || true)"
+for preset in release debug fuzz tsan; do
+  grep -q -- "--preset $preset\b" <<< "$tests" || fail "test: ctest --preset $preset did not run"
+done
 echo "quickstart targets ok"

@@ -1,4 +1,4 @@
-#include "optim/studies/simulation_batch.hpp"
+#include "optim/simulation_batch.hpp"
 
 #include <omp.h>
 

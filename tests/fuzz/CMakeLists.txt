@@ -1,0 +1,41 @@
+# libFuzzer harnesses, one per loader (tests/fuzz/README.md). Each is two
+# ctest tests, labelled "fuzz": the committed corpus replayed input by input,
+# and a short fuzzing run from it (SPTUNE_FUZZ_SECONDS, default 20 s) whose
+# new inputs go to the build tree, never to the committed corpus.
+set(SPTUNE_FUZZ_SECONDS 20 CACHE STRING "Seconds each harness fuzzes in its ctest run")
+set(SPTUNE_FUZZ_CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
+
+# name: harness file <name>_fuzzer.cpp, corpus/<name>/; JSON harnesses use json.dict.
+function(sptune_fuzzer name)
+  cmake_parse_arguments(ARG "JSON" "" "LIBS" ${ARGN})
+  add_executable(fuzz_${name} ${name}_fuzzer.cpp)
+  target_link_libraries(fuzz_${name} PRIVATE ${ARG_LIBS})
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  sptune_warnings(fuzz_${name})
+  set(corpus ${SPTUNE_FUZZ_CORPUS}/${name})
+  file(GLOB seeds CONFIGURE_DEPENDS ${corpus}/*)
+  list(SORT seeds)
+  set(scratch ${CMAKE_CURRENT_BINARY_DIR}/new-corpus/${name})
+  file(MAKE_DIRECTORY ${scratch})
+  set(options -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024)
+  if(ARG_JSON)
+    list(APPEND options -dict=${CMAKE_CURRENT_SOURCE_DIR}/json.dict)
+  endif()
+  # Scenarios name their fuzzy systems relative to themselves: run where the thesis presets lie.
+  set(where ${PROJECT_SOURCE_DIR}/scenarios/thesis)
+  add_test(NAME fuzz.${name}.corpus COMMAND fuzz_${name} ${options} ${seeds} WORKING_DIRECTORY ${where})
+  add_test(NAME fuzz.${name}.run
+           COMMAND fuzz_${name} ${options} -max_total_time=${SPTUNE_FUZZ_SECONDS} -seed=1 -print_final_stats=1
+                   -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/crash-${name}- ${scratch} ${corpus}
+           WORKING_DIRECTORY ${where})
+  set_tests_properties(fuzz.${name}.corpus fuzz.${name}.run PROPERTIES LABELS fuzz TIMEOUT 300)
+endfunction()
+
+sptune_fuzzer(scenario JSON LIBS sptune_cli_input sptune_optim sptune_core)
+sptune_fuzzer(controller JSON LIBS sptune_cli_input sptune_optim sptune_core)
+sptune_fuzzer(uncertainty JSON LIBS sptune_cli_input sptune_optim sptune_core)
+sptune_fuzzer(checkpoint JSON LIBS sptune_ga)
+sptune_fuzzer(model_request JSON LIBS sptune_cli_input sptune_core)
+sptune_fuzzer(fk_request JSON LIBS sptune_cli_input sptune_core)
+sptune_fuzzer(fk_network JSON LIBS sptune_core)
+sptune_fuzzer(fuzzy_system LIBS sptune_core)
