@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -26,16 +27,29 @@ struct Line {
   std::string_view text;  // trimmed, comment removed
 };
 
-std::vector<Line> lines_of(std::string_view text, std::string_view comment_marks) {
+// A name fuzzylite's rule parser reads back as one token.
+bool is_plain_name(const std::string& name) {
+  return !name.empty() &&
+         std::all_of(name.begin(), name.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+}
+
+enum class Syntax { fis, fll };
+
+// Comments exactly as fuzzylite's importers read them, so that both see the
+// same lines: FIS drops what follows "#" or "//" and the lines that then
+// start with "%" (a "%" further on is text); FLL drops what follows "#".
+std::vector<Line> lines_of(std::string_view text, Syntax syntax) {
   std::vector<Line> out;
   std::size_t number = 0, start = 0;
   while (start <= text.size()) {
     const std::size_t end = std::min(text.find('\n', start), text.size());
     std::string_view l = text.substr(start, end - start);
     ++number;
-    const std::size_t c = l.find_first_of(comment_marks);
-    if (c != std::string_view::npos) l = l.substr(0, c);
+    if (const std::size_t c = l.find('#'); c != std::string_view::npos) l = l.substr(0, c);
+    if (syntax == Syntax::fis)
+      if (const std::size_t c = l.find("//"); c != std::string_view::npos) l = l.substr(0, c);
     l = trim(l);
+    if (syntax == Syntax::fis && !l.empty() && l.front() == '%') l = {};
     if (!l.empty()) out.push_back({number, l});
     if (end == text.size()) break;
     start = end + 1;
@@ -127,7 +141,7 @@ void check_fis_text(std::string_view text, const std::string& origin) {
   int section_index = 0;
   std::vector<Line> rules;
   bool seen_system = false;
-  for (const Line& line : lines_of(text, "%#")) {
+  for (const Line& line : lines_of(text, Syntax::fis)) {
     const std::string_view l = line.text;
     if (l.front() == '[') {
       if (l.back() != ']') fail(origin, line.number, "expected a section header like [System], got \"" + std::string(l) + "\"");
@@ -159,6 +173,10 @@ void check_fis_text(std::string_view text, const std::string& origin) {
     const std::string_view value = trim(l.substr(eq + 1));
     if (section.empty()) fail(origin, line.number, "\"" + key + "\" before the first section ([System] expected)");
     if (section == "System") {
+      static const std::set<std::string> system_keys = {"Name",      "Type",      "Version",   "NumInputs",
+                                                        "NumOutputs", "NumRules", "AndMethod", "OrMethod",
+                                                        "ImpMethod", "AggMethod", "DefuzzMethod"};
+      if (!system_keys.count(key)) fail(origin, line.number, "unknown key \"" + key + "\" in [System]");
       if (const std::string wrong = FisMethodNames().problem(key, unquote(value)); !wrong.empty())
         fail(origin, line.number, wrong + " (MATLAB's names: min, prod, max, probor, sum, centroid, bisector, mom, lom, "
                                           "som, wtaver, wtsum)");
@@ -170,6 +188,9 @@ void check_fis_text(std::string_view text, const std::string& origin) {
       }
       continue;
     }
+    if (key == "Name" && !is_plain_name(unquote(value)))
+      fail(origin, line.number, "variable name " + std::string(value) +
+                                    " must be letters, digits and _ (as fuzzylite reads it in the rules)");
     if (key.rfind("MF", 0) == 0) {
       // MFk='name':'type',[p1 p2 ...]
       const std::size_t colon = value.find(':');
@@ -178,6 +199,12 @@ void check_fis_text(std::string_view text, const std::string& origin) {
       if (colon == std::string_view::npos || comma == std::string_view::npos || open == std::string_view::npos ||
           close == std::string_view::npos || close < open)
         fail(origin, line.number, "expected MFk='name':'type',[parameters], got \"" + std::string(l) + "\"");
+      // fuzzylite writes each FIS rule as "if <var> is <term> ..." and parses that text:
+      // a term name it cannot read back there makes it fail (and leak) mid-rule.
+      const std::string name = unquote(value.substr(0, colon));
+      if (!is_plain_name(name))
+        fail(origin, line.number, "membership function name '" + name +
+                                      "' must be letters, digits and _ (as fuzzylite reads it in the rules)");
       const std::string type = unquote(value.substr(colon + 1, comma - colon - 1));
       const auto it = fis_term_types().find(type);
       if (it == fis_term_types().end())
@@ -305,7 +332,7 @@ void check_fll_text(std::string_view text, const std::string& origin) {
   bool seen_engine = false;
   std::vector<Line> rules;
   std::vector<std::pair<std::size_t, std::size_t>> linear_terms;  // line, coefficients
-  for (const Line& line : lines_of(text, "#")) {
+  for (const Line& line : lines_of(text, Syntax::fll)) {
     const std::string_view l = line.text;
     const std::size_t colon = l.find(':');
     if (colon == std::string_view::npos)

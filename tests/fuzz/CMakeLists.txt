@@ -28,7 +28,8 @@ function(sptune_fuzzer name)
            COMMAND fuzz_${name} ${options} -max_total_time=${SPTUNE_FUZZ_SECONDS} -seed=1 -print_final_stats=1
                    -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/crash-${name}- ${scratch} ${corpus}
            WORKING_DIRECTORY ${where})
-  set_tests_properties(fuzz.${name}.corpus fuzz.${name}.run PROPERTIES LABELS fuzz TIMEOUT 300)
+  set_tests_properties(fuzz.${name}.corpus fuzz.${name}.run PROPERTIES LABELS fuzz TIMEOUT 300
+                       ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 endfunction()
 
 sptune_fuzzer(scenario JSON LIBS sptune_cli_input sptune_optim sptune_core)
