@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <filesystem>
 #include <cstdio>
 #include <iostream>
 
@@ -87,6 +88,7 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
   mpi.describe(static_cast<std::size_t>(design.ga.population));
   if (!a.resume.empty() && !std::filesystem::exists(a.resume))
     throw InputError(a.resume, "checkpoint file not found");
+  const bool folder_existed = !a.out.empty() && std::filesystem::exists(a.out);
   const auto dir = prepare_run_folder(a.out, "design", spec.name);
 
   const bool show = !global.quiet && (a.progress || ::isatty(2));
@@ -112,6 +114,11 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
   DesignResult r;
   try {
     r = run_design(problem, opt);
+  } catch (const InputError&) {
+    // A refused --resume file (or settings): take back the folder this run made, if still empty.
+    std::error_code ec;
+    if (!folder_existed && std::filesystem::is_empty(dir, ec)) std::filesystem::remove(dir, ec);
+    throw;
   } catch (const ga::MpiTaskError& e) {
     if (show) std::fprintf(stderr, "\n");
     std::cerr << "sptune: error: the evaluation failed on " << e.what() << "\n"

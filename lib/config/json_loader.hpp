@@ -75,9 +75,11 @@ class JsonLoader {
     if (it == j_.end()) {
       if constexpr (is_optional<T>::value) {
         out.reset();
-      } else if (doc.required) {
-        throw InputError(path_.where(), "missing required key \"" + std::string(key) + "\"" +
-                                            (doc.description.empty() ? "" : " (" + std::string(doc.description) + ")"));
+      } else if (doc.required && !missing_) {
+        // Reported by finish(), once every field is known: a misspelt required
+        // key is then told apart from another field that is merely similar.
+        missing_ = std::string(key);
+        missing_doc_ = std::string(doc.description);
       }
       return;
     }
@@ -86,6 +88,16 @@ class JsonLoader {
 
   // Rejects keys no field claimed. Called once all fields are visited.
   void finish() const {
+    if (missing_) {
+      // A misspelt required key is one mistake, not two: name the spelling.
+      for (auto it = j_.begin(); it != j_.end(); ++it)
+        if (std::find(known_.begin(), known_.end(), it.key()) == known_.end() &&
+            closest_name(it.key(), {*missing_}) == *missing_)
+          throw InputError(path_.where(), "unknown key \"" + it.key() + "\" (did you mean \"" + *missing_ +
+                                              "\"?): the required key \"" + *missing_ + "\" is missing");
+      throw InputError(path_.where(), "missing required key \"" + *missing_ + "\"" +
+                                          (missing_doc_.empty() ? "" : " (" + missing_doc_ + ")"));
+    }
     for (auto it = j_.begin(); it != j_.end(); ++it) {
       if (std::find(known_.begin(), known_.end(), it.key()) != known_.end()) continue;
       std::string msg = "unknown key \"" + it.key() + "\"";
@@ -102,6 +114,8 @@ class JsonLoader {
   const nlohmann::json& j_;
   JsonPath path_;
   std::vector<std::string> known_;
+  std::optional<std::string> missing_;  // the first required key not given
+  std::string missing_doc_;
 };
 
 template <class T>

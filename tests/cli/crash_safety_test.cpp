@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "tests/cli/run_command.hpp"
+#include "tests/cli/small_design.hpp"
 
 namespace sptune::test {
 namespace {
@@ -23,19 +24,9 @@ using Clock = std::chrono::steady_clock;
 // Population 8, 12 generations of two 0.8 s cases: long enough to be killed
 // in the middle of one, short enough to run under AddressSanitizer.
 json design_scenario(int generations) {
-  json s = json::parse(R"({
-    "schema_version": 1, "name": "crash",
-    "controller": {"type": "task_ismc", "params": {"g1": 117, "k": 7983, "kp": 4e4, "kd": 200, "phi": 0.01}},
-    "simulation": {"sample_period": 0.001, "horizon": 0.8},
-    "cases": [{"name": "no_load", "trajectory": {"type": "ch5_fast"}},
-              {"name": "loaded", "trajectory": {"type": "ch5_fast"},
-               "payload": {"mass": 200, "inertia": [[12.5,0,0],[0,12.5,0],[0,0,25]]}, "disturbance_max": 50}],
-    "design": {"controller": "task_ismc", "params": {"g1": 117, "k": 7983, "kp": 4e4, "kd": 200, "phi": 0.01},
-      "search": {"kp": {"lower": 1e3, "upper": 1e5, "log": true}, "k": {"lower": 100, "upper": 2e4, "log": true},
-                 "phi": {"lower": 0.001, "upper": 2, "log": true}},
-      "objectives": [{"metric": "rms_error"}, {"metric": "chattering"}],
-      "ga": {"population": 8, "generations": 12}}})");
-  s["design"]["ga"]["generations"] = generations;
+  json s = small_design(0.8, generations);
+  s["name"] = "crash";
+  s["design"].erase("refine");
   return s;
 }
 

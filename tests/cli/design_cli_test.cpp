@@ -9,28 +9,12 @@
 #include <sstream>
 
 #include "tests/cli/run_command.hpp"
+#include "tests/cli/small_design.hpp"
 
 namespace sptune::test {
 namespace {
 
 using nlohmann::json;
-
-// Population 8, 3 generations, 0.3 s horizon at Ts = 1 ms.
-json small_design() {
-  return json::parse(R"({
-    "schema_version": 1, "name": "small",
-    "controller": {"type": "task_ismc", "params": {"g1": 117, "k": 7983, "kp": 4e4, "kd": 200, "phi": 0.01}},
-    "simulation": {"sample_period": 0.001, "horizon": 0.3},
-    "cases": [{"name": "no_load", "trajectory": {"type": "ch5_fast"}},
-              {"name": "loaded", "trajectory": {"type": "ch5_fast"},
-               "payload": {"mass": 200, "inertia": [[12.5,0,0],[0,12.5,0],[0,0,25]]}, "disturbance_max": 50}],
-    "design": {"controller": "task_ismc", "params": {"g1": 117, "k": 7983, "kp": 4e4, "kd": 200, "phi": 0.01},
-      "search": {"kp": {"lower": 1e3, "upper": 1e5, "log": true}, "k": {"lower": 100, "upper": 2e4, "log": true},
-                 "phi": {"lower": 0.001, "upper": 2, "log": true}},
-      "objectives": [{"metric": "rms_error"}, {"metric": "chattering"}],
-      "ga": {"population": 8, "generations": 3},
-      "refine": {"max_evaluations": 5}}})");
-}
 
 std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p);

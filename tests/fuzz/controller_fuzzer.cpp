@@ -8,12 +8,12 @@
 #include "lib/scenario/scenario_file.hpp"
 #include "optim/gains_file.hpp"
 #include "tests/fuzz/only_input_errors.hpp"
+#include "tests/fuzz/thesis_platform.hpp"
 
 using namespace sptune;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const ScenarioSpec scenario = embedded_scenario("platform");
-  static const Platform platform = Platform::from_spec(scenario.platform, scenario.payload);
+  const Platform& platform = fuzz::thesis_platform();
   return fuzz::only_input_errors([&] {
     const std::string source = "fuzz-controller.json";
     const nlohmann::json doc = parse_json_text(fuzz::as_text(data, size), source);

@@ -7,14 +7,14 @@
 #include "lib/scenario/embedded_scenarios.hpp"
 #include "lib/scenario/scenario_file.hpp"
 #include "tests/fuzz/only_input_errors.hpp"
+#include "tests/fuzz/thesis_platform.hpp"
 
 using namespace sptune;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const ScenarioSpec scenario = embedded_scenario("platform");
-  static const Platform platform = Platform::from_spec(scenario.platform, scenario.payload);
+  const Platform& platform = fuzz::thesis_platform();
   static const std::string net_source = "scenarios/thesis/fk/fk_network_25_35.json";
-  static const FkNetwork net = [] {
+  static const FkNetwork net = [&] {
     FkNetwork n = load_fk_network(parse_json_text(embedded_scenario_text("thesis/fk/fk_network_25_35"), net_source),
                                   JsonPath{net_source, ""});
     n.check_platform(platform, net_source);

@@ -4,11 +4,12 @@
 #include "lib/config/json_file.hpp"
 #include "lib/scenario/scenario_file.hpp"
 #include "tests/fuzz/only_input_errors.hpp"
+#include "tests/fuzz/thesis_platform.hpp"
 
 using namespace sptune;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const ScenarioSpec scenario = embedded_scenario("platform");
+  const ScenarioSpec& scenario = fuzz::thesis_scenario();
   return fuzz::only_input_errors([&] {
     const std::string source = "<stdin>";
     (void)cli::evaluate_model_request(scenario, parse_json_text(fuzz::as_text(data, size), source), source);
