@@ -23,7 +23,9 @@
 #include "lib/config/json_saver.hpp"
 #include "lib/scenario/scenario_file.hpp"
 #include "lib/version.hpp"
+#include "optim/design_certificate.hpp"
 #include "optim/design_report.hpp"
+#include "optim/integrator_choice.hpp"
 
 namespace sptune::cli {
 namespace {
@@ -35,6 +37,7 @@ struct DesignArgs {
   bool no_refine = false;
   bool progress = false;
   bool mpi = false;
+  bool no_certificate = false;
   std::vector<double> prefer;
 };
 
@@ -80,7 +83,11 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
     design.check(FieldChecker(JsonPath{"--prefer", ""}));  // one non-negative weight per objective
   }
   const auto cases = case_indices(spec, design.cases, JsonPath{source, "/design/cases"}, "the design needs at least one case");
-  const PreparedScenario prepared = prepare_scenario(spec, source);
+  PreparedScenario prepared = prepare_scenario(spec, source);
+  // "auto": certify RK4 on the base design before the run (every MPI rank
+  // computes the same choice).
+  const std::optional<IntegratorChoice> auto_choice =
+      resolve_auto_integrator(prepared, cases, ControllerSpec{design.controller, design.params}, a.seed, a.threads);
   const DesignProblem problem(design, prepared, cases, a.seed, spec.name);
   const MpiRun mpi(a.mpi, a.threads, global.quiet);
   if (mpi.worker()) return mpi.serve(problem);  // rank 0 writes everything
@@ -90,6 +97,7 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
     throw InputError(a.resume, "checkpoint file not found");
   const bool folder_existed = !a.out.empty() && std::filesystem::exists(a.out);
   const auto dir = prepare_run_folder(a.out, "design", spec.name);
+  if (auto_choice) std::cout << integrator_choice_summary(*auto_choice) << "\n";
 
   const bool show = !global.quiet && (a.progress || ::isatty(2));
   const auto labels = problem.objective_labels();
@@ -159,6 +167,9 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
                         {"reference_point", r.reference_point},
                         {"front_size", r.front.size()},
                         {"base_design", base}};
+  if (auto_choice)
+    run["integrator_choice"] = {{"chosen", save_value(auto_choice->chosen)},
+                                {"certificate", certificate_json(auto_choice->certificate)}};
   if (r.front.empty()) {
     write_file_atomically(dir / "run.json", run.dump(2) + "\n");
     std::cout << "no feasible design found; see " << (dir / "pareto.json").string() << "\n";
@@ -180,6 +191,20 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
     plot_trace(dir / ("trace-" + name + ".csv"), dir, name, global.quiet);
   }
   run["final_objectives_resimulated"] = final_again.objectives;
+  // The evidence that the fixed step was accurate enough for these designs.
+  if (a.no_certificate) {
+    run["fixed_step_certificate"] = {{"skipped", "--no-certificate"}};
+  } else if (const auto certificate = certify_design(problem, r, a.threads)) {
+    run["fixed_step_certificate"] = certificate_json(*certificate);
+    std::cout << certificate_summary(*certificate) << "\n";
+    if (!certificate->passed && !global.quiet)
+      std::cerr << "sptune: warning: the fixed-step results deviate from tight CVODE by more than "
+                << 100 * certificate->threshold << " %; see fixed_step_certificate in run.json\n";
+  } else {
+    run["fixed_step_certificate"] = {
+        {"skipped", "the design integrates with " + prepared.cases[cases.front()].options.integrator.method +
+                        " (error-controlled), not a fixed step"}};
+  }
   write_file_atomically(dir / "run.json", run.dump(2) + "\n");
   plot_design(dir, problem, global.quiet);
   std::cout << "chosen design (" << (design.prefer ? "preference" : "knee") << " of " << r.front.size()
@@ -213,6 +238,8 @@ void add_design_command(CLI::App& app, GlobalOptions& global) {
   cmd->add_option("-t,--threads", a->threads, "worker threads (0 = all cores)")->check(CLI::Range(0, 1024));
   cmd->add_option("--resume", a->resume, "continue from a checkpoint.json of an earlier run");
   cmd->add_flag("--no-refine", a->no_refine, "skip the NLopt refinement of the chosen point");
+  cmd->add_flag("--no-certificate", a->no_certificate,
+                "skip re-simulating the chosen, knee and extreme designs with tight CVODE (docs/simulation.md)");
   cmd->add_option("--prefer", a->prefer, "objective weights for the chosen point, e.g. 1,0.2 (default: the knee)")
       ->delimiter(',');
   cmd->add_flag("--progress", a->progress, "show the progress line even when stderr is not a terminal");

@@ -10,7 +10,9 @@
 #include "cli/simulation_runner.hpp"
 #include "lib/config/atomic_file.hpp"
 #include "lib/scenario/scenario_file.hpp"
+#include "lib/config/json_saver.hpp"
 #include "lib/version.hpp"
+#include "optim/integrator_choice.hpp"
 
 namespace sptune::cli {
 namespace {
@@ -20,6 +22,7 @@ struct SimulateArgs {
   std::uint64_t seed = 1;
   std::optional<double> ts, horizon;
   std::string integrator;
+  bool certify = false;
 };
 
 void run_simulate(const SimulateArgs& a, GlobalOptions& global) {
@@ -35,10 +38,14 @@ void run_simulate(const SimulateArgs& a, GlobalOptions& global) {
   spec.simulation.validate();
   JsonPath controller_at;
   const ControllerSpec controller = choose_controller(spec, source, a.controller, controller_at);
-  const PreparedScenario prepared = prepare_scenario(spec, source);
+  PreparedScenario prepared = prepare_scenario(spec, source);
   (void)make_controller(controller, prepared.nominal, controller_at);  // bad parameters fail before any run
   const auto cases = choose_cases(prepared, a.case_name, source);
+  std::vector<std::size_t> indices;
+  for (const PreparedCase* c : cases) indices.push_back(static_cast<std::size_t>(c - prepared.cases.data()));
   const auto dir = prepare_run_folder(a.out, "simulate", spec.name);
+  const std::optional<IntegratorChoice> auto_choice = resolve_auto_integrator(prepared, indices, controller, a.seed, 0);
+  if (auto_choice) std::cout << integrator_choice_summary(*auto_choice) << "\n";
 
   nlohmann::json record = {{"sptune_version", kVersion},
                            {"scenario", spec.name},
@@ -64,6 +71,22 @@ void run_simulate(const SimulateArgs& a, GlobalOptions& global) {
     print_summary_line(c->name, r);
     plot_trace(dir / trace_name, dir, c->name, global.quiet);
   }
+  if (auto_choice)
+    record["integrator_choice"] = {{"chosen", save_value(auto_choice->chosen)},
+                                   {"certificate", certificate_json(auto_choice->certificate)}};
+  if (a.certify) {
+    const IntegratorSpec& used = prepared.cases[indices.front()].options.integrator;
+    if (used.method == "rk4") {
+      const FixedStepCertificate c = certify_simulations(prepared, indices, controller, a.seed, used, 0);
+      record["fixed_step_certificate"] = certificate_json(c);
+      std::cout << certificate_summary(c) << "\n";
+      if (!c.passed && !global.quiet)
+        std::cerr << "sptune: warning: the fixed-step metrics deviate from tight CVODE by more than "
+                  << 100 * c.threshold << " %\n";
+    } else {
+      record["fixed_step_certificate"] = {{"skipped", "integrated with " + used.method + " (error-controlled)"}};
+    }
+  }
   write_file_atomically(dir / "metrics.json", record.dump(2) + "\n");
   if (!global.quiet) std::cerr << "sptune: wrote " << (dir / "metrics.json").string() << "\n";
   if (!all_ok) global.exit_status = 1;
@@ -81,7 +104,8 @@ void add_simulate_command(CLI::App& app, GlobalOptions& global) {
   cmd->add_option("--seed", a->seed, "seed of disturbances and sensor noise");
   cmd->add_option("--ts", a->ts, "controller sample period Ts, s (overrides the scenario)");
   cmd->add_option("--horizon", a->horizon, "simulated time, s (overrides the scenario)");
-  cmd->add_option("--integrator", a->integrator, "rk4 | cvode_adams | cvode_bdf (overrides the scenario)");
+  cmd->add_option("--integrator", a->integrator, "rk4 | cvode_adams | cvode_bdf | auto (overrides the scenario)");
+  cmd->add_flag("--certify", a->certify, "re-simulate with tight CVODE and report how far the RK4 metrics are");
   cmd->callback([a, &global] { run_simulate(*a, global); });
 }
 

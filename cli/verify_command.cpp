@@ -22,6 +22,7 @@
 #include "lib/config/name_choice.hpp"
 #include "lib/scenario/scenario_file.hpp"
 #include "lib/version.hpp"
+#include "optim/integrator_choice.hpp"
 #include "optim/design_report.hpp"
 #include "optim/verify/verification_report.hpp"
 
@@ -30,6 +31,7 @@ namespace {
 
 struct VerifyArgs {
   std::string input, scenario, controller, uncertainty, out;
+  bool certify = false;
   std::optional<long> samples;
   std::optional<int> delay;
   std::uint64_t seed = 1;
@@ -184,6 +186,10 @@ void plot_verification(const std::filesystem::path& dir, const VerificationProbl
 void run_verify(const VerifyArgs& a, GlobalOptions& global) {
   if (a.samples && *a.samples < 1) throw InputError("--samples", "must be at least 1 (got " + std::to_string(*a.samples) + ")");
   VerifyInput in = load_input(a, global.quiet);
+  // "auto" is decided once, on the nominal scenario, for every sample.
+  const std::optional<IntegratorChoice> auto_choice =
+      resolve_auto_integrator(in.spec, in.source, in.controller, a.seed, a.threads);
+  if (auto_choice && !global.quiet) std::cerr << "sptune: " << integrator_choice_summary(*auto_choice) << "\n";
   UncertaintySpec u;
   JsonPath u_at;
   if (!a.uncertainty.empty()) {
@@ -261,13 +267,30 @@ void run_verify(const VerifyArgs& a, GlobalOptions& global) {
   nlohmann::json report = verification_json(problem, r, ctx);
   write_file_atomically(dir / "samples.csv", samples_csv(problem, r));
   write_file_atomically(dir / "verify.json", report.dump(2) + "\n");
-  const nlohmann::json run = {{"sptune_version", kVersion},
+  nlohmann::json run = {{"sptune_version", kVersion},
                               {"command", "verify"},
                               {"threads", a.threads},
                               {"samples", u.samples},
                               {"wall_seconds", r.wall_seconds},
                               {"worst_sample_rerun_metrics", again.metrics},
                               {"worst_sample_rerun_identical", again.metrics == worst.metrics}};
+  if (auto_choice)
+    run["integrator_choice"] = {{"chosen", save_value(auto_choice->chosen)},
+                                {"certificate", certificate_json(auto_choice->certificate)}};
+  if (a.certify) {
+    // The nominal scenario's cases, as `simulate --certify` checks them.
+    const PreparedScenario nominal = prepare_scenario(in.spec, in.source);
+    std::vector<std::size_t> all(nominal.cases.size());
+    for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
+    const IntegratorSpec& used = in.spec.simulation.integrator;
+    if (used.method == "rk4") {
+      const FixedStepCertificate c = certify_simulations(nominal, all, in.controller, a.seed, used, a.threads);
+      run["fixed_step_certificate"] = certificate_json(c);
+      if (!global.quiet) std::cerr << "sptune: " << certificate_summary(c) << "\n";
+    } else {
+      run["fixed_step_certificate"] = {{"skipped", "integrated with " + used.method + " (error-controlled)"}};
+    }
+  }
   write_file_atomically(dir / "run.json", run.dump(2) + "\n");
   plot_verification(dir, problem, r, global.quiet);
 
@@ -308,6 +331,8 @@ void add_verify_command(CLI::App& app, GlobalOptions& global) {
   cmd->add_option("-j,--threads", a->threads, "worker threads (0 = all cores); results do not depend on it");
   cmd->add_option("-o,--out", a->out, "output folder (default runs/<time>-verify-<name>)");
   cmd->add_flag("--no-sensitivity", a->no_sensitivity, "skip the gain sensitivity");
+  cmd->add_flag("--certify", a->certify,
+                "also re-simulate the nominal cases with tight CVODE and report the RK4 deviation in run.json");
   cmd->add_flag("--progress", a->progress, "progress line even when stderr is not a terminal");
   cmd->add_flag("--mpi", a->mpi, "under mpirun: rank 0 runs the verification, the other ranks evaluate samples");
   cmd->callback([a, &global] { run_verify(*a, global); });

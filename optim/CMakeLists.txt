@@ -11,6 +11,9 @@ add_library(sptune_optim
   design_run.cpp
   design_report.cpp
   gains_file.cpp
+  fixed_step_certificate.cpp
+  integrator_choice.cpp
+  design_certificate.cpp
   simulation_batch.cpp
   lqr.cpp
   lmi/affine_matrix.cpp

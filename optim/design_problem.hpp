@@ -50,6 +50,7 @@ class DesignProblem final : public ga::Problem {
                                   std::vector<TraceRecorder>* traces = nullptr) const;
 
   const GainLayout& layout() const { return layout_; }
+  const PreparedScenario& scenario() const { return scenario_; }
   const DesignSpec& spec() const { return spec_; }
   const std::vector<std::size_t>& cases() const { return cases_; }
   std::vector<std::string> objective_labels() const;

@@ -35,12 +35,17 @@ PlantIntegrator& ClosedLoopSimulator::integrator_for(const IntegratorSpec& spec)
   if (!integrator_ || !(spec == integrator_spec_)) {
     if (spec.method == "rk4") {
       integrator_ = std::make_unique<Rk4Integrator>(spec.rk4_max_step);
-    } else {
+    } else if (spec.is_cvode()) {
       CvodeOptions o;
       o.method = spec.method == "cvode_bdf" ? CvodeMethod::bdf : CvodeMethod::adams;
       o.rtol = spec.rtol;
-      o.atol = spec.atol;
+      o.atol_per_state = spec.atol_per_state();
+      o.first_step = spec.first_step == "estimate" ? CvodeFirstStep::estimate : CvodeFirstStep::learnt;
       integrator_ = std::make_unique<CvodeIntegrator>(12, o);
+    } else {
+      throw InputError("simulation.integrator.method",
+                       "\"" + spec.method + "\" must be resolved to an integrator before a simulation runs "
+                       "(the sptune commands choose one for \"auto\")");
     }
     integrator_spec_ = spec;
   }
@@ -85,8 +90,9 @@ SimSummary ClosedLoopSimulator::run(const SimulationSetup& setup, Controller& co
   metrics.reset(setup.geometry->home_pose(), ts);
   if (trace) trace->reset(static_cast<std::size_t>(n_samples));
   PlantOde plant(*setup.plant, setup.friction);
-  PlantIntegrator& integrator = integrator_for(opt.integrator);
-  const long rhs_before = integrator.rhs_evaluations();
+  PlantIntegrator& integrator = integrator_for(override_ ? *override_ : opt.integrator);
+  integrator.begin_run();
+  const IntegratorStats stats_before = integrator.stats();
 
   Eigen::Matrix<double, 12, 1> y = Eigen::Matrix<double, 12, 1>::Zero();
   y.head<6>() = setup.initial_pose.value_or(setup.trajectory->at(0.0).pose);
@@ -104,6 +110,9 @@ SimSummary ClosedLoopSimulator::run(const SimulationSetup& setup, Controller& co
   // the first command acts (the loop starts as if it had been holding it).
   const int delay = opt.computation_delay;
   std::array<Vec6, kMaxComputationDelay + 1> in_flight;
+  // The input of the interval being integrated: where the next one is the
+  // same, the integrator goes on without a restart.
+  Vec6 held_force = Vec6::Zero(), held_disturbance = Vec6::Zero();
   auto stop = [&](SimStatus status, std::string reason, double t) {
     out.status = status;
     out.reason = std::move(reason);
@@ -149,15 +158,22 @@ SimSummary ClosedLoopSimulator::run(const SimulationSetup& setup, Controller& co
       if (estimated_pose) trace->add_estimate(in.pose);
     }
 
-    plant.hold(applied, dist);
-    integrator.reset(plant, t, y.data());
+    const double t_next = (k + 1) * ts;
+    if (k > 0 && applied == held_force && dist == held_disturbance) {
+      integrator.extend(t_next);
+    } else {
+      plant.hold(applied, dist);
+      integrator.reset(plant, t, y.data(), t_next);
+      held_force = applied;
+      held_disturbance = dist;
+    }
     bool ok = true;
     for (int j = 1; j <= opt.intersample_points && ok; ++j) {
       const double tj = t + ts * j / (opt.intersample_points + 1);
       ok = integrator.advance(tj, y.data());
       if (ok) metrics.add_intersample(tj, setup.trajectory->at(tj).pose, y.head<6>());
     }
-    if (ok) ok = integrator.advance((k + 1) * ts, y.data());
+    if (ok) ok = integrator.advance(t_next, y.data());
     if (!ok) {
       const DynamicsStatus ds = plant.last_status();
       stop(ds == DynamicsStatus::ok ? SimStatus::integrator_failure : SimStatus::diverged,
@@ -168,7 +184,8 @@ SimSummary ClosedLoopSimulator::run(const SimulationSetup& setup, Controller& co
   }
   out.samples = k;
   if (out.status == SimStatus::completed) out.stop_time = n_samples * ts;
-  out.rhs_evaluations = integrator.rhs_evaluations() - rhs_before;
+  out.integrator = integrator.stats() - stats_before;
+  out.rhs_evaluations = out.integrator.rhs_evals;
   out.metrics = metrics.result();
   out.metrics.sensing = sensor.sensing_metrics();
   out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

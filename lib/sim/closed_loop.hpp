@@ -55,6 +55,7 @@ struct SimSummary {
   double stop_time = 0.0;  // time reached
   long samples = 0;
   long rhs_evaluations = 0;
+  IntegratorStats integrator;  // where the integration work went
   double wall_seconds = 0.0;
   SimMetrics metrics;
   bool ok() const { return status == SimStatus::completed; }
@@ -69,10 +70,16 @@ class ClosedLoopSimulator {
   SimSummary run(const SimulationSetup& setup, Controller& controller, std::uint64_t seed,
                  TraceRecorder* trace = nullptr);
 
+  // Integrate every following run with `spec` instead of the setup's own
+  // (the fixed-step certificate re-simulates designs with tight CVODE);
+  // nullopt goes back to the setup's.
+  void override_integrator(std::optional<IntegratorSpec> spec) { override_ = std::move(spec); }
+
  private:
   PlantIntegrator& integrator_for(const IntegratorSpec& spec);
   std::unique_ptr<PlantIntegrator> integrator_;
   IntegratorSpec integrator_spec_;
+  std::optional<IntegratorSpec> override_;
 };
 
 }  // namespace sptune

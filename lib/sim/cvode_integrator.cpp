@@ -17,9 +17,13 @@
 
 namespace sptune {
 
-void CvodeOptions::validate() const {
+void CvodeOptions::validate(int size) const {
   if (!(rtol > 0.0) || !std::isfinite(rtol)) throw InputError("cvode options: rtol", "must be > 0");
   if (!(atol > 0.0) || !std::isfinite(atol)) throw InputError("cvode options: atol", "must be > 0");
+  if (!atol_per_state.empty() && static_cast<int>(atol_per_state.size()) != size)
+    throw InputError("cvode options: atol_per_state", "needs one tolerance per state (" + std::to_string(size) + ")");
+  for (double a : atol_per_state)
+    if (!(a > 0.0) || !std::isfinite(a)) throw InputError("cvode options: atol_per_state", "every entry must be > 0");
   if (max_steps < 1) throw InputError("cvode options: max_steps", "must be >= 1");
   if (!(max_step >= 0.0) || !std::isfinite(max_step)) throw InputError("cvode options: max_step", "must be >= 0");
 }
@@ -28,18 +32,62 @@ struct CvodeIntegrator::Impl {
   SUNContext ctx = nullptr;
   void* mem = nullptr;
   N_Vector y = nullptr;
+  N_Vector abstol = nullptr;
   SUNMatrix a = nullptr;
   SUNLinearSolver ls = nullptr;
   SUNNonlinearSolver nls = nullptr;
   OdeSystem* system = nullptr;
-  long resets = 0;
-  long steps_before = 0;  // CVodeReInit zeroes CVODE's counters: keep the totals
-  long rhs_before = 0;
   CvodeOptions options;
+  IntegratorStats closed;      // intervals already finished (CVodeReInit zeroes CVODE's counters)
+  bool open = false;           // an interval is being integrated
+  bool first_advance = false;  // no step taken since the last restart
+  double learnt_h0 = 0.0;      // 0: let CVODE estimate
 
-  static int rhs(realtype t, N_Vector y, N_Vector ydot, void* user) {
+  // CVODE integrates the change d = y - base since the restart, so that its
+  // relative tolerance applies to the motion within the interval (micrometres)
+  // rather than to the pose (about a metre): the tracking errors the metrics
+  // measure are of the size of that motion, not of the pose.
+  std::vector<double> base, absolute;
+
+  static int rhs(realtype t, N_Vector d, N_Vector ydot, void* user) {
     auto* self = static_cast<Impl*>(user);
-    return self->system->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+    const double* dv = N_VGetArrayPointer(d);
+    for (std::size_t i = 0; i < self->base.size(); ++i) self->absolute[i] = self->base[i] + dv[i];
+    return self->system->rhs(t, self->absolute.data(), N_VGetArrayPointer(ydot));
+  }
+
+  // CVODE's counters since the last CVodeReInit.
+  IntegratorStats since_restart() const {
+    IntegratorStats s;
+    long nsetups = 0, nfe_ls = 0, nje = 0;
+    int qlast = 0, qcur = 0;
+    realtype hinused = 0, hlast = 0, hcur = 0, tcur = 0;
+    CVodeGetIntegratorStats(mem, &s.steps, &s.rhs_evals, &nsetups, &s.error_test_failures, &qlast, &qcur, &hinused,
+                            &hlast, &hcur, &tcur);
+    CVodeGetNonlinSolvStats(mem, &s.nonlinear_iterations, &s.nonlinear_failures);
+    if (ls) {
+      CVodeGetNumJacEvals(mem, &nje);
+      CVodeGetNumLinRhsEvals(mem, &nfe_ls);
+    }
+    s.jacobian_evals = nje;
+    s.rhs_evals += nfe_ls;
+    return s;
+  }
+
+  // Before a restart: bank the finished interval's counters.
+  void close_interval() {
+    if (!open) return;
+    const IntegratorStats s = since_restart();
+    int q = 0;
+    CVodeGetLastOrder(mem, &q);
+    closed.order_sum += q;
+    closed.rhs_evals += s.rhs_evals;
+    closed.steps += s.steps;
+    closed.error_test_failures += s.error_test_failures;
+    closed.nonlinear_iterations += s.nonlinear_iterations;
+    closed.nonlinear_failures += s.nonlinear_failures;
+    closed.jacobian_evals += s.jacobian_evals;
+    open = false;
   }
 
   ~Impl() {
@@ -47,14 +95,15 @@ struct CvodeIntegrator::Impl {
     if (nls) SUNNonlinSolFree(nls);
     if (ls) SUNLinSolFree(ls);
     if (a) SUNMatDestroy(a);
+    if (abstol) N_VDestroy(abstol);
     if (y) N_VDestroy(y);
     if (ctx) SUNContext_Free(&ctx);
   }
 };
 
 CvodeIntegrator::CvodeIntegrator(int size, const CvodeOptions& options) : impl_(std::make_unique<Impl>()), size_(size) {
-  options.validate();
   if (size < 1) throw std::invalid_argument("CvodeIntegrator: size must be >= 1");
+  options.validate(size);
   Impl& m = *impl_;
   m.options = options;
 #if SUNDIALS_VERSION_MAJOR >= 7
@@ -62,13 +111,20 @@ CvodeIntegrator::CvodeIntegrator(int size, const CvodeOptions& options) : impl_(
 #else
   if (SUNContext_Create(nullptr, &m.ctx) != 0) throw std::runtime_error("SUNContext_Create failed");
 #endif
+  m.base.assign(static_cast<std::size_t>(size), 0.0);
+  m.absolute.assign(static_cast<std::size_t>(size), 0.0);
   m.y = N_VNew_Serial(size, m.ctx);
+  m.abstol = N_VNew_Serial(size, m.ctx);
+  if (!m.y || !m.abstol) throw std::runtime_error("CVODE allocation failed");
   N_VConst(0.0, m.y);
+  for (int i = 0; i < size; ++i)
+    N_VGetArrayPointer(m.abstol)[i] =
+        options.atol_per_state.empty() ? options.atol : options.atol_per_state[static_cast<std::size_t>(i)];
   m.mem = CVodeCreate(options.method == CvodeMethod::adams ? CV_ADAMS : CV_BDF, m.ctx);
-  if (!m.y || !m.mem) throw std::runtime_error("CVODE allocation failed");
+  if (!m.mem) throw std::runtime_error("CVODE allocation failed");
   if (CVodeInit(m.mem, &Impl::rhs, 0.0, m.y) != CV_SUCCESS) throw std::runtime_error("CVodeInit failed");
   CVodeSetUserData(m.mem, &m);
-  CVodeSStolerances(m.mem, options.rtol, options.atol);
+  CVodeSVtolerances(m.mem, options.rtol, m.abstol);
   CVodeSetMaxNumSteps(m.mem, options.max_steps);
   if (options.max_step > 0.0) CVodeSetMaxStep(m.mem, options.max_step);
   if (options.method == CvodeMethod::adams) {
@@ -79,32 +135,63 @@ CvodeIntegrator::CvodeIntegrator(int size, const CvodeOptions& options) : impl_(
     m.ls = SUNLinSol_Dense(m.y, m.a, m.ctx);
     CVodeSetLinearSolver(m.mem, m.ls, m.a);
   }
+  // The fixed-point iteration stops once its correction is below 0.3 of the
+  // local error test (CVODE's default 0.1): one iteration per step instead of
+  // two here, at no measurable cost in accuracy (docs/simulation.md).
+  if (options.method == CvodeMethod::adams) CVodeSetNonlinConvCoef(m.mem, 0.3);
   // Failures are reported through advance()'s return value, not printed.
   CVodeSetErrFile(m.mem, nullptr);
 }
 
 CvodeIntegrator::~CvodeIntegrator() = default;
 
-void CvodeIntegrator::reset(OdeSystem& system, double t0, const double* y0) {
+void CvodeIntegrator::begin_run() { impl_->learnt_h0 = 0.0; }
+
+void CvodeIntegrator::reset(OdeSystem& system, double t0, const double* y0, double t_stop) {
   Impl& m = *impl_;
+  m.close_interval();
   m.system = &system;
-  long steps = 0, rhs = 0;
-  CVodeGetNumSteps(m.mem, &steps);
-  CVodeGetNumRhsEvals(m.mem, &rhs);
-  m.steps_before += steps;
-  m.rhs_before += rhs;
-  std::memcpy(N_VGetArrayPointer(m.y), y0, sizeof(double) * static_cast<std::size_t>(size_));
+  std::memcpy(m.base.data(), y0, sizeof(double) * static_cast<std::size_t>(size_));
+  N_VConst(0.0, m.y);
   CVodeReInit(m.mem, t0, m.y);
-  ++m.resets;
+  // 0 asks CVODE to estimate (its default); otherwise the learnt step.
+  CVodeSetInitStep(m.mem, m.options.first_step == CvodeFirstStep::learnt ? m.learnt_h0 : 0.0);
+  CVodeSetStopTime(m.mem, t_stop);
+  ++m.closed.restarts;
+  m.open = true;
+  m.first_advance = true;
   error_.clear();
+}
+
+void CvodeIntegrator::extend(double t_stop) {
+  Impl& m = *impl_;
+  int q = 0;
+  CVodeGetLastOrder(m.mem, &q);
+  m.closed.order_sum += q;
+  ++m.closed.continued;
+  CVodeSetStopTime(m.mem, t_stop);
 }
 
 bool CvodeIntegrator::advance(double t_out, double* y) {
   Impl& m = *impl_;
-  CVodeSetStopTime(m.mem, t_out);
   realtype t = 0.0;
-  const int flag = CVode(m.mem, t_out, m.y, &t, CV_NORMAL);
-  std::memcpy(y, N_VGetArrayPointer(m.y), sizeof(double) * static_cast<std::size_t>(size_));
+  int flag = CV_SUCCESS;
+  if (m.first_advance && m.options.first_step == CvodeFirstStep::learnt) {
+    // One step alone, to read the size it was taken with (after any error
+    // test failures): the next interval starts with that step instead of
+    // estimating its own. Growing it (e.g. taking CVODE's proposal for the
+    // second step) caused more failures than it saved, measured.
+    flag = CVode(m.mem, t_out, m.y, &t, CV_ONE_STEP);
+    if (flag >= 0) {
+      realtype h = 0.0;
+      CVodeGetLastStep(m.mem, &h);
+      m.learnt_h0 = h;
+    }
+  }
+  m.first_advance = false;
+  if (flag >= 0) flag = CVode(m.mem, t_out, m.y, &t, CV_NORMAL);
+  const double* d = N_VGetArrayPointer(m.y);
+  for (int i = 0; i < size_; ++i) y[i] = m.base[static_cast<std::size_t>(i)] + d[i];
   if (flag < 0) {
     char* name = CVodeGetReturnFlagName(flag);  // malloc'd by SUNDIALS
     error_ = std::string("CVODE failed: ") + (name ? name : "unknown flag");
@@ -114,13 +201,18 @@ bool CvodeIntegrator::advance(double t_out, double* y) {
   return true;
 }
 
-CvodeStats CvodeIntegrator::stats() const {
-  CvodeStats s;
-  CVodeGetNumSteps(impl_->mem, &s.steps);
-  CVodeGetNumRhsEvals(impl_->mem, &s.rhs_evals);
-  s.steps += impl_->steps_before;
-  s.rhs_evals += impl_->rhs_before;
-  s.resets = impl_->resets;
+IntegratorStats CvodeIntegrator::stats() const {
+  const Impl& m = *impl_;
+  IntegratorStats s = m.closed;
+  if (m.open) {
+    const IntegratorStats o = m.since_restart();
+    s.rhs_evals += o.rhs_evals;
+    s.steps += o.steps;
+    s.error_test_failures += o.error_test_failures;
+    s.nonlinear_iterations += o.nonlinear_iterations;
+    s.nonlinear_failures += o.nonlinear_failures;
+    s.jacobian_evals += o.jacobian_evals;
+  }
   return s;
 }
 

@@ -12,7 +12,8 @@ FixedStepRk4<N>::FixedStepRk4(double max_step) : max_step_(max_step) {
 }
 
 template <int N>
-void FixedStepRk4<N>::reset(OdeSystem& system, double t0, const double* y0) {
+void FixedStepRk4<N>::reset(OdeSystem& system, double t0, const double* y0, double) {
+  ++restarts_;
   system_ = &system;
   t_ = t0;
   y_ = Eigen::Map<const State>(y0);
@@ -45,6 +46,7 @@ bool FixedStepRk4<N>::advance(double t_out, double* y) {
     if (!eval(t + h, tmp_, k4_)) return false;
     y_ += (h / 6.0) * (k1_ + 2.0 * k2_ + 2.0 * k3_ + k4_);
   }
+  steps_ += n;
   t_ = t_out;
   Eigen::Map<State> out(y);
   out = y_;
@@ -53,6 +55,17 @@ bool FixedStepRk4<N>::advance(double t_out, double* y) {
     return false;
   }
   return true;
+}
+
+template <int N>
+IntegratorStats FixedStepRk4<N>::stats() const {
+  IntegratorStats s;
+  s.rhs_evals = rhs_evals_;
+  s.steps = steps_;
+  s.restarts = restarts_;
+  s.continued = continued_;
+  s.order_sum = 4 * (restarts_ + continued_);
+  return s;
 }
 
 template class FixedStepRk4<12>;

@@ -16,10 +16,12 @@ class FixedStepRk4 final : public PlantIntegrator {
   static constexpr int kSize = N;
   explicit FixedStepRk4(double max_step);
 
-  void reset(OdeSystem& system, double t0, const double* y0) override;
+  void reset(OdeSystem& system, double t0, const double* y0, double t_stop) override;
+  // A one-step method carries nothing across an interval: nothing to do.
+  void extend(double) override { ++continued_; }
   bool advance(double t_out, double* y) override;
   const std::string& last_error() const override { return error_; }
-  long rhs_evaluations() const override { return rhs_evals_; }
+  IntegratorStats stats() const override;
 
  private:
   using State = Eigen::Matrix<double, N, 1>;
@@ -30,7 +32,7 @@ class FixedStepRk4 final : public PlantIntegrator {
   double t_ = 0.0;
   State y_ = State::Zero();
   State k1_, k2_, k3_, k4_, tmp_;
-  long rhs_evals_ = 0;
+  long rhs_evals_ = 0, steps_ = 0, restarts_ = 0, continued_ = 0;
   std::string error_;
 };
 

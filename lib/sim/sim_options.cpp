@@ -26,7 +26,16 @@ void MeasurementSpec::resolve(const FieldChecker& c) {
 }
 
 void IntegratorSpec::check(const FieldChecker& c) const {
-  check_choice(c, "method", method, {"rk4", "cvode_adams", "cvode_bdf"});
+  check_choice(c, "method", method, {"rk4", "cvode_adams", "cvode_bdf", "auto"});
+  check_choice(c, "first_step", first_step, {"learnt", "estimate"});
+}
+
+std::vector<double> IntegratorSpec::atol_per_state() const {
+  if (atol) return std::vector<double>(12, *atol);
+  const double kinds[4] = {atol_position, atol_angle, atol_velocity, atol_angular_velocity};
+  std::vector<double> a(12);
+  for (std::size_t i = 0; i < 12; ++i) a[i] = kinds[i / 3];
+  return a;
 }
 
 void SimOptions::check(const FieldChecker& c) const {

@@ -3,6 +3,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "lib/config/field_doc.hpp"
 #include "lib/config/json_loader.hpp"
@@ -45,23 +46,58 @@ struct MeasurementSpec {
   std::shared_ptr<const FkNetwork> fk_network;
 };
 
-// The plant integrator: fixed-step RK4 (fast, the design default) or CVODE.
+// The plant integrator: fixed-step RK4 (fast, the design default), CVODE,
+// or `auto`: RK4 at the largest step whose certificate against tight CVODE
+// passes, else CVODE (resolved by the commands before any run;
+// docs/simulation.md). CVODE's absolute tolerances are per state kind, in
+// the units of the metrics; an absent one is `atol`.
 struct IntegratorSpec {
-  std::string method = "rk4";  // rk4 | cvode_adams | cvode_bdf
+  std::string method = "rk4";  // rk4 | cvode_adams | cvode_bdf | auto
   double rk4_max_step = 1e-3;  // s; one step per sample at Ts <= 1 ms (docs/simulation.md)
-  double rtol = 1e-8;
-  double atol = 1e-10;
+  // CVODE tolerances. rtol applies to the change of the state within a
+  // sample; the absolute ones are set to the size of the tracking errors
+  // (micrometres) and of their rates: docs/simulation.md for the measurements.
+  double rtol = 1e-4;
+  double atol_position = 1e-11, atol_angle = 1e-11, atol_velocity = 1e-7, atol_angular_velocity = 1e-7;
+  std::optional<double> atol;  // given: the absolute tolerance of every state instead of the four
+  std::string first_step = "learnt";  // CVODE's first step of each interval: learnt | estimate
+  double certificate_threshold = 0.01;  // largest relative deviation from tight CVODE that passes
 
   template <class V>
   void visit_fields(V& v) {
-    v.field("method", method, {.description = "rk4 | cvode_adams | cvode_bdf", .required = false});
+    v.field("method", method, {.description = "rk4 | cvode_adams | cvode_bdf | auto", .required = false});
     v.field("rk4_max_step", rk4_max_step,
             {.description = "largest RK4 step", .unit = "s", .bounds = Bounds::positive(), .required = false});
     v.field("rtol", rtol, {.description = "CVODE relative tolerance", .bounds = Bounds::closed(1e-14, 1e-2), .required = false});
-    v.field("atol", atol, {.description = "CVODE absolute tolerance", .bounds = Bounds::closed(1e-16, 1e-2), .required = false});
+    v.field("atol_position", atol_position,
+            {.description = "CVODE absolute tolerance of x, y, z", .unit = "m", .bounds = Bounds::closed(1e-16, 1e-2),
+             .required = false});
+    v.field("atol_angle", atol_angle,
+            {.description = "CVODE absolute tolerance of alpha, beta, gamma", .unit = "rad",
+             .bounds = Bounds::closed(1e-16, 1e-2), .required = false});
+    v.field("atol_velocity", atol_velocity,
+            {.description = "CVODE absolute tolerance of the translational rates", .unit = "m/s",
+             .bounds = Bounds::closed(1e-16, 1), .required = false});
+    v.field("atol_angular_velocity", atol_angular_velocity,
+            {.description = "CVODE absolute tolerance of the angle rates", .unit = "rad/s",
+             .bounds = Bounds::closed(1e-16, 1), .required = false});
+    v.field("atol", atol,
+            {.description = "one CVODE absolute tolerance for every state, in place of the four above",
+             .bounds = Bounds::closed(1e-16, 1e-2)});
+    v.field("first_step", first_step,
+            {.description = "CVODE's first step after each restart: learnt (the first step the previous interval "
+                            "succeeded with) | estimate (CVODE's own estimate, every interval)",
+             .required = false});
+    v.field("certificate_threshold", certificate_threshold,
+            {.description = "largest relative deviation of a checked quantity from tight CVODE that the fixed-step "
+                            "certificate (and method auto) accepts",
+             .bounds = Bounds::closed(1e-6, 1), .required = false});
   }
   void check(const FieldChecker& c) const;
   bool operator==(const IntegratorSpec&) const = default;
+  bool is_cvode() const { return method == "cvode_adams" || method == "cvode_bdf"; }
+  // Absolute tolerance of each of the 12 plant states (pose, then its rate).
+  std::vector<double> atol_per_state() const;
 };
 
 inline constexpr int kMaxComputationDelay = 8;

@@ -35,8 +35,8 @@ std::vector<Vec3> ideal_sliding_trajectory(const Row3& K, const Row3& G, double 
   options.atol = rtol * 1e-2;
   CvodeIntegrator cvode(3, options);
   Vec3 x = ChoiPlant::x0();
-  cvode.reset(ode, 0.0, x.data());
   const long steps = std::lround(horizon / dt);
+  cvode.reset(ode, 0.0, x.data(), steps * dt);  // smooth: one interval, outputs interpolated
   std::vector<Vec3> out{x};
   for (long k = 1; k <= steps; ++k) {
     if (!cvode.advance(k * dt, x.data())) throw std::runtime_error("ideal sliding motion: " + cvode.last_error());

@@ -72,7 +72,7 @@ PendulumRun simulate_pendulum(const PendulumControlParams& params, const Pendulu
     if (k == steps) break;
 
     ode.hold(c.u);
-    integrator.reset(ode, t, x.data());
+    integrator.reset(ode, t, x.data(), (k + 1) * ts);
     const bool ok = integrator.advance((k + 1) * ts, x.data());
     if (!ok || !x.allFinite() || x.cwiseAbs().maxCoeff() > o.divergence_limit || !std::isfinite(c.u)) {
       m.diverged = true;

@@ -76,7 +76,7 @@ TEST(EnergyConservation, PassiveSpringPlatformConservesTPlusV) {
   const double e0 = sys.energy(y.data());
   const double t0 = sys.kinetic(y.data());
   ASSERT_GT(t0, 0.01);
-  cv.reset(sys, 0.0, y.data());
+  cv.reset(sys, 0.0, y.data(), 2.0);  // smooth: one interval to the end
   double worst = 0.0;
   for (int k = 1; k <= 200; ++k) {
     ASSERT_TRUE(cv.advance(0.01 * k, y.data())) << cv.last_error();
@@ -100,7 +100,7 @@ TEST(EnergyConservation, ViscousFrictionDissipatesExactlyTheWorkDone) {
   CvodeIntegrator cv(13, opt);
   auto y = moving_start(p);
   const double e0 = sys.energy(y.data());
-  cv.reset(sys, 0.0, y.data());
+  cv.reset(sys, 0.0, y.data(), 2.0);  // smooth: one interval to the end
   double previous = e0, worst = 0.0;
   for (int k = 1; k <= 200; ++k) {
     ASSERT_TRUE(cv.advance(0.01 * k, y.data())) << cv.last_error();

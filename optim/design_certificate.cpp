@@ -1,0 +1,107 @@
+#include "optim/design_certificate.hpp"
+
+#include <algorithm>
+
+#include "optim/front_choice.hpp"
+#include "optim/objective_catalogue.hpp"
+
+namespace sptune {
+
+namespace {
+
+// One simulation per (candidate, case), as DesignProblem::evaluate_params
+// runs them; the case values are aggregated as the objectives are.
+FixedStepCertificate certify_with(const DesignProblem& problem, CertificateRequest request,
+                                  const std::vector<nlohmann::json>& params, int threads) {
+  const auto& scenario_cases = problem.cases();
+  const PreparedCase& first = problem.scenario().cases[scenario_cases.front()];
+  request.quantity_names = problem.objective_labels();
+  request.checked = first.options.integrator;
+  request.sample_period = first.options.sample_period;
+  for (std::size_t k : scenario_cases)
+    request.sample_period = std::min(request.sample_period, problem.scenario().cases[k].options.sample_period);
+  request.threads = threads;
+  request.parts = scenario_cases.size();
+  const auto& objectives = problem.spec().objectives;
+  const PreparedScenario& scenario = problem.scenario();
+  const PartEvaluation evaluate = [&](std::size_t i, std::size_t part,
+                                      ClosedLoopSimulator& sim) -> std::optional<std::vector<double>> {
+    const PreparedCase& c = scenario.cases[scenario_cases[part]];
+    auto controller = make_controller(ControllerSpec{problem.spec().controller, params[i]}, scenario.nominal,
+                                      JsonPath{"", "/design"});
+    const SimSummary r = sim.run(c.setup(scenario.nominal), *controller, problem.case_seed_of(part));
+    if (!r.ok()) return std::nullopt;
+    std::vector<double> v;
+    for (const ObjectiveSpec& o : objectives) v.push_back(objective_value(o, r.metrics));
+    return v;
+  };
+  const PartCombination aggregate = [&](std::size_t, const std::vector<std::vector<double>>& parts) {
+    std::vector<double> f(objectives.size(), 0.0);
+    for (const auto& v : parts)
+      for (std::size_t q = 0; q < f.size(); ++q) aggregate_objective(objectives[q], v[q], parts.size(), f[q]);
+    return f;
+  };
+  return certify_fixed_step(request, evaluate, aggregate);
+}
+
+}  // namespace
+
+FixedStepCertificate certify_design_params(const DesignProblem& problem, const std::vector<nlohmann::json>& params,
+                                           const std::vector<std::string>& roles, int threads) {
+  CertificateRequest request;
+  request.roles = roles;
+  request.fixed_step.assign(roles.size(), std::nullopt);
+  return certify_with(problem, std::move(request), params, threads);
+}
+
+std::optional<FixedStepCertificate> certify_design(const DesignProblem& problem, const DesignResult& result,
+                                                   int threads) {
+  if (result.front.empty()) return std::nullopt;
+  if (problem.scenario().cases[problem.cases().front()].options.integrator.method != "rk4") return std::nullopt;
+
+  // Rows of the population with their roles; the chosen point first.
+  const auto& pop = result.ga.population;
+  const auto labels = problem.objective_labels();
+  std::vector<std::vector<double>> front;
+  auto objectives_of = [&](std::size_t row) {
+    const auto f = pop.f(row);
+    return std::vector<double>(f.begin(), f.end());
+  };
+  auto decisions_of = [&](std::size_t row) {
+    const auto x = pop.x(row);
+    return std::vector<double>(x.begin(), x.end());
+  };
+  for (std::size_t row : result.front) front.push_back(objectives_of(row));
+  std::vector<std::pair<std::size_t, std::string>> rows = {{result.chosen, "chosen"}};
+  rows.emplace_back(result.front[choose_point(front, std::nullopt)], "knee");
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    std::size_t best = 0;
+    for (std::size_t j = 1; j < front.size(); ++j)
+      if (front[j][i] < front[best][i]) best = j;
+    rows.emplace_back(result.front[best], "extreme: " + labels[i]);
+  }
+  std::vector<std::size_t> unique_rows;
+  CertificateRequest request;
+  std::vector<std::vector<double>> xs;
+  for (const auto& [row, role] : rows) {
+    const auto at = std::find(unique_rows.begin(), unique_rows.end(), row);
+    if (at != unique_rows.end()) {
+      request.roles[static_cast<std::size_t>(at - unique_rows.begin())] += ", " + role;
+      continue;
+    }
+    unique_rows.push_back(row);
+    request.roles.push_back(role);
+    request.fixed_step.emplace_back(objectives_of(row));
+    xs.push_back(decisions_of(row));
+  }
+  if (result.refined && result.final_x != decisions_of(result.chosen)) {
+    request.roles.push_back("chosen, refined");
+    request.fixed_step.emplace_back(result.final_result.objectives);
+    xs.push_back(result.final_x);
+  }
+  std::vector<nlohmann::json> params;
+  for (const auto& x : xs) params.push_back(problem.layout().parameters(x));
+  return certify_with(problem, std::move(request), params, threads);
+}
+
+}  // namespace sptune

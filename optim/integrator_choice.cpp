@@ -1,0 +1,101 @@
+#include "optim/integrator_choice.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "lib/config/input_error.hpp"
+
+namespace sptune {
+
+std::vector<std::string> tracking_quantity_names() {
+  return {"rms_error[x,y,z]", "rms_error[alpha,beta,gamma]", "max_abs_error[x,y,z]", "max_abs_error[alpha,beta,gamma]",
+          "rms_force",        "peak_force",                  "chattering"};
+}
+
+std::vector<double> tracking_quantities(const SimMetrics& m) {
+  double rms_t = 0, rms_r = 0, max_t = 0, max_r = 0;
+  for (int i = 0; i < 3; ++i) {
+    rms_t += m.rms_error[i] * m.rms_error[i];
+    rms_r += m.rms_error[i + 3] * m.rms_error[i + 3];
+    max_t = std::max(max_t, m.max_abs_error[i]);
+    max_r = std::max(max_r, m.max_abs_error[i + 3]);
+  }
+  return {std::sqrt(rms_t), std::sqrt(rms_r), max_t, max_r, m.effort.rms_force, m.effort.peak_force, m.effort.chattering};
+}
+
+FixedStepCertificate certify_simulations(const PreparedScenario& prepared, const std::vector<std::size_t>& cases,
+                                         const ControllerSpec& controller, std::uint64_t seed,
+                                         const IntegratorSpec& checked, int threads) {
+  CertificateRequest request;
+  const std::vector<std::string> names = tracking_quantity_names();
+  request.sample_period = 0.0;
+  for (std::size_t k : cases) {
+    const PreparedCase& c = prepared.cases[k];
+    for (const std::string& n : names) request.quantity_names.push_back(c.name + ": " + n);
+    request.sample_period = request.sample_period > 0 ? std::min(request.sample_period, c.options.sample_period)
+                                                      : c.options.sample_period;
+  }
+  request.roles = {"controller"};
+  request.fixed_step = {std::nullopt};
+  request.checked = checked;
+  request.parts = cases.size();
+  request.threads = threads;
+  const PartEvaluation evaluate = [&](std::size_t, std::size_t part,
+                                      ClosedLoopSimulator& sim) -> std::optional<std::vector<double>> {
+    const std::size_t k = cases[part];
+    const PreparedCase& c = prepared.cases[k];
+    auto ctrl = make_controller(controller, prepared.nominal, JsonPath{"", "/controller"});
+    const SimSummary r = sim.run(c.setup(prepared.nominal), *ctrl, case_seed(seed, k));
+    if (!r.ok()) return std::nullopt;
+    return tracking_quantities(r.metrics);
+  };
+  const PartCombination concatenate = [](std::size_t, const std::vector<std::vector<double>>& parts) {
+    std::vector<double> q;
+    for (const auto& p : parts) q.insert(q.end(), p.begin(), p.end());
+    return q;
+  };
+  return certify_fixed_step(request, evaluate, concatenate);
+}
+
+std::optional<IntegratorChoice> resolve_auto_integrator(PreparedScenario& prepared, const std::vector<std::size_t>& cases,
+                                                        const ControllerSpec& controller, std::uint64_t seed, int threads) {
+  bool any = false;
+  for (const PreparedCase& c : prepared.cases) any = any || c.options.integrator.method == "auto";
+  if (!any) return std::nullopt;
+  IntegratorSpec rk4 = prepared.cases[cases.front()].options.integrator;
+  rk4.method = "rk4";
+  IntegratorChoice choice;
+  choice.certificate = certify_simulations(prepared, cases, controller, seed, rk4, threads);
+  choice.chosen = rk4;
+  if (choice.certificate.passed) {
+    // RK4 as asked.
+  } else if (choice.certificate.passing_rk4_max_step) {
+    choice.chosen.rk4_max_step = *choice.certificate.passing_rk4_max_step;
+  } else {
+    choice.chosen.method = "cvode_adams";
+  }
+  for (PreparedCase& c : prepared.cases) c.options.integrator = choice.chosen;
+  return choice;
+}
+
+std::optional<IntegratorChoice> resolve_auto_integrator(ScenarioSpec& spec, const std::string& source,
+                                                        const ControllerSpec& controller, std::uint64_t seed, int threads) {
+  if (spec.simulation.integrator.method != "auto") return std::nullopt;
+  PreparedScenario prepared = prepare_scenario(spec, source);
+  std::vector<std::size_t> all(prepared.cases.size());
+  for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
+  auto choice = resolve_auto_integrator(prepared, all, controller, seed, threads);
+  if (choice) spec.simulation.integrator = choice->chosen;
+  return choice;
+}
+
+std::string integrator_choice_summary(const IntegratorChoice& choice) {
+  char buf[160];
+  if (choice.chosen.method == "rk4")
+    std::snprintf(buf, sizeof buf, "integrator auto: rk4 with rk4_max_step = %g s", choice.chosen.rk4_max_step);
+  else
+    std::snprintf(buf, sizeof buf, "integrator auto: %s (no RK4 step tried passed)", choice.chosen.method.c_str());
+  return std::string(buf) + "\n  " + certificate_summary(choice.certificate);
+}
+
+}  // namespace sptune

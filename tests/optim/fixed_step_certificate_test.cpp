@@ -1,0 +1,144 @@
+// The fixed-step certificate against tight CVODE: it must flag a step that
+// is too coarse (and name one that passes), pass the default design's
+// settings, and `"method": "auto"` must pick RK4 where RK4 is accurate and
+// then simulate exactly as an explicit RK4 run.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "lib/config/json_file.hpp"
+#include "lib/config/json_loader.hpp"
+#include "lib/scenario/scenario_file.hpp"
+#include "optim/design_certificate.hpp"
+#include "optim/integrator_choice.hpp"
+
+namespace sptune {
+namespace {
+
+std::vector<std::size_t> all_cases(const PreparedScenario& p) {
+  std::vector<std::size_t> k(p.cases.size());
+  for (std::size_t i = 0; i < k.size(); ++i) k[i] = i;
+  return k;
+}
+
+// The default design's scenario reduced to its loaded case (200 kg +
+// friction + 50 N) at Ts = 5 ms, one RK4 step per sample, thesis gains.
+ScenarioSpec coarse_loaded_case() {
+  ScenarioSpec spec = embedded_scenario("design");
+  std::erase_if(spec.cases, [](const CaseSpec& c) { return c.name != "loaded_200kg"; });
+  spec.simulation.sample_period = 5e-3;
+  spec.simulation.integrator.method = "rk4";
+  spec.simulation.integrator.rk4_max_step = 5e-3;
+  return spec;
+}
+
+TEST(FixedStepCertificate, FlagsOneRk4StepPerSampleAt5msAndNamesAStepThatPasses) {
+  const ScenarioSpec spec = coarse_loaded_case();
+  ASSERT_EQ(spec.cases.size(), 1u);
+  const PreparedScenario prepared = prepare_scenario(spec, "test");
+  const FixedStepCertificate c =
+      certify_simulations(prepared, {0}, *spec.controller, 1, spec.simulation.integrator, 2);
+  EXPECT_FALSE(c.passed);
+  EXPECT_GT(c.worst, c.threshold);
+  EXPECT_DOUBLE_EQ(c.step, 5e-3);
+  ASSERT_TRUE(c.passing_rk4_max_step.has_value()) << certificate_summary(c);
+  EXPECT_LT(*c.passing_rk4_max_step, 5e-3);
+  EXPECT_NE(certificate_summary(c).find("rk4_max_step"), std::string::npos);
+  // The advice holds: certified again at the suggested step, it passes.
+  IntegratorSpec finer = spec.simulation.integrator;
+  finer.rk4_max_step = *c.passing_rk4_max_step;
+  const FixedStepCertificate again = certify_simulations(prepared, {0}, *spec.controller, 1, finer, 2);
+  EXPECT_TRUE(again.passed) << certificate_summary(again);
+  EXPECT_LE(again.worst, again.threshold);
+}
+
+TEST(FixedStepCertificate, PassesTheDefaultDesignSettingsWithItsCommittedGains) {
+  // The default design's objectives, at its settings, for the gains it
+  // committed and for the thesis gains it starts from.
+  const std::filesystem::path root = SPTUNE_SOURCE_DIR;
+  const nlohmann::json gains = read_json_file(root / "results/default-design/gains.json");
+  const ScenarioSpec spec = embedded_scenario("design");
+  ASSERT_TRUE(spec.design.has_value());
+  const DesignSpec design = load_from_json<DesignSpec>(*spec.design, JsonPath{"design", "/design"});
+  const PreparedScenario prepared = prepare_scenario(spec, "design");
+  const DesignProblem problem(design, prepared, all_cases(prepared), 1, spec.name);
+  const FixedStepCertificate c = certify_design_params(
+      problem, {gains.at("controller").at("params"), design.params}, {"committed gains", "thesis gains"}, 2);
+  EXPECT_TRUE(c.passed) << certificate_summary(c);
+  EXPECT_EQ(c.candidates.size(), 2u);
+  EXPECT_DOUBLE_EQ(c.step, 1e-3);
+  // And the committed run says the same of its candidates.
+  const nlohmann::json run = read_json_file(root / "results/default-design/run.json");
+  ASSERT_TRUE(run.contains("fixed_step_certificate"));
+  EXPECT_TRUE(run["fixed_step_certificate"].at("passed").get<bool>());
+  EXPECT_GE(run["fixed_step_certificate"].at("candidates").size(), 2u);
+}
+
+TEST(FixedStepCertificate, ReferenceAgreesWithAMuchTighterCvodeRun) {
+  // The certificate is only as good as its reference: on the default
+  // design's loaded case the reference must sit far inside the threshold
+  // of a CVODE run at rtol 1e-11.
+  const std::filesystem::path root = SPTUNE_SOURCE_DIR;
+  const nlohmann::json gains = read_json_file(root / "results/default-design/gains.json");
+  const ControllerSpec controller =
+      load_from_json<ControllerSpec>(gains.at("controller"), JsonPath{"gains.json", "/controller"});
+  const ScenarioSpec spec = embedded_scenario("design");
+  const PreparedScenario prepared = prepare_scenario(spec, "design");
+  ClosedLoopSimulator sim;
+  IntegratorSpec tight = certificate_reference();
+  tight.rtol = 1e-11;
+  tight.atol = 1e-15;
+  for (std::size_t k = 0; k < prepared.cases.size(); ++k) {
+    std::vector<double> q[2];
+    for (int i = 0; i < 2; ++i) {
+      sim.override_integrator(i == 0 ? certificate_reference() : tight);
+      auto ctrl = make_controller(controller, prepared.nominal, {});
+      const SimSummary r = sim.run(prepared.cases[k].setup(prepared.nominal), *ctrl, case_seed(1, k));
+      ASSERT_TRUE(r.ok()) << r.reason;
+      q[i] = tracking_quantities(r.metrics);
+    }
+    for (std::size_t j = 0; j < q[0].size(); ++j)
+      EXPECT_LT(std::abs(q[0][j] - q[1][j]), 1e-3 * std::abs(q[1][j])) << prepared.cases[k].name << " "
+                                                                       << tracking_quantity_names()[j];
+  }
+}
+
+TEST(IntegratorChoice, AutoPicksRk4ForTheDefaultScenarioAndSimulatesAsExplicitRk4) {
+  ScenarioSpec spec = embedded_scenario("simulate");  // the default of sptune simulate
+  spec.simulation.integrator.method = "auto";
+  PreparedScenario prepared = prepare_scenario(spec, "default");
+  const auto choice = resolve_auto_integrator(prepared, all_cases(prepared), *spec.controller, 1, 2);
+  ASSERT_TRUE(choice.has_value());
+  EXPECT_EQ(choice->chosen.method, "rk4") << integrator_choice_summary(*choice);
+  for (const PreparedCase& c : prepared.cases) EXPECT_EQ(c.options.integrator.method, "rk4");
+
+  ScenarioSpec explicit_rk4 = embedded_scenario("simulate");
+  explicit_rk4.simulation.integrator = choice->chosen;
+  const PreparedScenario plain = prepare_scenario(explicit_rk4, "default");
+  ClosedLoopSimulator sim;
+  for (std::size_t k = 0; k < prepared.cases.size(); ++k) {
+    auto a = make_controller(*spec.controller, prepared.nominal, {});
+    auto b = make_controller(*spec.controller, plain.nominal, {});
+    const SimSummary ra = sim.run(prepared.cases[k].setup(prepared.nominal), *a, case_seed(1, k));
+    const SimSummary rb = sim.run(plain.cases[k].setup(plain.nominal), *b, case_seed(1, k));
+    ASSERT_TRUE(ra.ok() && rb.ok());
+    for (int i = 0; i < 6; ++i) {
+      EXPECT_EQ(ra.metrics.rms_error[i], rb.metrics.rms_error[i]);
+      EXPECT_EQ(ra.metrics.max_abs_error[i], rb.metrics.max_abs_error[i]);
+    }
+    EXPECT_EQ(ra.metrics.effort.chattering, rb.metrics.effort.chattering);
+    EXPECT_EQ(ra.rhs_evaluations, rb.rhs_evaluations);
+  }
+}
+
+TEST(IntegratorChoice, AutoMustBeResolvedBeforeASimulationRuns) {
+  ScenarioSpec spec = embedded_scenario("simulate");  // the default of sptune simulate
+  spec.simulation.integrator.method = "auto";
+  const PreparedScenario prepared = prepare_scenario(spec, "default");
+  ClosedLoopSimulator sim;
+  auto ctrl = make_controller(*spec.controller, prepared.nominal, {});
+  EXPECT_THROW(sim.run(prepared.cases[0].setup(prepared.nominal), *ctrl, 1), InputError);
+}
+
+}  // namespace
+}  // namespace sptune
