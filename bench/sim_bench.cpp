@@ -81,8 +81,9 @@ std::vector<double> metric_vector(const SimMetrics& m) {
 }
 
 // Case 0: the thesis gains on ch5_fast, 200 kg + friction + 50 N (the loop
-// chatters); case 1/2: the committed default design's gains on its no-load /
-// loaded case (results/default-design/gains.json), Ts = 1 ms as designed.
+// chatters); case 1/2: the default design's no-load / loaded case with the
+// gains it committed before the fixed-step certificate (its BOBYQA-refined
+// point, where one RK4 step per sample misjudges the no-load chattering).
 struct BenchCase {
   ScenarioSpec spec;
   std::size_t index = 0;

@@ -36,6 +36,36 @@ class DesignCli : public ::testing::Test {
   std::filesystem::path dir_;
 };
 
+TEST_F(DesignCli, TheCertificateFlagsACoarseStepAndAutoChoosesAFinerOne) {
+  // Ts = 5 ms with one RK4 step per sample: the certificate fails, warns and
+  // names a step; "auto" then designs with RK4 at a step that passes.
+  json s = small_design(0.6, 2);
+  s["simulation"]["sample_period"] = 0.005;
+  s["simulation"]["integrator"] = {{"method", "rk4"}, {"rk4_max_step", 0.005}};
+  s["design"]["refine"]["enabled"] = false;
+  write_file(dir_ / "coarse.json", s.dump(2));
+  const CommandResult coarse =
+      run_sptune("design " + (dir_ / "coarse.json").string() + " --threads 2 --out " + (dir_ / "c").string());
+  ASSERT_EQ(coarse.exit_status, 0) << coarse.err;
+  const json cert = json::parse(slurp(dir_ / "c/run.json")).at("fixed_step_certificate");
+  EXPECT_FALSE(cert["passed"].get<bool>()) << cert.dump();
+  EXPECT_NE(coarse.out.find("FAILED"), std::string::npos) << coarse.out;
+  EXPECT_NE(coarse.err.find("warning: the fixed-step results deviate"), std::string::npos) << coarse.err;
+
+  s["simulation"]["integrator"]["method"] = "auto";
+  write_file(dir_ / "auto.json", s.dump(2));
+  const CommandResult automatic =
+      run_sptune("design " + (dir_ / "auto.json").string() + " --threads 2 --out " + (dir_ / "au").string());
+  ASSERT_EQ(automatic.exit_status, 0) << automatic.err;
+  const json run = json::parse(slurp(dir_ / "au/run.json"));
+  const json& chosen = run.at("integrator_choice").at("chosen");
+  EXPECT_EQ(chosen["method"], "rk4");
+  EXPECT_LT(chosen["rk4_max_step"].get<double>(), 0.005);
+  // The design run at the chosen step is certified in its turn.
+  EXPECT_TRUE(run.at("fixed_step_certificate").at("passed").get<bool>()) << run["fixed_step_certificate"].dump();
+  EXPECT_NE(automatic.out.find("integrator auto:"), std::string::npos) << automatic.out;
+}
+
 TEST_F(DesignCli, SmallDesignWritesValidOutputsThatResimulate) {
   const CommandResult r = design("a", "--threads 2");
   ASSERT_EQ(r.exit_status, 0) << r.err;
@@ -53,6 +83,16 @@ TEST_F(DesignCli, SmallDesignWritesValidOutputsThatResimulate) {
   EXPECT_EQ(history["evaluations"], 32);
   // The recorded objectives are reproduced by simulating the gains again.
   EXPECT_EQ(history["final_objectives_resimulated"][0], gains["objectives"]["worst rms_error[x,y,z]"]);
+  // The certificate: every candidate's RK4 and CVODE values, a verdict that
+  // follows from them and the threshold.
+  const json& cert = history.at("fixed_step_certificate");
+  ASSERT_TRUE(cert.contains("candidates")) << cert.dump();
+  EXPECT_GE(cert["candidates"].size(), 2u);
+  EXPECT_EQ(cert["candidates"][0]["role"].get<std::string>().rfind("chosen", 0), 0u);
+  EXPECT_EQ(cert["quantities"].size(), 2u);
+  EXPECT_EQ(cert["threshold"], 0.01);
+  if (!cert["worst"].is_null())
+    EXPECT_EQ(cert["passed"].get<bool>(), cert["worst"].get<double>() <= 0.01) << cert.dump();
 
   // sptune simulate with the exported controller reproduces the per-case objective exactly.
   const CommandResult s = run_sptune("simulate " + (dir_ / "small.json").string() + " -q -c " +
