@@ -21,7 +21,7 @@ namespace {
 struct ReproduceArgs {
   std::vector<std::string> studies;
   std::string out;
-  bool quick = false, list = false, report_only = false, no_plots = false;
+  bool quick = false, list = false, report_only = false, no_plots = false, certify = false;
   int threads = 0;
   std::uint64_t seed = 1;
 };
@@ -85,6 +85,7 @@ void run_reproduce(const ReproduceArgs& a, GlobalOptions& global) {
     ctx.quick = a.quick;
     ctx.seed = a.seed;
     ctx.threads = a.threads;
+    ctx.certify = a.certify;
     const std::string name = s->name;
     if (!global.quiet) ctx.progress = [name](const std::string& line) { std::cerr << "sptune: " << name << ": " << line << "\n"; };
     if (plots)
@@ -122,6 +123,9 @@ void add_reproduce_command(CLI::App& app, GlobalOptions& global) {
   cmd->add_option("-t,--threads", a->threads, "worker threads (0 = all cores); results do not depend on it")
       ->check(CLI::Range(0, 1024));
   cmd->add_option("--seed", a->seed, "seed of every study's disturbances and GA runs");
+  cmd->add_flag("--certify", a->certify,
+                "re-simulate each study's GA designs (chosen, knee, extremes) with tight CVODE; "
+                "fixed_step_certificate in its study.json");
   cmd->add_flag("--no-plots", a->no_plots, "write no SVG plots (the records and traces are the same)");
   cmd->add_flag("--report", a->report_only, "only regenerate REPRODUCTION.md from the study.json files in --out");
   cmd->callback([a, &global] { run_reproduce(*a, global); });

@@ -43,6 +43,7 @@ struct DesignOutcome {
   std::size_t dominating = 0;              // front points that dominate the thesis point
   std::size_t evaluations = 0;
   std::vector<std::string> labels;
+  nlohmann::json certificate;              // null unless `reproduce --certify`
 };
 
 DesignOutcome run_design_problem(const StudyContext& ctx, StudyResult& result, const std::string& preset,
@@ -54,6 +55,7 @@ DesignOutcome run_design_problem(const StudyContext& ctx, StudyResult& result, c
   out.evaluations = d.evaluations;
   out.front = d.front;
   out.thesis_point = d.hand_objectives;
+  out.certificate = d.certificate;
   if (d.found) {
     out.chosen = d.chosen_objectives;
     out.chosen_params = d.chosen.params;
@@ -79,9 +81,11 @@ DesignOutcome run_design_problem(const StudyContext& ctx, StudyResult& result, c
 }
 
 nlohmann::json outcome_json(const DesignOutcome& o) {
-  return {{"objectives", o.labels},     {"front", o.front},           {"thesis_point", o.thesis_point},
-          {"knee", o.chosen},           {"knee_params", o.chosen_params}, {"front_points_dominating_thesis", o.dominating},
-          {"evaluations", o.evaluations}};
+  nlohmann::json j = {{"objectives", o.labels},     {"front", o.front},           {"thesis_point", o.thesis_point},
+                      {"knee", o.chosen},           {"knee_params", o.chosen_params}, {"front_points_dominating_thesis", o.dominating},
+                      {"evaluations", o.evaluations}};
+  if (!o.certificate.is_null()) j["fixed_step_certificate"] = o.certificate;
+  return j;
 }
 
 StudyResult run(const StudyContext& ctx) {

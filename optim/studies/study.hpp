@@ -62,6 +62,7 @@ struct StudyContext {
   bool quick = false;         // short horizons, small populations (CI)
   std::uint64_t seed = 1;
   int threads = 0;            // 0 = all cores; results do not depend on it
+  bool certify = false;       // certify the GA designs' fixed step against tight CVODE
   std::function<void(const std::string&)> progress;  // one line per stage (may be empty)
   // Renders a gnuplot script (which sets its output to "@OUT@") to
   // dir/<name>; returns false when no plot was made. May be empty.

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "lib/config/json_loader.hpp"
+#include "optim/design_certificate.hpp"
 #include "optim/design_report.hpp"
 #include "optim/design_run.hpp"
 #include "optim/studies/thesis_presets.hpp"
@@ -55,17 +56,28 @@ StudyDesign run_study_design(const StudyContext& ctx, StudyResult& result, const
     out.chosen_objectives = r.chosen_result.objectives;
     out.chosen = ControllerSpec{design.controller, r.chosen_result.params, "GA-tuned (sptune reproduce)"};
   }
+  if (ctx.certify) {
+    if (const auto c = certify_design(problem, r, ctx.threads)) {
+      ctx.say(folder + ": " + certificate_summary(*c));
+      out.certificate = certificate_json(*c);
+      out.certificate.erase("wall_seconds");  // a study's record depends on its inputs only
+    } else {
+      out.certificate = {{"skipped", "no feasible front, or the preset integrates with CVODE"}};
+    }
+  }
   return out;
 }
 
 nlohmann::json study_design_json(const StudyDesign& d) {
-  return {{"objectives", d.objective_labels},
+  nlohmann::json j = {{"objectives", d.objective_labels},
           {"hand_tuned", d.hand_objectives},
           {"hand_tuned_feasible", d.hand_feasible},
           {"ga_tuned", d.chosen_objectives},
           {"ga_tuned_params", d.found ? d.chosen.params : nlohmann::json()},
           {"front_size", d.front_size},
           {"evaluations", d.evaluations}};
+  if (!d.certificate.is_null()) j["fixed_step_certificate"] = d.certificate;
+  return j;
 }
 
 }  // namespace sptune

@@ -22,6 +22,7 @@ struct StudyDesign {
   bool found = false;                     // a feasible front exists
   ControllerSpec chosen;                  // the knee's controller
   std::size_t front_size = 0, evaluations = 0;
+  nlohmann::json certificate;             // the fixed-step certificate when asked (no timing), else null
 };
 
 // What a quick run (CI) keeps of the design: a small GA on short cases.

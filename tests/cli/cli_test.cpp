@@ -342,6 +342,42 @@ TEST_F(CliTest, SimulateWritesMetricsTraceAndReportsDivergence) {
   EXPECT_FALSE(m3["cases"][0]["reason"].get<std::string>().empty());
 }
 
+TEST_F(CliTest, SimulateCertifiesOnRequestAndResolvesAuto) {
+  const std::string out = (dir_ / "cert").string();
+  CommandResult r = run_sptune("simulate --horizon 0.3 --ts 1e-3 --certify --out " + out);
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  EXPECT_NE(r.out.find("fixed-step certificate:"), std::string::npos) << r.out;
+  const json m = json::parse(std::ifstream(out + "/metrics.json"));
+  const json& c = m.at("fixed_step_certificate");
+  EXPECT_EQ(c["candidates"].size(), 1u);
+  EXPECT_EQ(c["quantities"].size(), 7u);  // one case, seven quantities
+  EXPECT_EQ(c["step"], 1e-3);
+  EXPECT_FALSE(m.contains("integrator_choice"));
+
+  // auto: the choice is printed and recorded; the metrics are those of the RK4 it chose.
+  r = run_sptune("simulate --horizon 0.3 --ts 1e-3 --integrator auto --out " + out + "-auto");
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  EXPECT_NE(r.out.find("integrator auto:"), std::string::npos) << r.out;
+  const json a = json::parse(std::ifstream(out + "-auto/metrics.json"));
+  const json& chosen = a.at("integrator_choice").at("chosen");
+  ASSERT_EQ(chosen["method"], "rk4") << a["integrator_choice"].dump();
+  EXPECT_LE(chosen["rk4_max_step"].get<double>(), 1e-3);
+  // The same scenario with that RK4 step given explicitly simulates identically.
+  json scenario = json::parse(std::ifstream(std::string(SPTUNE_SOURCE_DIR) + "/scenarios/thesis/ch5_fast_loaded.json"));
+  scenario["simulation"]["integrator"] = {{"method", "rk4"}, {"rk4_max_step", chosen["rk4_max_step"]}};
+  const std::string explicit_rk4 = write("explicit_rk4.json", scenario.dump());
+  r = run_sptune("simulate " + explicit_rk4 + " --horizon 0.3 --ts 1e-3 -q --out " + out + "-rk4");
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const json e = json::parse(std::ifstream(out + "-rk4/metrics.json"));
+  EXPECT_EQ(a["cases"][0]["metrics"].dump(), e["cases"][0]["metrics"].dump());
+
+  // A certificate of a CVODE run is not made: it says why.
+  r = run_sptune("simulate --horizon 0.05 --ts 1e-3 --integrator cvode_adams --certify -q --out " + out + "-cvode");
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const json v = json::parse(std::ifstream(out + "-cvode/metrics.json"));
+  EXPECT_TRUE(v.at("fixed_step_certificate").contains("skipped"));
+}
+
 TEST_F(CliTest, SimulateLeavingTheWorkspaceIsReported) {
   const std::string scen = write("out.json", R"({"schema_version":1,"name":"escape",
     "controller":{"type":"computed_torque_pd","params":{"kp":400,"kd":40}},

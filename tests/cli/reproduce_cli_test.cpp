@@ -87,6 +87,27 @@ TEST_F(ReproduceCli, StudyRecordIsTheSameForAnyRunAndThreadCount) {
   EXPECT_NE(n, run("ch7-nfsmc", "--seed 7", "k"));
 }
 
+TEST_F(ReproduceCli, CertifyAddsEachGaDesignsCertificateToTheRecordOnlyWhenAsked) {
+  const auto record = [&](const std::string& args, const std::string& out) {
+    const auto r = run_sptune("-q reproduce ch6-moga --quick --no-plots --threads 2 " + args + " --out " +
+                              (dir_ / out).string());
+    EXPECT_EQ(r.exit_status, 0) << r.err;
+    return nlohmann::json::parse(slurp(dir_ / out / "ch6-moga" / "study.json"));
+  };
+  const nlohmann::json plain = record("", "plain"), certified = record("--certify", "certified");
+  for (const char* design : {"thesis_moga", "reposed_1ms"}) {
+    const nlohmann::json& p = plain.at("details").at(design);
+    const nlohmann::json& c = certified.at("details").at(design);
+    EXPECT_FALSE(p.contains("fixed_step_certificate")) << design;
+    ASSERT_TRUE(c.contains("fixed_step_certificate")) << design;
+    const nlohmann::json& cert = c["fixed_step_certificate"];
+    EXPECT_TRUE(cert.contains("passed")) << cert.dump();
+    EXPECT_FALSE(cert.contains("wall_seconds"));  // records hold no timing
+    // Certifying re-simulates; it does not change the study's own results.
+    EXPECT_EQ(p.at("front"), c.at("front")) << design;
+  }
+}
+
 TEST_F(ReproduceCli, UnknownStudyIsRefusedWithASuggestionBeforeAnythingRuns) {
   const auto r = run_sptune("reproduce ch5-step ch6-tabels --quick --out " + (dir_ / "x").string());
   EXPECT_EQ(r.exit_status, 2);

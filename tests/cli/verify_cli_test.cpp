@@ -158,6 +158,27 @@ TEST_F(VerifyCli, SensitivityVariesTheDesignSectionsSearchedGains) {
   EXPECT_EQ(gains, (std::set<std::string>{"k", "kp"}));
 }
 
+TEST_F(VerifyCli, AutoIsChosenOnceForEverySampleAndCertifyChecksTheNominalCases) {
+  json s = short_scenario({{"payload_mass", {{"distribution", "uniform"}, {"min", 0.0}, {"max", 200.0}}}});
+  s["simulation"]["integrator"] = {{"method", "auto"}};
+  write_file(dir_ / "s.json", s.dump(2));
+  const auto v = run_sptune("verify " + (dir_ / "s.json").string() + " -n 3 --no-sensitivity --certify --out " +
+                            (dir_ / "v").string());
+  ASSERT_EQ(v.exit_status, 0) << v.err;
+  EXPECT_NE(v.err.find("integrator auto:"), std::string::npos) << v.err;
+  const json run = json::parse(std::ifstream(dir_ / "v" / "run.json"));
+  const json& chosen = run.at("integrator_choice").at("chosen");
+  EXPECT_TRUE(chosen["method"] == "rk4" || chosen["method"] == "cvode_adams") << chosen.dump();
+  const json& cert = run.at("fixed_step_certificate");
+  if (chosen["method"] == "rk4") {
+    // The nominal cases at the chosen step pass, as the choice said they would.
+    EXPECT_TRUE(cert.at("passed").get<bool>()) << cert.dump();
+    EXPECT_EQ(cert.at("checked").at("rk4_max_step"), chosen.at("rk4_max_step"));
+  } else {
+    EXPECT_TRUE(cert.contains("skipped"));
+  }
+}
+
 TEST_F(VerifyCli, BadInputFailsBeforeAnythingRuns) {
   const auto check = [&](const json& parameters, const std::string& args, const std::string& needle) {
     write_file(dir_ / "bad.json", short_scenario(parameters).dump(2));
