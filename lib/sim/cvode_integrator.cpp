@@ -77,16 +77,10 @@ struct CvodeIntegrator::Impl {
   // Before a restart: bank the finished interval's counters.
   void close_interval() {
     if (!open) return;
-    const IntegratorStats s = since_restart();
     int q = 0;
     CVodeGetLastOrder(mem, &q);
     closed.order_sum += q;
-    closed.rhs_evals += s.rhs_evals;
-    closed.steps += s.steps;
-    closed.error_test_failures += s.error_test_failures;
-    closed.nonlinear_iterations += s.nonlinear_iterations;
-    closed.nonlinear_failures += s.nonlinear_failures;
-    closed.jacobian_evals += s.jacobian_evals;
+    closed += since_restart();  // its restart and order counts are zero
     open = false;
   }
 
@@ -204,15 +198,7 @@ bool CvodeIntegrator::advance(double t_out, double* y) {
 IntegratorStats CvodeIntegrator::stats() const {
   const Impl& m = *impl_;
   IntegratorStats s = m.closed;
-  if (m.open) {
-    const IntegratorStats o = m.since_restart();
-    s.rhs_evals += o.rhs_evals;
-    s.steps += o.steps;
-    s.error_test_failures += o.error_test_failures;
-    s.nonlinear_iterations += o.nonlinear_iterations;
-    s.nonlinear_failures += o.nonlinear_failures;
-    s.jacobian_evals += o.jacobian_evals;
-  }
+  if (m.open) s += m.since_restart();
   return s;
 }
 

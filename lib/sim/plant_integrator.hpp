@@ -27,6 +27,18 @@ struct IntegratorStats {
   long nonlinear_failures = 0;
   long jacobian_evals = 0;
   long order_sum = 0;            // method order reached at the end of each interval, summed
+  IntegratorStats& operator+=(const IntegratorStats& o) {
+    rhs_evals += o.rhs_evals;
+    steps += o.steps;
+    restarts += o.restarts;
+    continued += o.continued;
+    error_test_failures += o.error_test_failures;
+    nonlinear_iterations += o.nonlinear_iterations;
+    nonlinear_failures += o.nonlinear_failures;
+    jacobian_evals += o.jacobian_evals;
+    order_sum += o.order_sum;
+    return *this;
+  }
   IntegratorStats operator-(const IntegratorStats& o) const {
     return {rhs_evals - o.rhs_evals,        steps - o.steps,
             restarts - o.restarts,          continued - o.continued,
