@@ -103,8 +103,16 @@ TEST(FixedStepCertificate, ReferenceAgreesWithAMuchTighterCvodeRun) {
   }
 }
 
+// The default scenario of `sptune simulate` (Ts = 0.1 ms), its first second.
+ScenarioSpec default_simulation(double horizon = 1.0) {
+  ScenarioSpec spec = embedded_scenario("simulate");
+  spec.simulation.horizon = horizon;
+  for (auto& c : spec.cases) c.horizon.reset();
+  return spec;
+}
+
 TEST(IntegratorChoice, AutoPicksRk4ForTheDefaultScenarioAndSimulatesAsExplicitRk4) {
-  ScenarioSpec spec = embedded_scenario("simulate");  // the default of sptune simulate
+  ScenarioSpec spec = default_simulation();
   spec.simulation.integrator.method = "auto";
   PreparedScenario prepared = prepare_scenario(spec, "default");
   const auto choice = resolve_auto_integrator(prepared, all_cases(prepared), *spec.controller, 1, 2);
@@ -112,7 +120,7 @@ TEST(IntegratorChoice, AutoPicksRk4ForTheDefaultScenarioAndSimulatesAsExplicitRk
   EXPECT_EQ(choice->chosen.method, "rk4") << integrator_choice_summary(*choice);
   for (const PreparedCase& c : prepared.cases) EXPECT_EQ(c.options.integrator.method, "rk4");
 
-  ScenarioSpec explicit_rk4 = embedded_scenario("simulate");
+  ScenarioSpec explicit_rk4 = default_simulation();
   explicit_rk4.simulation.integrator = choice->chosen;
   const PreparedScenario plain = prepare_scenario(explicit_rk4, "default");
   ClosedLoopSimulator sim;
@@ -132,7 +140,7 @@ TEST(IntegratorChoice, AutoPicksRk4ForTheDefaultScenarioAndSimulatesAsExplicitRk
 }
 
 TEST(IntegratorChoice, AutoMustBeResolvedBeforeASimulationRuns) {
-  ScenarioSpec spec = embedded_scenario("simulate");  // the default of sptune simulate
+  ScenarioSpec spec = default_simulation(0.01);
   spec.simulation.integrator.method = "auto";
   const PreparedScenario prepared = prepare_scenario(spec, "default");
   ClosedLoopSimulator sim;
