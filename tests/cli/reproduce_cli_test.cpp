@@ -88,6 +88,12 @@ TEST_F(ReproduceCli, StudyRecordIsTheSameForAnyRunAndThreadCount) {
 }
 
 TEST_F(ReproduceCli, CertifyAddsEachGaDesignsCertificateToTheRecordOnlyWhenAsked) {
+#ifdef SPTUNE_SANITIZED
+  // Two quick ch6-moga runs take two minutes under AddressSanitizer; the
+  // certificate's code runs under the sanitizers in the design and
+  // FixedStepCertificate tests.
+  GTEST_SKIP() << "checked in the Release build";
+#endif
   const auto record = [&](const std::string& args, const std::string& out) {
     const auto r = run_sptune("-q reproduce ch6-moga --quick --no-plots --threads 2 " + args + " --out " +
                               (dir_ / out).string());
