@@ -168,8 +168,7 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
                         {"front_size", r.front.size()},
                         {"base_design", base}};
   if (auto_choice)
-    run["integrator_choice"] = {{"chosen", save_value(auto_choice->chosen)},
-                                {"certificate", certificate_json(auto_choice->certificate)}};
+    run["integrator_choice"] = integrator_choice_json(*auto_choice);
   if (r.front.empty()) {
     write_file_atomically(dir / "run.json", run.dump(2) + "\n");
     std::cout << "no feasible design found; see " << (dir / "pareto.json").string() << "\n";
@@ -201,9 +200,7 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
       std::cerr << "sptune: warning: the fixed-step results deviate from tight CVODE by more than "
                 << 100 * certificate->threshold << " %; see fixed_step_certificate in run.json\n";
   } else {
-    run["fixed_step_certificate"] = {
-        {"skipped", "the design integrates with " + prepared.cases[cases.front()].options.integrator.method +
-                        " (error-controlled), not a fixed step"}};
+    run["fixed_step_certificate"] = skipped_certificate_json(prepared.cases[cases.front()].options.integrator.method);
   }
   write_file_atomically(dir / "run.json", run.dump(2) + "\n");
   plot_design(dir, problem, global.quiet);

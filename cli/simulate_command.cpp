@@ -10,7 +10,6 @@
 #include "cli/simulation_runner.hpp"
 #include "lib/config/atomic_file.hpp"
 #include "lib/scenario/scenario_file.hpp"
-#include "lib/config/json_saver.hpp"
 #include "lib/version.hpp"
 #include "optim/integrator_choice.hpp"
 
@@ -55,6 +54,7 @@ void run_simulate(const SimulateArgs& a, GlobalOptions& global) {
                            {"seed", a.seed},
                            {"cases", nlohmann::json::array()}};
   ClosedLoopSimulator sim;
+  std::vector<SimMetrics> metrics;  // of each case, for the certificate
   bool all_ok = true;
   for (const PreparedCase* c : cases) {
     const std::size_t index = static_cast<std::size_t>(c - prepared.cases.data());
@@ -62,6 +62,7 @@ void run_simulate(const SimulateArgs& a, GlobalOptions& global) {
     TraceRecorder trace(plot_trace_options(c->options.horizon, c->options.sample_period));
     const SimSummary r = sim.run(c->setup(prepared.nominal), *ctrl, case_seed(a.seed, index), &trace);
     all_ok = all_ok && r.ok();
+    metrics.push_back(r.metrics);
     const std::string trace_name = cases.size() == 1 ? "trace.csv" : "trace-" + c->name + ".csv";
     trace.write_csv(dir / trace_name);
     nlohmann::json entry = summary_json(c->name, r);
@@ -72,19 +73,20 @@ void run_simulate(const SimulateArgs& a, GlobalOptions& global) {
     plot_trace(dir / trace_name, dir, c->name, global.quiet);
   }
   if (auto_choice)
-    record["integrator_choice"] = {{"chosen", save_value(auto_choice->chosen)},
-                                   {"certificate", certificate_json(auto_choice->certificate)}};
+    record["integrator_choice"] = integrator_choice_json(*auto_choice);
   if (a.certify) {
     const IntegratorSpec& used = prepared.cases[indices.front()].options.integrator;
     if (used.method == "rk4") {
-      const FixedStepCertificate c = certify_simulations(prepared, indices, controller, a.seed, used, 0);
+      // The runs above are the fixed-step side (unless one did not finish).
+      const FixedStepCertificate c =
+          certify_simulations(prepared, indices, controller, a.seed, used, 0, all_ok ? &metrics : nullptr);
       record["fixed_step_certificate"] = certificate_json(c);
       std::cout << certificate_summary(c) << "\n";
       if (!c.passed && !global.quiet)
         std::cerr << "sptune: warning: the fixed-step metrics deviate from tight CVODE by more than "
                   << 100 * c.threshold << " %\n";
     } else {
-      record["fixed_step_certificate"] = {{"skipped", "integrated with " + used.method + " (error-controlled)"}};
+      record["fixed_step_certificate"] = skipped_certificate_json(used.method);
     }
   }
   write_file_atomically(dir / "metrics.json", record.dump(2) + "\n");

@@ -275,20 +275,17 @@ void run_verify(const VerifyArgs& a, GlobalOptions& global) {
                               {"worst_sample_rerun_metrics", again.metrics},
                               {"worst_sample_rerun_identical", again.metrics == worst.metrics}};
   if (auto_choice)
-    run["integrator_choice"] = {{"chosen", save_value(auto_choice->chosen)},
-                                {"certificate", certificate_json(auto_choice->certificate)}};
+    run["integrator_choice"] = integrator_choice_json(*auto_choice);
   if (a.certify) {
     // The nominal scenario's cases, as `simulate --certify` checks them.
     const PreparedScenario nominal = prepare_scenario(in.spec, in.source);
-    std::vector<std::size_t> all(nominal.cases.size());
-    for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
     const IntegratorSpec& used = in.spec.simulation.integrator;
     if (used.method == "rk4") {
-      const FixedStepCertificate c = certify_simulations(nominal, all, in.controller, a.seed, used, a.threads);
+      const FixedStepCertificate c = certify_simulations(nominal, all_cases(nominal), in.controller, a.seed, used, a.threads);
       run["fixed_step_certificate"] = certificate_json(c);
       if (!global.quiet) std::cerr << "sptune: " << certificate_summary(c) << "\n";
     } else {
-      run["fixed_step_certificate"] = {{"skipped", "integrated with " + used.method + " (error-controlled)"}};
+      run["fixed_step_certificate"] = skipped_certificate_json(used.method);
     }
   }
   write_file_atomically(dir / "run.json", run.dump(2) + "\n");

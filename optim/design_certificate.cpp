@@ -17,9 +17,7 @@ FixedStepCertificate certify_with(const DesignProblem& problem, CertificateReque
   const PreparedCase& first = problem.scenario().cases[scenario_cases.front()];
   request.quantity_names = problem.objective_labels();
   request.checked = first.options.integrator;
-  request.sample_period = first.options.sample_period;
-  for (std::size_t k : scenario_cases)
-    request.sample_period = std::min(request.sample_period, problem.scenario().cases[k].options.sample_period);
+  request.sample_period = smallest_sample_period(problem.scenario(), scenario_cases);
   request.threads = threads;
   request.parts = scenario_cases.size();
   const auto& objectives = problem.spec().objectives;

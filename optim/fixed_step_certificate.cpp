@@ -11,6 +11,7 @@
 
 #include "lib/config/input_error.hpp"
 #include "lib/config/json_saver.hpp"
+#include "lib/sim/rk4_integrator.hpp"
 
 namespace sptune {
 
@@ -127,7 +128,17 @@ IntegratorSpec certificate_second_reference() {
   return r;
 }
 
-double rk4_step(double rk4_max_step, double ts) { return ts / std::max(1.0, std::ceil(ts / rk4_max_step - 1e-9)); }
+double rk4_step(double rk4_max_step, double ts) { return ts / rk4_steps(ts, rk4_max_step); }
+
+double smallest_sample_period(const PreparedScenario& prepared, const std::vector<std::size_t>& cases) {
+  double ts = prepared.cases[cases.front()].options.sample_period;
+  for (std::size_t k : cases) ts = std::min(ts, prepared.cases[k].options.sample_period);
+  return ts;
+}
+
+nlohmann::json skipped_certificate_json(const std::string& method) {
+  return {{"skipped", "integrated with " + method + " (error-controlled), not a fixed step"}};
+}
 
 FixedStepCertificate certify_fixed_step(const CertificateRequest& request, const PartEvaluation& evaluate,
                                         const PartCombination& combine) {

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "lib/scenario/prepared_scenario.hpp"
 #include "lib/sim/closed_loop.hpp"
 
 namespace sptune {
@@ -76,6 +77,10 @@ IntegratorSpec certificate_reference();
 IntegratorSpec certificate_second_reference();
 // The RK4 step taken at sample period `ts` with `rk4_max_step`.
 double rk4_step(double rk4_max_step, double ts);
+// The smallest Ts of `cases` (non-empty): where the RK4 step is smallest.
+double smallest_sample_period(const PreparedScenario& prepared, const std::vector<std::size_t>& cases);
+// What a record says where no certificate is made because `method` is adaptive.
+nlohmann::json skipped_certificate_json(const std::string& method);
 
 // Throws InputError when `checked` is not RK4.
 FixedStepCertificate certify_fixed_step(const CertificateRequest& request, const PartEvaluation& evaluate,

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "lib/config/input_error.hpp"
+#include "lib/config/json_saver.hpp"
 
 namespace sptune {
 
@@ -25,18 +26,22 @@ std::vector<double> tracking_quantities(const SimMetrics& m) {
 
 FixedStepCertificate certify_simulations(const PreparedScenario& prepared, const std::vector<std::size_t>& cases,
                                          const ControllerSpec& controller, std::uint64_t seed,
-                                         const IntegratorSpec& checked, int threads) {
+                                         const IntegratorSpec& checked, int threads,
+                                         const std::vector<SimMetrics>* fixed_step) {
   CertificateRequest request;
-  const std::vector<std::string> names = tracking_quantity_names();
-  request.sample_period = 0.0;
-  for (std::size_t k : cases) {
-    const PreparedCase& c = prepared.cases[k];
-    for (const std::string& n : names) request.quantity_names.push_back(c.name + ": " + n);
-    request.sample_period = request.sample_period > 0 ? std::min(request.sample_period, c.options.sample_period)
-                                                      : c.options.sample_period;
-  }
+  for (std::size_t k : cases)
+    for (const std::string& n : tracking_quantity_names()) request.quantity_names.push_back(prepared.cases[k].name + ": " + n);
+  request.sample_period = smallest_sample_period(prepared, cases);
   request.roles = {"controller"};
   request.fixed_step = {std::nullopt};
+  if (fixed_step) {
+    std::vector<double> q;
+    for (const SimMetrics& m : *fixed_step) {
+      const std::vector<double> v = tracking_quantities(m);
+      q.insert(q.end(), v.begin(), v.end());
+    }
+    request.fixed_step = {q};
+  }
   request.checked = checked;
   request.parts = cases.size();
   request.threads = threads;
@@ -82,11 +87,19 @@ std::optional<IntegratorChoice> resolve_auto_integrator(ScenarioSpec& spec, cons
                                                         const ControllerSpec& controller, std::uint64_t seed, int threads) {
   if (spec.simulation.integrator.method != "auto") return std::nullopt;
   PreparedScenario prepared = prepare_scenario(spec, source);
-  std::vector<std::size_t> all(prepared.cases.size());
-  for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
-  auto choice = resolve_auto_integrator(prepared, all, controller, seed, threads);
+  auto choice = resolve_auto_integrator(prepared, all_cases(prepared), controller, seed, threads);
   if (choice) spec.simulation.integrator = choice->chosen;
   return choice;
+}
+
+std::vector<std::size_t> all_cases(const PreparedScenario& prepared) {
+  std::vector<std::size_t> all(prepared.cases.size());
+  for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
+  return all;
+}
+
+nlohmann::json integrator_choice_json(const IntegratorChoice& choice) {
+  return {{"chosen", save_value(choice.chosen)}, {"certificate", certificate_json(choice.certificate)}};
 }
 
 std::string integrator_choice_summary(const IntegratorChoice& choice) {

@@ -21,9 +21,15 @@ std::vector<double> tracking_quantities(const SimMetrics& m);
 
 // `controller` on `cases` of `prepared`, seeded as `sptune simulate` seeds
 // them; the candidate is the controller itself. `checked` must be RK4.
+// `fixed_step`: the runs' own metrics, one per case, when the caller has just
+// simulated them with `checked` (not simulated again).
 FixedStepCertificate certify_simulations(const PreparedScenario& prepared, const std::vector<std::size_t>& cases,
                                          const ControllerSpec& controller, std::uint64_t seed,
-                                         const IntegratorSpec& checked, int threads);
+                                         const IntegratorSpec& checked, int threads,
+                                         const std::vector<SimMetrics>* fixed_step = nullptr);
+
+// Indices of every case of `prepared`.
+std::vector<std::size_t> all_cases(const PreparedScenario& prepared);
 
 struct IntegratorChoice {
   IntegratorSpec chosen;
@@ -42,7 +48,8 @@ std::optional<IntegratorChoice> resolve_auto_integrator(PreparedScenario& prepar
 std::optional<IntegratorChoice> resolve_auto_integrator(ScenarioSpec& spec, const std::string& source,
                                                         const ControllerSpec& controller, std::uint64_t seed, int threads);
 
-// "integrator auto: ..." for the console.
+// "integrator auto: ..." for the console, and the record's `integrator_choice`.
 std::string integrator_choice_summary(const IntegratorChoice& choice);
+nlohmann::json integrator_choice_json(const IntegratorChoice& choice);
 
 }  // namespace sptune

@@ -33,7 +33,7 @@ bool FixedStepRk4<N>::eval(double t, const State& y, State& dy) {
 template <int N>
 bool FixedStepRk4<N>::advance(double t_out, double* y) {
   const double span = t_out - t_;
-  const int n = std::max(1, static_cast<int>(std::ceil(span / max_step_ - 1e-9)));
+  const int n = rk4_steps(span, max_step_);
   const double h = span / n;
   for (int i = 0; i < n; ++i) {
     const double t = t_ + i * h;

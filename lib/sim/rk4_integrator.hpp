@@ -5,10 +5,18 @@
 // each advance() interval, so sample instants are hit exactly. Its deviation
 // from tight-tolerance CVODE is bounded by tests.
 #include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
 
 #include "lib/sim/plant_integrator.hpp"
 
 namespace sptune {
+
+// Steps RK4 takes over `span`: the fewest of at most `max_step` that divide
+// it evenly.
+inline int rk4_steps(double span, double max_step) {
+  return std::max(1, static_cast<int>(std::ceil(span / max_step - 1e-9)));
+}
 
 template <int N>
 class FixedStepRk4 final : public PlantIntegrator {

@@ -15,12 +15,6 @@
 namespace sptune {
 namespace {
 
-std::vector<std::size_t> all_cases(const PreparedScenario& p) {
-  std::vector<std::size_t> k(p.cases.size());
-  for (std::size_t i = 0; i < k.size(); ++i) k[i] = i;
-  return k;
-}
-
 // The default design's scenario reduced to its loaded case (200 kg +
 // friction + 50 N) at Ts = 5 ms, one RK4 step per sample, thesis gains.
 ScenarioSpec coarse_loaded_case() {
