@@ -11,10 +11,24 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# ccache, when installed (tools/apt-packages.txt), for every compile: CI
+# builds fresh clones on one machine, and the cache in ~/.cache/ccache outlives
+# them (docs/building.md). Paths under the source tree are hashed relative to
+# it, so a clone in another folder hits the cache too (trees with debug info
+# hash their folder as well); the tests' precompiled headers need the
+# sloppiness. -DCMAKE_CXX_COMPILER_LAUNCHER= (empty) does without.
+if(NOT DEFINED CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(SPTUNE_CCACHE ccache)
+  if(SPTUNE_CCACHE)
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_CURRENT_SOURCE_DIR}
+        CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime ${SPTUNE_CCACHE})
+  endif()
+endif()
+
 option(SPTUNE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SPTUNE_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(SPTUNE_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
-option(SPTUNE_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang only)" OFF)
+option(SPTUNE_FUZZ "Also build the libFuzzer harnesses of tests/fuzz (clang only; with SPTUNE_SANITIZE: preset asan)" OFF)
 option(SPTUNE_SANITIZE_THREAD "Build with ThreadSanitizer (clang and libomp; the OpenMP evaluator's tests)" OFF)
 
 include(GNUInstallDirs)
@@ -35,7 +49,9 @@ pkg_check_modules(fuzzylite REQUIRED IMPORTED_TARGET fuzzylite)  # fuzzy inferen
 # Eigen must not thread its own products: OpenMP is on in several targets,
 # and Eigen's threaded products split their sums by thread count, so results
 # would depend on --threads. The project's parallelism is over independent
-# work (simulations, loss chunks), each computed serially.
+# work (simulations, loss chunks), each computed serially. BLAS (OpenBLAS)
+# gets one thread and idle OpenMP workers sleep, set at run time by
+# cli/thread_environment.cpp (docs/user-guide.md, section 8).
 add_compile_definitions(EIGEN_DONT_PARALLELIZE)
 
 if(SPTUNE_SANITIZE)
@@ -52,19 +68,38 @@ if(SPTUNE_SANITIZE_THREAD)
   add_link_options(-fsanitize=thread)
 endif()
 
+set(SPTUNE_FUZZ_COVERAGE full CACHE STRING
+    "SPTUNE_FUZZ's instrumentation of all code: full (-fsanitize=fuzzer-no-link) or edges (the same without trace-cmp)")
+set_property(CACHE SPTUNE_FUZZ_COVERAGE PROPERTY STRINGS full edges)
 if(SPTUNE_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "SPTUNE_FUZZ needs clang (libFuzzer); configure with CMAKE_CXX_COMPILER=clang++")
   endif()
   # Coverage counters in all code, which guide libFuzzer through the loaders;
-  # only the harnesses link the fuzzer driver (tests/fuzz/CMakeLists.txt).
-  add_compile_options(-fsanitize=fuzzer-no-link)
+  # only the harnesses link the fuzzer driver (tests/fuzz/CMakeLists.txt). The
+  # other programs of the tree (sptune, the GoogleTest suite) carry the
+  # counters unused: the sanitizer runtime defines them.
+  if(SPTUNE_FUZZ_COVERAGE STREQUAL "full")
+    add_compile_options(-fsanitize=fuzzer-no-link)
+  elseif(SPTUNE_FUZZ_COVERAGE STREQUAL "edges")
+    # fuzzer-no-link without trace-cmp, whose call at every comparison made
+    # GoogleTest executables 2.2-2.4 times slower under ASan (docs/building.md):
+    # for the tree that also runs the suite (preset asan). Comparisons of text
+    # still reach libFuzzer through the sanitizers' memcmp/strcmp hooks.
+    add_compile_options(-fsanitize-coverage=inline-8bit-counters,indirect-calls,pc-table,stack-depth
+                        -fno-builtin-bcmp -fno-builtin-memcmp -fno-builtin-memmem -fno-builtin-strcmp
+                        -fno-builtin-strncmp -fno-builtin-strstr -fno-builtin-strcasecmp
+                        -fno-builtin-strncasecmp -fno-builtin-strcasestr)
+  else()
+    message(FATAL_ERROR "SPTUNE_FUZZ_COVERAGE = ${SPTUNE_FUZZ_COVERAGE}: full or edges")
+  endif()
 endif()
 
 # Headers are included from the repository root ("lib/model/kinematics.hpp",
 # "ga/nsga2.hpp"), so every include says which layer it comes from.
 set(SPTUNE_INCLUDE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 
+add_subdirectory(base)
 add_subdirectory(lib)
 add_subdirectory(ga)
 add_subdirectory(optim)
@@ -85,7 +120,7 @@ endif()
 
 # --- install + exported CMake package sptune:: ---------------------------------
 include(CMakePackageConfigHelpers)
-install(DIRECTORY lib ga optim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sptune
+install(DIRECTORY base lib ga optim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sptune
         FILES_MATCHING PATTERN "*.hpp")
 install(EXPORT sptuneTargets NAMESPACE sptune:: FILE sptuneTargets.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sptune)

@@ -1,7 +1,8 @@
 # sptune_ga: the NSGA-II engine. Knows nothing of platforms (never links
 # sptune_core, never includes lib/ or optim/): problems come in through
-# ga/problem.hpp. The OpenMP evaluator is a separate target so the engine
-# itself needs no OpenMP; an MPI evaluator would be a third.
+# ga/problem.hpp. Its random generator is base/'s. The OpenMP evaluator is
+# a separate target so the engine itself needs no OpenMP; the MPI evaluator
+# (sptune_ga_mpi, below) is a third.
 add_library(sptune_ga
   random.cpp
   gene.cpp
@@ -33,7 +34,7 @@ set_target_properties(sptune_ga PROPERTIES EXPORT_NAME ga)
 target_include_directories(sptune_ga PUBLIC
   $<BUILD_INTERFACE:${SPTUNE_INCLUDE_ROOT}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sptune>)
 # Checkpoints only; the JSON type does not appear in ga/ headers.
-target_link_libraries(sptune_ga PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(sptune_ga PUBLIC sptune_base PRIVATE nlohmann_json::nlohmann_json)
 sptune_warnings(sptune_ga)
 
 add_library(sptune_ga_openmp openmp_evaluator.cpp)

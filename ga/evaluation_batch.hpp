@@ -1,7 +1,7 @@
 #pragma once
 // What travels between the engine and an evaluator: a whole population of
 // decision vectors with their seeds, and the objective/constraint values that
-// come back. Flat row-major storage so an MPI evaluator can send it as is.
+// come back. Flat row-major storage, which the MPI evaluator sends as is.
 #include <cstddef>
 #include <cstdint>
 #include <span>

@@ -9,18 +9,10 @@
 namespace sptune::ga {
 namespace {
 
-constexpr std::uint64_t kGolden = 0x9e3779b97f4a7c15ULL;
+constexpr std::uint64_t kGolden = kSplitMix64Increment;
 constexpr const char* kTag = "xoshiro256**";
 
-std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
-
 }  // namespace
-
-std::uint64_t splitmix64_mix(std::uint64_t z) {
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
 
 std::uint64_t evaluation_seed(std::uint64_t run_seed, std::uint64_t generation, std::uint64_t index) {
   // Distinct odd offsets keep this domain apart from the engine stream's seeding.
@@ -28,29 +20,6 @@ std::uint64_t evaluation_seed(std::uint64_t run_seed, std::uint64_t generation, 
   h = splitmix64_mix(h ^ (generation * kGolden + 0x14057b7ef767814fULL));
   return splitmix64_mix(h ^ (index * kGolden + 0x2545f4914f6cdd1dULL));
 }
-
-Rng::Rng(std::uint64_t seed) {
-  // SplitMix64 stream as recommended by the xoshiro authors; never all zero.
-  std::uint64_t z = seed;
-  for (auto& word : s_) {
-    z += kGolden;
-    word = splitmix64_mix(z);
-  }
-}
-
-std::uint64_t Rng::next() {
-  const std::uint64_t result = rotl(s_[1] * 5, 7) * 9;
-  const std::uint64_t t = s_[1] << 17;
-  s_[2] ^= s_[0];
-  s_[3] ^= s_[1];
-  s_[1] ^= s_[2];
-  s_[0] ^= s_[3];
-  s_[2] ^= t;
-  s_[3] = rotl(s_[3], 45);
-  return result;
-}
-
-double Rng::uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
 
 std::size_t Rng::index(std::size_t n) {
   // Reject the lowest 2^64 mod n outputs so every residue is equally likely.
@@ -68,7 +37,7 @@ void Rng::shuffle(std::span<std::size_t> values) {
 std::string Rng::to_text() const {
   std::string out = kTag;
   char word[20];
-  for (const auto w : s_) {
+  for (const auto w : gen_.state()) {
     std::snprintf(word, sizeof word, " %016llx", static_cast<unsigned long long>(w));
     out += word;
   }
@@ -79,9 +48,9 @@ Rng Rng::from_text(const std::string& text) {
   std::istringstream in(text);
   std::string tag;
   in >> tag;
-  Rng rng;
+  Xoshiro256::State state{};
   bool ok = tag == kTag;
-  for (auto& word : rng.s_) {
+  for (auto& word : state) {
     std::string hex;
     if (!(in >> hex) || hex.size() != 16 || hex.find_first_not_of("0123456789abcdef") != std::string::npos) {
       ok = false;
@@ -91,8 +60,10 @@ Rng Rng::from_text(const std::string& text) {
   }
   std::string rest;
   if (in >> rest) ok = false;
-  if (ok && rng.s_[0] == 0 && rng.s_[1] == 0 && rng.s_[2] == 0 && rng.s_[3] == 0) ok = false;
+  if (ok && state[0] == 0 && state[1] == 0 && state[2] == 0 && state[3] == 0) ok = false;
   if (!ok) throw ConfigError("rng state '" + text + "': expected \"" + kTag + "\" followed by 4 16-digit hex words, not all zero");
+  Rng rng;
+  rng.gen_ = Xoshiro256::from_state(state);
   return rng;
 }
 

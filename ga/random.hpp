@@ -1,18 +1,20 @@
 #pragma once
-// The engine's only source of randomness. xoshiro256** (Blackman & Vigna) with
-// our own uniform-double and bounded-integer mappings, so a seed gives the same
+// The engine's only source of randomness: xoshiro256** (base/xoshiro256.hpp)
+// with our own bounded-integer mapping and shuffle, so a seed gives the same
 // stream with any standard library: std:: distributions are implementation-
 // defined and std::shuffle's algorithm is too.
-#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <span>
 #include <string>
 
+#include "base/splitmix64.hpp"
+#include "base/xoshiro256.hpp"
+
 namespace sptune::ga {
 
 // SplitMix64 finaliser: a bijective 64-bit mix, used to expand seeds.
-std::uint64_t splitmix64_mix(std::uint64_t z);
+using sptune::splitmix64_mix;
 
 // The seed handed to the problem for individual `index` of generation
 // `generation`. A pure function of its arguments, derived on the master
@@ -21,11 +23,11 @@ std::uint64_t evaluation_seed(std::uint64_t run_seed, std::uint64_t generation, 
 
 class Rng {
  public:
-  explicit Rng(std::uint64_t seed = 0);
+  explicit Rng(std::uint64_t seed = 0) : gen_(seed) {}
 
-  std::uint64_t next();
+  std::uint64_t next() { return gen_.next(); }
   // Uniform on [0, 1) from the top 53 bits.
-  double uniform();
+  double uniform() { return gen_.uniform(); }
   // Uniform integer in [0, n) without modulo bias (rejection); n > 0.
   std::size_t index(std::size_t n);
   // Fisher-Yates shuffle driven by index().
@@ -39,7 +41,7 @@ class Rng {
   bool operator==(const Rng&) const = default;
 
  private:
-  std::array<std::uint64_t, 4> s_{};
+  Xoshiro256 gen_;
 };
 
 }  // namespace sptune::ga

@@ -1,9 +1,26 @@
-# sptune_core: the simulation and control core (model, sim, control, ...).
-# Knows nothing of ga/ or optim/.
+# The simulation and control core: one static library per folder, each
+# linking (and so allowed to include) only the folders below it:
+#   config  <-  model  <-  {fuzzy, nn}  <-  control  <-  sim  <-  {scenario, siso}
+# Siblings in braces never include each other. Knows nothing of ga/ or
+# optim/; builds on base/. tests/architecture checks the includes.
 
-# Scenarios compiled into the binary: the thesis platform (the default of
+# sptune_lib_folder(NAME SOURCES...): the library sptune_NAME of lib/NAME
+# (alias sptune::NAME), installed in the sptuneTargets export set. Each
+# folder states its own links.
+function(sptune_lib_folder name)
+  add_library(sptune_${name} ${ARGN})
+  add_library(sptune::${name} ALIAS sptune_${name})
+  set_target_properties(sptune_${name} PROPERTIES EXPORT_NAME ${name})
+  target_include_directories(sptune_${name} PUBLIC
+    $<BUILD_INTERFACE:${SPTUNE_INCLUDE_ROOT}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sptune>)
+  sptune_warnings(sptune_${name})
+  install(TARGETS sptune_${name} EXPORT sptuneTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+endfunction()
+
+# Files compiled into the binary: the thesis platform (the default of
 # summary/model/fk and the platform of scenarios that omit one) and the
-# default scenarios of the subcommands.
+# default scenarios of the subcommands, by name.
 set(SPTUNE_EMBEDDED_SCENARIOS
   "platform=thesis/platform.json"
   "simulate=thesis/ch5_fast_loaded.json"
@@ -22,72 +39,43 @@ foreach(file IN LISTS SPTUNE_THESIS_FILES)
   string(REGEX REPLACE "\\.json$" "" key "${file}")
   list(APPEND SPTUNE_EMBEDDED_SCENARIOS "${key}=${file}")
 endforeach()
-set(SPTUNE_EMBEDDED_ENTRIES "")
+# The texts, once per file, go to lib/config (embedded_documents.cpp, read by
+# path); the names go to lib/scenario (embedded_scenarios.cpp).
+set(SPTUNE_EMBEDDED_DOCUMENT_ENTRIES "")
+set(SPTUNE_EMBEDDED_SCENARIO_ENTRIES "")
+set(embedded_files "")
 foreach(entry IN LISTS SPTUNE_EMBEDDED_SCENARIOS)
   string(REPLACE "=" ";" parts "${entry}")
   list(GET parts 0 key)
   list(GET parts 1 file)
+  string(APPEND SPTUNE_EMBEDDED_SCENARIO_ENTRIES "    {\"${key}\", \"scenarios/${file}\"},\n")
+  if(file IN_LIST embedded_files)
+    continue()
+  endif()
+  list(APPEND embedded_files "${file}")
   set(path ${PROJECT_SOURCE_DIR}/scenarios/${file})
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${path})
   file(READ ${path} text)
-  string(APPEND SPTUNE_EMBEDDED_ENTRIES
-         "    {\"${key}\", \"scenarios/${file}\", R\"sptune_json(${text})sptune_json\"},\n")
+  string(APPEND SPTUNE_EMBEDDED_DOCUMENT_ENTRIES
+         "    {\"scenarios/${file}\", R\"sptune_json(${text})sptune_json\"},\n")
 endforeach()
-configure_file(scenario/embedded_scenarios.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenarios.cpp @ONLY)
-configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/lib/version.hpp @ONLY)
 
-include(sim/sim_sources.cmake)
-include(control/control_sources.cmake)
+add_subdirectory(config)
+add_subdirectory(model)
+add_subdirectory(fuzzy)
+add_subdirectory(nn)
+add_subdirectory(control)
+add_subdirectory(sim)
+add_subdirectory(scenario)
+add_subdirectory(siso)
 
-add_library(sptune_core
-  config/did_you_mean.cpp
-  config/name_choice.cpp
-  config/json_loader.cpp
-  config/atomic_file.cpp
-  config/csv_field.cpp
-  config/json_file.cpp
-  config/referenced_file.cpp
-  fuzzy/fuzzy_text_check.cpp
-  fuzzy/fuzzy_system.cpp
-  fuzzy/compiled_fuzzy.cpp
-  fuzzy/fuzzy_system_spec.cpp
-  fuzzy/fuzzy_tuning.cpp
-  nn/two_layer_network.cpp
-  nn/sliding_network.cpp
-  nn/mlp.cpp
-  nn/mlp_training.cpp
-  nn/fk_network.cpp
-  nn/fk_training.cpp
-  nn/network_forward_kinematics.cpp
-  model/rotation.cpp
-  model/platform_spec.cpp
-  model/platform.cpp
-  model/leg_kinematics.cpp
-  model/forward_kinematics.cpp
-  model/platform_dynamics.cpp
-  model/disturbance.cpp
-  ${SPTUNE_SIM_SOURCES}
-  ${SPTUNE_CONTROL_SOURCES}
-  siso/choi_plant.cpp
-  siso/siso_ismc.cpp
-  siso/siso_simulation.cpp
-  siso/ideal_sliding_motion.cpp
-  siso/pendulum_plant.cpp
-  siso/pendulum_sliding_control.cpp
-  siso/pendulum_simulation.cpp
-  scenario/scenario_file.cpp
-  scenario/prepared_scenario.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenarios.cpp
-)
+# sptune_core (sptune::core): all of the core, for programs that use it as a
+# whole (optim/, cli/, the tests), with the usage requirements it has always
+# had (Eigen, nlohmann_json, fuzzylite).
+add_library(sptune_core INTERFACE)
 add_library(sptune::core ALIAS sptune_core)
 set_target_properties(sptune_core PROPERTIES EXPORT_NAME core)
-target_include_directories(sptune_core PUBLIC
-  $<BUILD_INTERFACE:${SPTUNE_INCLUDE_ROOT}>
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sptune>)
-target_link_libraries(sptune_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PkgConfig::fuzzylite
-                                  PRIVATE SUNDIALS::cvode_shared NLopt::nlopt OpenMP::OpenMP_CXX)
-sptune_warnings(sptune_core)
-install(TARGETS sptune_core EXPORT sptuneTargets
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/lib/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sptune/lib)
+target_link_libraries(sptune_core INTERFACE
+  sptune_scenario sptune_siso sptune_sim sptune_control sptune_fuzzy sptune_nn sptune_model sptune_config
+  PkgConfig::fuzzylite)
+install(TARGETS sptune_core EXPORT sptuneTargets)

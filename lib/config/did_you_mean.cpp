@@ -36,4 +36,13 @@ std::string closest_name(std::string_view word, const std::vector<std::string>& 
   return best_d <= limit ? best : std::string{};
 }
 
+std::string unknown_name_message(std::string_view what, std::string_view value, const std::vector<std::string>& allowed) {
+  std::string msg = "unknown " + std::string(what) + " \"" + std::string(value) + "\"";
+  const std::string guess = closest_name(value, allowed);
+  if (!guess.empty()) msg += " (did you mean \"" + guess + "\"?)";
+  std::string all;
+  for (const auto& a : allowed) all += (all.empty() ? "" : ", ") + a;
+  return msg + "; allowed: " + all;
+}
+
 }  // namespace sptune

@@ -2,7 +2,9 @@
 // A gain with one value per axis or leg. In JSON it is either one number
 // (shared by all six) or an array of six, so "kp": 4e4 and
 // "kp": [4e4, 4e4, 4e4, 4e4, 4e4, 4e4] mean the same. Saved as an array.
-#include "lib/model/types.hpp"
+#include <initializer_list>
+
+#include "lib/config/fixed_size_types.hpp"
 
 namespace sptune {
 

@@ -13,31 +13,20 @@
 #include <vector>
 
 #include "lib/config/did_you_mean.hpp"
+#include "lib/config/field_checker.hpp"
 #include "lib/config/field_doc.hpp"
 #include "lib/config/gains6.hpp"
 #include "lib/config/input_error.hpp"
 #include "lib/config/json_path.hpp"
+#include "lib/config/named_enum.hpp"
 
 namespace sptune {
 
 class JsonLoader;
 
-// Semantic checks after loading (e.g. inertia positive definite): a struct may
-// define `void check(const FieldChecker&) const`.
-class FieldChecker {
- public:
-  explicit FieldChecker(JsonPath path) : path_(std::move(path)) {}
-  [[noreturn]] void fail(std::string_view key, const std::string& what) const {
-    throw InputError(key.empty() ? path_.where() : path_.key(key).where(), what);
-  }
-  const JsonPath& path() const { return path_; }
-
- private:
-  JsonPath path_;
-};
-
 template <class T>
 concept HasFields = requires(T& t, JsonLoader& v) { t.visit_fields(v); };
+// Semantic checks after loading (field_checker.hpp).
 template <class T>
 concept HasCheck = requires(const T& t, const FieldChecker& c) { t.check(c); };
 // Derived members computed once after loading and checking (e.g. a file the
@@ -126,13 +115,7 @@ void load_value(const nlohmann::json& j, const JsonPath& at, T& out, const Field
   if constexpr (std::is_same_v<T, double>) {
     if (!j.is_number()) type_error("a number");
     const double v = j.get<double>();
-    if (!doc.bounds.contains(v)) {
-      std::ostringstream got;
-      got.precision(12);
-      got << v;
-      throw InputError(at.where(), "value " + got.str() + " out of range: must be " + doc.bounds.describe() +
-                                       (doc.unit.empty() ? "" : " " + std::string(doc.unit)));
-    }
+    if (!doc.bounds.contains(v)) throw InputError(at.where(), out_of_range_text(v, doc));
     out = v;
   } else if constexpr (std::is_same_v<T, int>) {
     if (!j.is_number_integer()) type_error("an integer");
@@ -154,6 +137,12 @@ void load_value(const nlohmann::json& j, const JsonPath& at, T& out, const Field
     out = j.get<std::string>();
   } else if constexpr (std::is_same_v<T, nlohmann::json>) {
     out = j;
+  } else if constexpr (NamedEnum<T>) {
+    if (!j.is_string()) type_error("a string");
+    const std::string name = j.get<std::string>();
+    const std::optional<T> v = enum_from_name<T>(name);
+    if (!v) throw InputError(at.where(), unknown_name_message("value", name, enum_name_list<T>()));
+    out = *v;
   } else if constexpr (std::is_same_v<T, Gains6>) {
     if (j.is_number()) {
       double v = 0.0;

@@ -32,6 +32,8 @@ nlohmann::json save_value(const T& v) {
   if constexpr (std::is_same_v<T, double> || std::is_same_v<T, int> || std::is_same_v<T, bool> ||
                 std::is_same_v<T, std::string> || std::is_same_v<T, nlohmann::json>) {
     return nlohmann::json(v);
+  } else if constexpr (NamedEnum<T>) {
+    return nlohmann::json(std::string(enum_name(v)));
   } else if constexpr (std::is_same_v<T, Gains6>) {
     return save_value(v.value);
   } else if constexpr (is_fixed_matrix<T>::value) {

@@ -56,6 +56,8 @@ nlohmann::json schema_of(const FieldDoc& doc) {
     return {{"type", "string"}};
   } else if constexpr (std::is_same_v<T, nlohmann::json>) {
     return nlohmann::json::object();
+  } else if constexpr (NamedEnum<T>) {
+    return {{"type", "string"}, {"enum", enum_name_list<T>()}};
   } else if constexpr (std::is_same_v<T, Gains6>) {
     return {{"oneOf", {number_schema(doc), fixed_array_schema(number_schema(doc), 6)}}};
   } else if constexpr (is_optional<T>::value) {

@@ -1,16 +1,15 @@
 #pragma once
-// Names chosen from a fixed list (a controller type, an integrator, a case):
-// the one message for an unknown name, with a "did you mean" and the list.
+// Names chosen from a fixed list (a controller type, a case): refused with
+// the one message for an unknown name (unknown_name_message, did_you_mean.hpp).
+// A field whose names are fixed in the code is better an enum (named_enum.hpp).
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include "lib/config/json_loader.hpp"
+#include "lib/config/did_you_mean.hpp"
+#include "lib/config/field_checker.hpp"
 
 namespace sptune {
-
-// `unknown <what> "x" (did you mean "y"?); allowed: a, b, c`
-std::string unknown_name_message(std::string_view what, std::string_view value, const std::vector<std::string>& allowed);
 
 // Fails at `key` of `c` unless `value` is one of `allowed`.
 void check_choice(const FieldChecker& c, std::string_view key, const std::string& value,

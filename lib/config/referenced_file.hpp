@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-#include "lib/config/json_loader.hpp"
+#include "lib/config/field_checker.hpp"
 
 namespace sptune {
 

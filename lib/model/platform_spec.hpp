@@ -6,8 +6,8 @@
 #include <array>
 #include <optional>
 
+#include "lib/config/field_checker.hpp"
 #include "lib/config/field_doc.hpp"
-#include "lib/config/json_loader.hpp"
 #include "lib/model/types.hpp"
 
 namespace sptune {

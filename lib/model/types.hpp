@@ -1,16 +1,9 @@
 #pragma once
-// Fixed-size Eigen types used throughout the model: nothing in the hot path
-// allocates.
-#include <Eigen/Core>
-#include <Eigen/Geometry>  // cross products
+// The pose coordinates of the model, and the fixed-size Eigen types
+// (lib/config/fixed_size_types.hpp) they are held in.
+#include "lib/config/fixed_size_types.hpp"
 
 namespace sptune {
-
-using Vec3 = Eigen::Vector3d;
-using Vec6 = Eigen::Matrix<double, 6, 1>;
-using Mat3 = Eigen::Matrix3d;
-using Mat6 = Eigen::Matrix<double, 6, 6>;
-using Mat36 = Eigen::Matrix<double, 3, 6>;
 
 // Index of each pose coordinate in X = [x, y, z, alpha, beta, gamma].
 enum Dof : int { kX = 0, kY, kZ, kAlpha, kBeta, kGamma };

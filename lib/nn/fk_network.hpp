@@ -7,12 +7,14 @@
 // platform, and tells when leg lengths are outside its range (a network
 // extrapolates silently, so the caller must not trust it there).
 #include <filesystem>
+#include <nlohmann/json_fwd.hpp>  // declarations only: the loader is in the .cpp
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "lib/config/field_checker.hpp"
 #include "lib/config/field_doc.hpp"
-#include "lib/config/json_loader.hpp"
+#include "lib/config/json_path.hpp"
 #include "lib/model/platform.hpp"
 #include "lib/model/types.hpp"
 #include "lib/nn/mlp.hpp"

@@ -28,7 +28,7 @@ FkDataSet sample_fk_data(const Platform& platform, const Vec6& lower, const Vec6
 
 struct FkTrainingOptions {
   std::vector<int> hidden{25, 35};
-  int samples = 6000;       // the thesis' training set size (SPEC section 3)
+  int samples = 6000;       // the thesis' training set size
   int test_samples = 2000;
   std::string sampling = "latin_hypercube";
   double widen = 0.05;      // of the workspace span per side: the edges are not extrapolation

@@ -30,7 +30,7 @@ struct Ch5Shape {
 // Section 5.3.3 (the thesis' "fast trajectory").
 Ch5Shape ch5_fast_shape();
 
-// Section 5.1.4. β0 and γ0 are not given by the thesis: 10° (SPEC §12).
+// Section 5.1.4. β0 and γ0 are not given by the thesis: 10° (a project decision).
 struct Ch5CircleParams {
   double beta0 = std::numbers::pi / 18.0;   // rad
   double gamma0 = std::numbers::pi / 18.0;  // rad

@@ -1,5 +1,5 @@
 #pragma once
-// The sampled-data closed loop (SPEC section 4): every Ts the controller
+// The sampled-data closed loop (docs/simulation.md): every Ts the controller
 // sees a measurement and commands leg forces; backlash and saturation act on
 // the command, a seeded disturbance is drawn for the period, and the plant is
 // integrated to the next sample with the input held (restarting the

@@ -1,5 +1,5 @@
 #pragma once
-// What the controller measures (SPEC section 4): in `ideal` mode the true
+// What the controller measures (docs/simulation.md): in `ideal` mode the true
 // pose and rate; in the leg modes leg lengths (+ seeded noise, quantisation),
 // forward kinematics, and filtered differences for the rates. Forward
 // kinematics: `legs` Newton-Raphson warm-started from the previous estimate;

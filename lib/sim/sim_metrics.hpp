@@ -56,7 +56,7 @@ struct EffortMetrics {
   }
 };
 
-// Thesis (6.23)/(6.25) with absolute values (SPEC §12), per sliding-variable axis.
+// Thesis (6.23)/(6.25) with absolute values (a project decision), per sliding-variable axis.
 struct SlidingMetrics {
   std::array<double, 6> abs_integral{};       // Σ|s_k|·Ts
   std::array<double, 6> abs_rate_integral{};  // Σ|ṡ_k|·Ts = Σ|s_k − s_{k−1}|

@@ -2,15 +2,9 @@
 // A reference trajectory: pose, Euler-rate velocity and acceleration at any
 // time, analytic (C2 or better). Immutable after construction and shared by
 // all worker threads (at() is const and touches no state).
-#include "lib/model/types.hpp"
+#include "lib/model/reference.hpp"
 
 namespace sptune {
-
-struct Reference {
-  Vec6 pose = Vec6::Zero();
-  Vec6 rate = Vec6::Zero();
-  Vec6 acc = Vec6::Zero();
-};
 
 class Trajectory {
  public:

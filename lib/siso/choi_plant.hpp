@@ -6,7 +6,7 @@
 //   dA = [[0, p1 cos x2, 0], [p2 cos x1, 0, 0], 0],  dB = [0, p3 cos x1, 0]^T,
 //   p1 = 0.2 sin 10 pi t, p2 = 0.2 sin 20 pi t, p3 = 0.1 sin 30 pi t,
 //   h = 0.6 sin 60 pi t,  x(0) = [0, 0, 1].
-// dA(1,2) follows the paper (cos x2); the thesis prints cos(u) (SPEC §12).
+// dA(1,2) follows the paper (cos x2); the thesis prints cos(u) (a project decision).
 // The same uncertainty in norm-bounded form, [dA dB] = D F(t) [E_A E_B] with
 // F = diag(f1, f2, f3), |fi| <= 1, is what the LMI designs use.
 #include <Eigen/Core>

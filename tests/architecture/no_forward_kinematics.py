@@ -3,7 +3,7 @@
 Usage: no_forward_kinematics.py NM CONTROLLER_SOURCE OBJECT...
 
 Starting from the object file compiled from CONTROLLER_SOURCE, follows every
-undefined symbol to the object (of the same library) that defines it, and so
+undefined symbol to the object (among those given) that defines it, and so
 on; reports a path to any forward-kinematics symbol. A controller that runs on
 leg sensors alone (the hybrid SMC, thesis 5.3) must never get there, however
 it is refactored: a call through a helper in another file is found as well.
