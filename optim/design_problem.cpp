@@ -10,8 +10,11 @@
 namespace sptune {
 namespace {
 
+// A worker's simulator and its copy of the typed parameters, whose searched
+// fields each candidate overwrites.
 struct DesignWorkspace final : ga::ProblemWorkspace {
   ClosedLoopSimulator sim;
+  std::unique_ptr<ControllerParameters> params;
 };
 
 }  // namespace
@@ -32,32 +35,56 @@ DesignProblem::DesignProblem(const DesignSpec& spec, const PreparedScenario& sce
     lo.push_back(g.lower);
     hi.push_back(g.upper);
   }
-  for (const auto* x : {&lo, &hi})
-    (void)make_controller({spec_.controller, layout_.parameters(*x)}, scenario_.nominal, JsonPath{"", "/design"});
+  // The layout has read the parameters at the lower corner already.
+  (void)layout_.typed_parameters()->make_controller(scenario_.nominal);
+  (void)make_controller({spec_.controller, layout_.parameters(hi)}, scenario_.nominal, JsonPath{"", "/design"});
+  // min_gain acts on a parameter the design gives or searches (not on a default).
+  const nlohmann::json given = layout_.parameters(lo);
+  for (const ConstraintSpec& c : spec_.constraints)
+    if (c.type == "min_gain" && !given.contains(*c.param))
+      throw InputError(JsonPath{"", "/design/constraints"}.where(), "min_gain: no parameter \"" + *c.param + "\"");
 }
 
 std::unique_ptr<ga::ProblemWorkspace> DesignProblem::make_workspace() const {
-  return std::make_unique<DesignWorkspace>();
+  auto ws = std::make_unique<DesignWorkspace>();
+  ws->params = layout_.typed_parameters();
+  return ws;
 }
 
 std::uint64_t DesignProblem::case_seed_of(std::size_t k) const { return case_seed(seed_, cases_[k]); }
 
 CandidateResult DesignProblem::evaluate_candidate(std::span<const double> x, ClosedLoopSimulator& sim,
                                                   std::vector<TraceRecorder>* traces) const {
-  return evaluate_params(layout_.parameters(x), sim, traces);
+  CandidateResult r = score_candidate(x, sim, traces);
+  r.params = layout_.parameters(x);
+  return r;
+}
+
+CandidateResult DesignProblem::score_candidate(std::span<const double> x, ClosedLoopSimulator& sim,
+                                               std::vector<TraceRecorder>* traces) const {
+  const auto params = layout_.typed_parameters();
+  layout_.apply(x, *params);
+  return simulate(*params, sim, traces);
 }
 
 CandidateResult DesignProblem::evaluate_params(const nlohmann::json& params, ClosedLoopSimulator& sim,
                                                std::vector<TraceRecorder>* traces) const {
-  CandidateResult r;
+  CandidateResult r =
+      simulate(*load_controller_parameters({spec_.controller, params}, JsonPath{"", "/design"}), sim, traces);
   r.params = params;
-  const ControllerSpec cspec{spec_.controller, r.params};
+  return r;
+}
+
+CandidateResult DesignProblem::simulate(const ControllerParameters& params, ClosedLoopSimulator& sim,
+                                        std::vector<TraceRecorder>* traces) const {
+  CandidateResult r;
   const std::size_t m = spec_.objectives.size();
   r.objectives.assign(m, 0.0);
   double unfinished = 0.0, peak = 0.0;
+  // One controller for all cases: the loop resets it at each case's first sample.
+  const auto controller = params.make_controller(scenario_.nominal);
   for (std::size_t k = 0; k < cases_.size(); ++k) {
     const PreparedCase& c = scenario_.cases[cases_[k]];
-    auto controller = make_controller(cspec, scenario_.nominal, JsonPath{"", "/design"});
     TraceRecorder* trace = traces ? &(*traces)[k] : nullptr;
     SimSummary s = sim.run(c.setup(scenario_.nominal), *controller, case_seed_of(k), trace);
     if (!s.ok()) unfinished += 1e-3 + (1.0 - s.stop_time / c.options.horizon);
@@ -75,10 +102,10 @@ CandidateResult DesignProblem::evaluate_params(const nlohmann::json& params, Clo
       continue;
     }
     // min_gain on the parameter as simulated (one value or six).
-    if (!r.params.contains(*c.param))
-      throw InputError(JsonPath{"", "/design/constraints"}.where(), "min_gain: no parameter \"" + *c.param + "\"");
-    const auto& p = r.params.at(*c.param);
-    const std::vector<double> v = p.is_array() ? p.get<std::vector<double>>() : std::vector<double>{p.get<double>()};
+    const auto numbers = params.numbers(*c.param);
+    if (!numbers)
+      throw InputError(JsonPath{"", "/design/constraints"}.where(), "min_gain: no number parameter \"" + *c.param + "\"");
+    const std::vector<double>& v = *numbers;
     double g = -std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < std::max(v.size(), c.bound->size()); ++i) {
       const double value = v[std::min(i, v.size() - 1)];
@@ -93,8 +120,13 @@ CandidateResult DesignProblem::evaluate_params(const nlohmann::json& params, Clo
 void DesignProblem::do_evaluate(std::span<const double> x, const ga::EvaluationContext& context,
                                 std::span<double> objectives, std::span<double> constraints) const {
   auto* ws = static_cast<DesignWorkspace*>(context.workspace);
-  ClosedLoopSimulator local;
-  const CandidateResult r = evaluate_candidate(x, ws ? ws->sim : local);
+  std::unique_ptr<DesignWorkspace> local;
+  if (!ws) {
+    local.reset(static_cast<DesignWorkspace*>(make_workspace().release()));
+    ws = local.get();
+  }
+  layout_.apply(x, *ws->params);
+  const CandidateResult r = simulate(*ws->params, ws->sim);
   std::copy(r.objectives.begin(), r.objectives.end(), objectives.begin());
   std::copy(r.constraints.begin(), r.constraints.end(), constraints.begin());
 }

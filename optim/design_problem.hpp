@@ -44,6 +44,10 @@ class DesignProblem final : public ga::Problem {
   // receive the simulations' traces.
   CandidateResult evaluate_candidate(std::span<const double> x, ClosedLoopSimulator& sim,
                                      std::vector<TraceRecorder>* traces = nullptr) const;
+  // The same without the written parameters (`params` stays null): what a
+  // search needs of the candidates it does not keep.
+  CandidateResult score_candidate(std::span<const double> x, ClosedLoopSimulator& sim,
+                                  std::vector<TraceRecorder>* traces = nullptr) const;
   // The same for a full parameter set (e.g. the base design, which need not
   // lie in the search space).
   CandidateResult evaluate_params(const nlohmann::json& params, ClosedLoopSimulator& sim,
@@ -60,6 +64,9 @@ class DesignProblem final : public ga::Problem {
  private:
   void do_evaluate(std::span<const double> x, const ga::EvaluationContext& context, std::span<double> objectives,
                    std::span<double> constraints) const override;
+  // Objectives, constraints and summaries of one parameter set (no params JSON).
+  CandidateResult simulate(const ControllerParameters& params, ClosedLoopSimulator& sim,
+                           std::vector<TraceRecorder>* traces = nullptr) const;
 
   DesignSpec spec_;
   const PreparedScenario& scenario_;

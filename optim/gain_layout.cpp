@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "lib/config/input_error.hpp"
+#include "lib/control/controller_registry.hpp"
 #include "lib/fuzzy/fuzzy_system_spec.hpp"
 
 namespace sptune {
@@ -24,12 +25,14 @@ GainLayout::GainLayout(const DesignSpec& spec) : base_(spec.params) {
                                                       "\", but the design's params give none there");
     const auto s = load_from_json<FuzzySystemSpec>(*p, JsonPath{"", "/design/params/" + param});
     fuzzy_base_[param] = s.system;
+    fuzzy_compiled_[param] = s.compiled;  // compiled once, by the spec
     return s.system;
   };
   for (const auto& [key, range] : spec.search) {
     Entry e;
     e.first = genes_.size();
     const std::string where = search_at.key(key).where();
+    e.where = search_at.key(key).pointer;
     if (ends_with(key, ".rules")) {
       e.kind = Kind::rules;
       e.param = key.substr(0, key.size() - 6);
@@ -106,6 +109,44 @@ GainLayout::GainLayout(const DesignSpec& spec) : base_(spec.params) {
                          "\"" + head + "\" is a fuzzy system searched by its breakpoints or rules; its other "
                          "fields cannot be genes too");
     }
+  // The typed start of every candidate: the parameters at the lower corner
+  // (every searched value is written by apply()), with each searched fuzzy
+  // system as read and compiled once.
+  std::vector<double> lower;
+  for (const ga::Gene& g : genes_) lower.push_back(g.lower);
+  std::unique_ptr<ControllerParameters> typed =
+      load_controller_parameters({spec.controller, parameters(lower)}, JsonPath{"", "/design"});
+  for (const auto& [param, system] : fuzzy_base_) {
+    FuzzySystemSpec* f = typed->fuzzy_system(param);
+    if (!f) throw InputError(search_at.where(), "\"" + param + "\" is no fuzzy system parameter of " + spec.controller);
+    f->system = system;
+    f->compiled = fuzzy_compiled_[param];
+  }
+  typed_ = std::move(typed);
+}
+
+void GainLayout::apply(std::span<const double> x, ControllerParameters& params) const {
+  std::map<std::string, std::shared_ptr<CompiledFuzzy>> edited;
+  std::vector<double> values;
+  for (const Entry& e : entries_) {
+    const auto first = x.begin() + static_cast<std::ptrdiff_t>(e.first);
+    const std::span<const double> genes(first, first + static_cast<std::ptrdiff_t>(e.count));
+    if (e.kind == Kind::gain) {
+      values.assign(genes.begin(), genes.end());
+      if (e.integer)
+        for (double& v : values) v = static_cast<double>(std::llround(v));
+      params.set_numbers(e.param, values, JsonPath{"", e.where});
+      continue;
+    }
+    auto it = edited.find(e.param);
+    if (it == edited.end()) it = edited.emplace(e.param, std::make_shared<CompiledFuzzy>(*fuzzy_compiled_.at(e.param))).first;
+    if (e.kind == Kind::rules) {
+      e.rules->apply(*it->second, genes);
+    } else {
+      e.breakpoints->apply(*it->second, genes);
+    }
+  }
+  for (auto& [param, compiled] : edited) params.fuzzy_system(param)->compiled = std::move(compiled);
 }
 
 nlohmann::json GainLayout::parameters(std::span<const double> x) const {

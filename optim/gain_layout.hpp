@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "ga/gene.hpp"
+#include "lib/control/controller_parameters.hpp"
 #include "lib/fuzzy/fuzzy_tuning.hpp"
 #include "optim/design_spec.hpp"
 
@@ -32,9 +33,18 @@ class GainLayout {
   const std::vector<ga::Gene>& genes() const { return genes_; }
   const std::vector<std::string>& gene_names() const { return names_; }  // "k", "g1[3]", "switching.rules[2]", ...
 
-  // Controller parameters for a gene vector (base parameters + genes); a
-  // searched fuzzy system is written inline as FLL.
+  // Controller parameters for a gene vector (base parameters + genes), as
+  // JSON for outputs; a searched fuzzy system is written inline as FLL.
   nlohmann::json parameters(std::span<const double> x) const;
+
+  // The same typed, for simulating: a copy of the typed parameters every
+  // candidate starts from, and the candidate's searched values written into
+  // such a copy. Numbers go through the parameters' field setters; each fuzzy
+  // system searched by breakpoints or rules gets one edited copy of its
+  // compiled evaluator, shared by every controller built from `params`. No
+  // JSON, no text and no fuzzylite per candidate.
+  std::unique_ptr<ControllerParameters> typed_parameters() const { return typed_->clone(); }
+  void apply(std::span<const double> x, ControllerParameters& params) const;
   // The gene vector of the base parameters, when every searched value is
   // given there and inside its range; empty otherwise.
   std::vector<double> from_base() const;
@@ -48,6 +58,7 @@ class GainLayout {
     std::string param;
     std::size_t first, count;
     nlohmann::json::json_pointer pointer;  // gains: where in the parameters
+    std::string where;                     // its search key, for messages
     bool per_axis = false;
     bool integer = false;
     std::shared_ptr<const FuzzyBreakpoints> breakpoints;
@@ -55,6 +66,8 @@ class GainLayout {
   };
   nlohmann::json base_;
   std::map<std::string, std::shared_ptr<const FuzzySystem>> fuzzy_base_;  // by param
+  std::map<std::string, std::shared_ptr<const CompiledFuzzy>> fuzzy_compiled_;  // the same, compiled
+  std::unique_ptr<const ControllerParameters> typed_;
   std::vector<Entry> entries_;
   std::vector<ga::Gene> genes_;
   std::vector<std::string> names_;

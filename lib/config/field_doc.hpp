@@ -52,4 +52,14 @@ struct FieldDoc {
   bool required = true;  // false: the struct's default is kept when absent
 };
 
+// What is wrong with a value outside a field's bounds, as loading and
+// setting a field both say it.
+inline std::string out_of_range_text(double v, const FieldDoc& doc) {
+  std::ostringstream got;
+  got.precision(12);
+  got << v;
+  return "value " + got.str() + " out of range: must be " + doc.bounds.describe() +
+         (doc.unit.empty() ? "" : " " + std::string(doc.unit));
+}
+
 }  // namespace sptune

@@ -8,8 +8,8 @@
 #include <cstdint>
 #include <string_view>
 
+#include "lib/model/reference.hpp"
 #include "lib/model/types.hpp"
-#include "lib/sim/trajectory.hpp"
 
 namespace sptune {
 

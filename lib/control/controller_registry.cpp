@@ -6,6 +6,7 @@
 #include "lib/config/input_error.hpp"
 #include "lib/config/json_loader.hpp"
 #include "lib/config/json_saver.hpp"
+#include "lib/config/field_reference.hpp"
 #include "lib/config/json_schema.hpp"
 #include "lib/control/computed_torque_pd.hpp"
 #include "lib/fuzzy/fuzzy_system_spec.hpp"
@@ -22,9 +23,34 @@
 namespace sptune {
 namespace {
 
+// The parameters of controller type C, typed.
+template <class C>
+class TypedParameters final : public ControllerParameters {
+ public:
+  using P = typename C::Params;
+  explicit TypedParameters(P p) : p_(std::move(p)) {}
+  std::string_view type() const override { return C::kType; }
+  std::unique_ptr<ControllerParameters> clone() const override { return std::make_unique<TypedParameters>(p_); }
+  std::unique_ptr<Controller> make_controller(const Platform& nominal) const override {
+    return std::make_unique<C>(p_, nominal);
+  }
+  void set_numbers(std::string_view key, std::span<const double> values, const JsonPath& at) override {
+    const std::string error = set_number_field(p_, key, values);
+    if (!error.empty()) throw InputError(at.where(), error);
+  }
+  std::optional<std::vector<double>> numbers(std::string_view key) const override {
+    // visit_fields is one non-const list for all visitors; number_field only reads.
+    return number_field(const_cast<P&>(p_), key);
+  }
+  FuzzySystemSpec* fuzzy_system(std::string_view key) override { return find_field<FuzzySystemSpec>(p_, key); }
+
+ private:
+  P p_;
+};
+
 struct Entry {
   std::string type;
-  std::function<std::unique_ptr<Controller>(const nlohmann::json&, const JsonPath&, const Platform&)> make;
+  std::function<std::unique_ptr<ControllerParameters>(const nlohmann::json&, const JsonPath&)> load;
   std::function<nlohmann::json(const nlohmann::json&, const JsonPath&)> normalize;
   std::function<nlohmann::json()> schema;
 };
@@ -33,8 +59,8 @@ template <class C>
 Entry entry() {
   using P = typename C::Params;
   return {std::string(C::kType),
-          [](const nlohmann::json& j, const JsonPath& at, const Platform& nominal) -> std::unique_ptr<Controller> {
-            return std::make_unique<C>(load_from_json<P>(j, at), nominal);
+          [](const nlohmann::json& j, const JsonPath& at) -> std::unique_ptr<ControllerParameters> {
+            return std::make_unique<TypedParameters<C>>(load_from_json<P>(j, at));
           },
           [](const nlohmann::json& j, const JsonPath& at) { return save_value(load_from_json<P>(j, at)); },
           [] { return schema_of<P>(FieldDoc{}); }};
@@ -65,8 +91,12 @@ std::vector<std::string> controller_types() {
   return out;
 }
 
+std::unique_ptr<ControllerParameters> load_controller_parameters(const ControllerSpec& spec, const JsonPath& at) {
+  return find(spec.type, at).load(spec.params, at.key("params"));
+}
+
 std::unique_ptr<Controller> make_controller(const ControllerSpec& spec, const Platform& nominal, const JsonPath& at) {
-  return find(spec.type, at).make(spec.params, at.key("params"), nominal);
+  return load_controller_parameters(spec, at)->make_controller(nominal);
 }
 
 nlohmann::json normalized_parameters(const ControllerSpec& spec, const JsonPath& at) {

@@ -7,9 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "lib/config/json_loader.hpp"
+#include "lib/config/field_checker.hpp"
 #include "lib/config/json_path.hpp"
 #include "lib/control/controller.hpp"
+#include "lib/control/controller_parameters.hpp"
 
 namespace sptune {
 
@@ -34,8 +35,13 @@ struct ControllerSpec {
 
 std::vector<std::string> controller_types();
 
-// Throws InputError naming `at` (file + path of the spec) for an unknown type,
-// unknown or out-of-range parameters. `nominal` must outlive the controller.
+// The typed parameters of a spec (the JSON edge). Throws InputError naming
+// `at` (file + path of the spec) for an unknown type, unknown or out-of-range
+// parameters.
+std::unique_ptr<ControllerParameters> load_controller_parameters(const ControllerSpec& spec, const JsonPath& at);
+
+// load_controller_parameters(spec, at)->make_controller(nominal), for one
+// controller. `nominal` must outlive the controller.
 std::unique_ptr<Controller> make_controller(const ControllerSpec& spec, const Platform& nominal, const JsonPath& at);
 
 // The full parameter set with defaults filled in (validated), for outputs.

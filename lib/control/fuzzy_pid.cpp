@@ -17,9 +17,8 @@ void FuzzyPidParams::check(const FieldChecker& c) const {
 }
 
 FuzzyPid::FuzzyPid(const Params& p, const Platform&)
-    : p_(p), tuner_(*p.tuner.system), ws_(tuner_.workspace()), e_lo_(p.tuner.system->input_range(0).min),
-      e_hi_(p.tuner.system->input_range(0).max), r_lo_(p.tuner.system->input_range(1).min),
-      r_hi_(p.tuner.system->input_range(1).max) {
+    : p_(p), tuner_(p.tuner.compiled), ws_(tuner_->workspace()), e_lo_(tuner_->input_range(0).min),
+      e_hi_(tuner_->input_range(0).max), r_lo_(tuner_->input_range(1).min), r_hi_(tuner_->input_range(1).max) {
   do_reset(ControllerInput{});
 }
 
@@ -44,7 +43,7 @@ ControlStatus FuzzyPid::do_compute(const ControllerInput& in, ControllerOutput& 
     const double x[2] = {std::clamp(ew(i) / p_.error_scale, e_lo_, e_hi_),
                          std::clamp(edw(i) / p_.rate_scale, r_lo_, r_hi_)};
     double f = 0.0;
-    tuner_.evaluate(x, std::span<double>(&f, 1), ws_);
+    tuner_->evaluate(x, std::span<double>(&f, 1), ws_);
     const double alpha = p_.alpha_scale * f;
     kp_(i) = std::clamp(kp_(i) + alpha * e(i) * p_.kp0(i), p_.min_factor * p_.kp0(i), p_.max_factor * p_.kp0(i));
     kd_(i) = std::clamp(kd_(i) + alpha * ed(i) * p_.kd0(i), p_.min_factor * p_.kd0(i), p_.max_factor * p_.kd0(i));

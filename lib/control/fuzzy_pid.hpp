@@ -74,7 +74,7 @@ class FuzzyPid final : public Controller {
   ControlStatus do_compute(const ControllerInput& in, ControllerOutput& out) override;
 
   Params p_;
-  CompiledFuzzy tuner_;
+  std::shared_ptr<const CompiledFuzzy> tuner_;  // shared by every controller of a candidate
   CompiledFuzzy::Workspace ws_;
   double e_lo_, e_hi_, r_lo_, r_hi_;
   Vec6 kp_, kd_, ki_;

@@ -23,13 +23,13 @@ void check_siso_switching(const FuzzySystemSpec& spec, const FieldChecker& c, st
   check_finite_default(s, c, key);
 }
 
-FuzzySwitching::FuzzySwitching(const FuzzySystem& system, const Gains6& scale, const Gains6& gain)
-    : f_(system), ws_(f_.workspace()), inv_scale_(scale.value.cwiseInverse()), gain_(gain.value),
-      lo_(system.input_range(0).min), hi_(system.input_range(0).max) {}
+FuzzySwitching::FuzzySwitching(std::shared_ptr<const CompiledFuzzy> system, const Gains6& scale, const Gains6& gain)
+    : f_(std::move(system)), ws_(f_->workspace()), inv_scale_(scale.value.cwiseInverse()), gain_(gain.value),
+      lo_(f_->input_range(0).min), hi_(f_->input_range(0).max) {}
 
 Vec6 FuzzySwitching::operator()(const Vec6& s) {
   Vec6 u;
-  for (int i = 0; i < 6; ++i) u(i) = gain_(i) * f_.evaluate(std::clamp(s(i) * inv_scale_(i), lo_, hi_), ws_);
+  for (int i = 0; i < 6; ++i) u(i) = gain_(i) * f_->evaluate(std::clamp(s(i) * inv_scale_(i), lo_, hi_), ws_);
   return u;
 }
 

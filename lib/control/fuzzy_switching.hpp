@@ -5,6 +5,8 @@
 // never as "no rule fired"), passed through one SISO fuzzy system shared by
 // the six axes, and scaled by the axis' gain:
 //   u_i = k_i f(clamp(s_i / scale_i, range)).
+#include <memory>
+
 #include "lib/config/gains6.hpp"
 #include "lib/fuzzy/compiled_fuzzy.hpp"
 #include "lib/fuzzy/fuzzy_system_spec.hpp"
@@ -23,11 +25,11 @@ void check_siso_switching(const FuzzySystemSpec& spec, const FieldChecker& c, st
 
 class FuzzySwitching {
  public:
-  FuzzySwitching(const FuzzySystem& system, const Gains6& scale, const Gains6& gain);
+  FuzzySwitching(std::shared_ptr<const CompiledFuzzy> system, const Gains6& scale, const Gains6& gain);
   Vec6 operator()(const Vec6& s);
 
  private:
-  CompiledFuzzy f_;
+  std::shared_ptr<const CompiledFuzzy> f_;  // shared by every controller of a candidate
   CompiledFuzzy::Workspace ws_;
   Vec6 inv_scale_, gain_;
   double lo_, hi_;

@@ -14,9 +14,9 @@
 // SMC" (s = Lambda1 e + de/dt with model feed-forward).
 #include <string>
 
+#include "lib/config/field_checker.hpp"
 #include "lib/config/field_doc.hpp"
 #include "lib/config/gains6.hpp"
-#include "lib/config/json_loader.hpp"
 #include "lib/control/controller.hpp"
 #include "lib/model/platform_dynamics.hpp"
 

@@ -5,7 +5,7 @@
 namespace sptune {
 
 TaskFsmc::TaskFsmc(const Params& p, const Platform& nominal)
-    : p_(p), nominal_(nominal), switching_(*p.switching.system, p.s_scale, p.k) {}
+    : p_(p), nominal_(nominal), switching_(p.switching.compiled, p.s_scale, p.k) {}
 
 ControlStatus TaskFsmc::do_compute(const ControllerInput& in, ControllerOutput& out) {
   Vec6 s, force;

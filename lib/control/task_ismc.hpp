@@ -4,7 +4,7 @@
 //   F = M_N (Xdd_d + Kp e + Kd de) + Cv_N + G_N + K s / (||s|| + phi),   f = J^-T F,
 // with e = X_d - X, ||s|| the Euclidean norm of the 6-vector. In continuous
 // time ds/dt = de_dd + Kp e + Kd de: G1 cancels and acts only through
-// sampling and measurement error (SPEC section 6). I is a forward-Euler sum.
+// sampling and measurement error (docs/simulation.md). I is a forward-Euler sum.
 #include "lib/config/field_doc.hpp"
 #include "lib/config/gains6.hpp"
 #include "lib/control/controller.hpp"

@@ -5,7 +5,7 @@
 namespace sptune {
 
 TaskNfsmc::TaskNfsmc(const Params& p, const Platform& nominal)
-    : p_(p), nominal_(nominal), switching_(*p.switching.system, p.s_scale, p.k),
+    : p_(p), nominal_(nominal), switching_(p.switching.compiled, p.s_scale, p.k),
       inv_scale_(p.s_scale.value.cwiseInverse()) {
   nets_.reserve(6);
   for (int i = 0; i < 6; ++i) nets_.emplace_back(p.network, 2);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <stdexcept>
 
 #include "lib/config/input_error.hpp"
 
@@ -36,22 +37,16 @@ CompiledFuzzy::CompiledFuzzy(const FuzzySystem& system) : macheps_(fl::fuzzylite
       out.a = tri->getVertexA();
       out.b = tri->getVertexB();
       out.c = tri->getVertexC();
-      out.support_lo = out.a;
-      out.support_hi = out.c;
     } else if (const auto* tr = dynamic_cast<const fl::Trapezoid*>(t)) {
       out.kind = TermKind::trapezoid;
       out.a = tr->getVertexA();
       out.b = tr->getVertexB();
       out.c = tr->getVertexC();
       out.d = tr->getVertexD();
-      out.support_lo = out.a;
-      out.support_hi = out.d;
     } else if (const auto* g = dynamic_cast<const fl::Gaussian*>(t)) {
       out.kind = TermKind::gaussian;
       out.a = g->getMean();
       out.b = g->getStandardDeviation();
-      out.support_lo = -kInf;
-      out.support_hi = kInf;
     } else if (const auto* k = dynamic_cast<const fl::Constant*>(t)) {
       out.kind = TermKind::constant;
       out.a = k->getValue();
@@ -63,12 +58,7 @@ CompiledFuzzy::CompiledFuzzy(const FuzzySystem& system) : macheps_(fl::fuzzylite
     } else {
       throw InputError(system.origin(), "term \"" + t->getName() + "\": type " + t->className() + " cannot be compiled");
     }
-    out.finite = std::isfinite(out.a) && std::isfinite(out.b) && std::isfinite(out.c) && std::isfinite(out.d);
-    // The tolerance of fuzzylite's comparisons lets a point just outside a
-    // support give a (tiny) value: sample a little wider than the support.
-    const double margin = 4.0 * macheps_;
-    out.support_lo -= margin;
-    out.support_hi += margin;
+    set_support(out);
   };
 
   for (std::size_t i = 0; i < e.numberOfInputVariables(); ++i) {
@@ -159,6 +149,62 @@ CompiledFuzzy::CompiledFuzzy(const FuzzySystem& system) : macheps_(fl::fuzzylite
     }
   }
   for (std::size_t n : conclusions_per_output) max_fired_ = std::max(max_fired_, n);
+}
+
+void CompiledFuzzy::set_support(Term& t) const {
+  switch (t.kind) {
+    case TermKind::triangle:
+      t.support_lo = t.a;
+      t.support_hi = t.c;
+      break;
+    case TermKind::trapezoid:
+      t.support_lo = t.a;
+      t.support_hi = t.d;
+      break;
+    case TermKind::gaussian:
+      t.support_lo = -kInf;
+      t.support_hi = kInf;
+      break;
+    default:
+      t.support_lo = t.support_hi = 0.0;
+  }
+  t.finite = std::isfinite(t.a) && std::isfinite(t.b) && std::isfinite(t.c) && std::isfinite(t.d);
+  // The tolerance of fuzzylite's comparisons lets a point just outside a
+  // support give a (tiny) value: sample a little wider than the support.
+  const double margin = 4.0 * macheps_;
+  t.support_lo -= margin;
+  t.support_hi += margin;
+}
+
+std::size_t CompiledFuzzy::conclusion_term_count(std::size_t k) const {
+  return static_cast<std::size_t>(outputs_.at(static_cast<std::size_t>(conclusions_.at(k).output)).term_count);
+}
+
+void CompiledFuzzy::set_conclusion_term(std::size_t k, std::size_t term) {
+  Conclusion& c = conclusions_.at(k);
+  const Output& o = outputs_[static_cast<std::size_t>(c.output)];
+  if (term >= static_cast<std::size_t>(o.term_count)) throw std::out_of_range("CompiledFuzzy::set_conclusion_term");
+  c.term = o.first_term + static_cast<std::int32_t>(term);
+}
+
+void CompiledFuzzy::move_vertices(bool output, std::size_t index, std::span<const double> from,
+                                  std::span<const double> to) {
+  const std::int32_t first = output ? outputs_.at(index).first_term : inputs_.at(index).first_term;
+  const std::int32_t count = output ? outputs_[index].term_count : inputs_[index].term_count;
+  std::vector<Term>& terms = output ? output_terms_ : input_terms_;
+  auto move = [&](double& x) {
+    const auto it = std::lower_bound(from.begin(), from.end(), x);
+    if (it != from.end() && *it == x) x = to[static_cast<std::size_t>(it - from.begin())];
+  };
+  for (std::int32_t i = first; i < first + count; ++i) {
+    Term& t = terms[static_cast<std::size_t>(i)];
+    if (t.kind != TermKind::triangle && t.kind != TermKind::trapezoid) continue;
+    move(t.a);
+    move(t.b);
+    move(t.c);
+    if (t.kind == TermKind::trapezoid) move(t.d);
+    set_support(t);
+  }
 }
 
 CompiledFuzzy::Workspace CompiledFuzzy::workspace() const {

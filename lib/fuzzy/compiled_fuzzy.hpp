@@ -52,6 +52,20 @@ class CompiledFuzzy {
   // One input, first output.
   double evaluate(double x, Workspace& ws) const;
 
+  FuzzyRange input_range(std::size_t i) const { return {inputs_[i].min, inputs_[i].max}; }
+
+  // The edits a design's fuzzy genes make (lib/fuzzy/fuzzy_tuning.hpp), made
+  // on the compiled arrays: the numbers are the ones fuzzylite would hold
+  // after the same edit, so a candidate needs neither fuzzylite nor text.
+  // Conclusion k, in rule order (blocks, rules, conclusions), names term
+  // `term` (0-based, below conclusion_term_count(k)) of its output.
+  std::size_t conclusion_count() const { return conclusions_.size(); }
+  std::size_t conclusion_term_count(std::size_t k) const;
+  void set_conclusion_term(std::size_t k, std::size_t term);
+  // Every Triangle/Trapezoid vertex of a variable (input `index`, or output
+  // `index` when `output`) equal to from[j] becomes to[j]; `from` is sorted.
+  void move_vertices(bool output, std::size_t index, std::span<const double> from, std::span<const double> to);
+
  private:
   enum class TermKind : std::uint8_t { triangle, trapezoid, gaussian, constant, linear };
   enum class Norm : std::uint8_t { none = 0, minimum = 1, product = 2, maximum = 3, algebraic_sum = 4 };
@@ -91,6 +105,7 @@ class CompiledFuzzy {
   };
   static constexpr std::int32_t kAnd = -1, kOr = -2;
 
+  void set_support(Term& t) const;
   double membership(const Term& t, double x) const;
   double fast_membership(const Term& t, double x) const;
   double linear_value(const Term& t, const Workspace& ws) const;

@@ -30,6 +30,7 @@ void FuzzySystemSpec::resolve(const FieldChecker& c) {
     const ReferencedFile referenced = read_referenced_file(c, "file", name, "fuzzy system file");
     system = std::make_shared<const FuzzySystem>(FuzzySystem::parse(referenced.text, format, referenced.origin));
   }
+  compiled = std::make_shared<const CompiledFuzzy>(*system);
   // Saved inline: a written parameter file does not depend on where its
   // source files were.
   if (file) {

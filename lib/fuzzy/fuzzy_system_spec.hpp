@@ -7,11 +7,14 @@
 // with its file and line before anything runs. Saved inline (FLL), so a
 // written gains or parameter file stands on its own.
 #include <memory>
+#include <nlohmann/json_fwd.hpp>  // declarations only: the loader is in the .cpp
 #include <optional>
 #include <string>
 
+#include "lib/config/field_checker.hpp"
 #include "lib/config/field_doc.hpp"
-#include "lib/config/json_loader.hpp"
+#include "lib/config/json_path.hpp"
+#include "lib/fuzzy/compiled_fuzzy.hpp"
 #include "lib/fuzzy/fuzzy_system.hpp"
 
 namespace sptune {
@@ -32,8 +35,14 @@ struct FuzzySystemSpec {
   void check(const FieldChecker& c) const;
   void resolve(const FieldChecker& c);
 
-  // The loaded system (set by resolve). Shared: systems are immutable.
+  // The loaded system and its compiled evaluator, built once by resolve()
+  // and shared by every controller made from these parameters (each keeps
+  // only its own CompiledFuzzy::Workspace). A design's fuzzy genes replace
+  // `compiled` by an edited copy (optim/gain_layout.hpp); `system` and the
+  // text then stay the system as read, and the candidate's written
+  // parameters come from its genes.
   std::shared_ptr<const FuzzySystem> system;
+  std::shared_ptr<const CompiledFuzzy> compiled;
 };
 
 // Controller parameters are kept as JSON until a controller is built, often

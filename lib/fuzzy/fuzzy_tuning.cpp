@@ -63,6 +63,12 @@ FuzzyBreakpoints::FuzzyBreakpoints(const FuzzySystem& system, const std::string&
   }
   // The universe as written (a .fis centroid output's held range is wider
   // by half a sampling step): vertices at its ends stay.
+  output_ = !engine->hasInputVariable(variable);
+  auto variable_at = [&](std::size_t i) -> const fl::Variable* {
+    if (output_) return engine->getOutputVariable(i);
+    return engine->getInputVariable(i);
+  };
+  while (variable_at(index_) != v) ++index_;
   const FuzzyRange u = universe(*v);
   lo_ = u.min;
   hi_ = u.max;
@@ -115,7 +121,7 @@ std::vector<double> FuzzyBreakpoints::weights() const {
   return w;
 }
 
-FuzzySystem FuzzyBreakpoints::apply(const FuzzySystem& system, std::span<const double> weights) const {
+std::vector<double> FuzzyBreakpoints::positions(std::span<const double> weights) const {
   if (weights.size() != weight_count_) throw std::invalid_argument("FuzzyBreakpoints::apply: wrong number of weights");
   // New positions of the moving vertices, in moving_ order.
   std::vector<double> moved(moving_.size());
@@ -143,6 +149,15 @@ FuzzySystem FuzzyBreakpoints::apply(const FuzzySystem& system, std::span<const d
       moved[j] = lo_ + (hi_ - lo_) * acc / total;
     }
   }
+  return moved;
+}
+
+void FuzzyBreakpoints::apply(CompiledFuzzy& compiled, std::span<const double> weights) const {
+  compiled.move_vertices(output_, index_, moving_, positions(weights));
+}
+
+FuzzySystem FuzzyBreakpoints::apply(const FuzzySystem& system, std::span<const double> weights) const {
+  const std::vector<double> moved = positions(weights);
   auto engine = system.clone_engine();
   fl::Variable* v = find_variable(*engine, variable_);
   std::vector<double> storage;
@@ -170,6 +185,15 @@ FuzzyRuleConclusions::FuzzyRuleConclusions(const FuzzySystem& system, const std:
         indices_.push_back(static_cast<double>(index));
       }
   if (term_counts_.empty()) throw InputError(where, "the fuzzy system has no rule conclusions to search");
+}
+
+void FuzzyRuleConclusions::apply(CompiledFuzzy& compiled, std::span<const double> indices) const {
+  if (indices.size() != term_counts_.size() || compiled.conclusion_count() != term_counts_.size())
+    throw std::invalid_argument("FuzzyRuleConclusions::apply: wrong number of indices");
+  for (std::size_t k = 0; k < indices.size(); ++k) {
+    const auto n = static_cast<long>(term_counts_[k]);
+    compiled.set_conclusion_term(k, static_cast<std::size_t>(std::clamp(std::lround(indices[k]), 0L, n - 1)));
+  }
 }
 
 FuzzySystem FuzzyRuleConclusions::apply(const FuzzySystem& system, std::span<const double> indices) const {

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "lib/fuzzy/compiled_fuzzy.hpp"
 #include "lib/fuzzy/fuzzy_system.hpp"
 
 namespace sptune {
@@ -29,10 +30,16 @@ class FuzzyBreakpoints {
   std::vector<double> weights() const;
   // A copy of `system` with the breakpoints the weights give.
   FuzzySystem apply(const FuzzySystem& system, std::span<const double> weights) const;
+  // The same edit on a compiled copy of that system (no fuzzylite).
+  void apply(CompiledFuzzy& compiled, std::span<const double> weights) const;
 
  private:
+  std::vector<double> positions(std::span<const double> weights) const;
+
   std::string variable_;
   bool symmetric_;
+  bool output_ = false;    // the variable is an output
+  std::size_t index_ = 0;  // among the inputs or outputs
   double lo_, hi_;
   std::vector<double> moving_;  // sorted distinct vertices inside (lo, hi)
   std::size_t weight_count_;
@@ -48,6 +55,8 @@ class FuzzyRuleConclusions {
   // A copy of `system` whose conclusions name the given term indices
   // (rounded, clamped to the terms there are).
   FuzzySystem apply(const FuzzySystem& system, std::span<const double> indices) const;
+  // The same edit on a compiled copy of that system (no fuzzylite).
+  void apply(CompiledFuzzy& compiled, std::span<const double> indices) const;
 
  private:
   std::vector<std::size_t> term_counts_;

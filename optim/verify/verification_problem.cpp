@@ -40,14 +40,15 @@ VerificationProblem::VerificationProblem(const ScenarioSpec& scenario, std::stri
     if (n != "noise_std" && n != "quantum") continue;
     for (std::size_t i : cases_) {
       const CaseSpec& c = scenario_.cases[i];
-      const std::string mode = c.measurement ? c.measurement->mode : scenario_.simulation.measurement.mode;
-      if (mode == "ideal")
+      const MeasurementMode mode = c.measurement ? c.measurement->mode : scenario_.simulation.measurement.mode;
+      if (mode == MeasurementMode::ideal)
         throw InputError(at.key(n).where(), "case \"" + c.name +
                                                 "\" measures the true pose (measurement mode ideal): sensor noise "
                                                 "and resolution act on leg sensors (mode legs, legs_nn, legs_hybrid)");
     }
   }
-  (void)make_controller(controller_, nominal_, JsonPath{source_, "/controller"});  // bad gains fail before any run
+  // Typed once (bad gains fail before any run), shared read-only by the workers.
+  params_ = load_controller_parameters(controller_, JsonPath{source_, "/controller"});
   // Every case must prepare at both ends of every distribution's support.
   std::vector<double> lo, hi;
   for (const std::string& n : names_) {
@@ -117,9 +118,10 @@ SampleOutcome VerificationProblem::run_sample(std::span<const double> values, st
   const ScenarioSpec s = sample_scenario(values);
   SampleOutcome out;
   out.metrics.assign(metrics_.size(), 0.0);
+  // One controller for the sample's cases: the loop resets it at each case's first sample.
+  const auto controller = params_->make_controller(nominal_);
   for (std::size_t k = 0; k < s.cases.size(); ++k) {
     const PreparedCase c = prepare_case(s, s.cases[k], JsonPath{source_, "/cases/" + std::to_string(cases_[k])});
-    auto controller = make_controller(controller_, nominal_, JsonPath{source_, "/controller"});
     SimSummary r = sim.run(c.setup(nominal_), *controller, case_seed(seed, k), traces ? &(*traces)[k] : nullptr);
     for (std::size_t i = 0; i < metrics_.size(); ++i)
       aggregate_objective(metrics_[i], objective_value(metrics_[i], r.metrics), s.cases.size(), out.metrics[i]);

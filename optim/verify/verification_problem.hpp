@@ -64,6 +64,7 @@ class VerificationProblem final : public ga::Problem {
   UncertaintySpec uncertainty_;
   std::vector<std::size_t> cases_;
   ControllerSpec controller_;
+  std::shared_ptr<const ControllerParameters> params_;  // controller_, typed
   Platform nominal_;
   std::vector<std::string> names_;
   std::vector<ObjectiveSpec> metrics_;
