@@ -11,6 +11,7 @@
 #include "cli/commands.hpp"
 #include "lib/config/input_error.hpp"
 #include "lib/config/atomic_file.hpp"
+#include "lib/config/json_loader.hpp"
 #include "lib/control/controller_registry.hpp"
 #include "lib/fuzzy/fuzzy_system_spec.hpp"
 #include "lib/scenario/scenario_file.hpp"

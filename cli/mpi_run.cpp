@@ -8,6 +8,7 @@
 #include <string>
 
 #include "ga/mpi_evaluator.hpp"
+#include "ga/mpi_fault.hpp"
 #include "ga/openmp_evaluator.hpp"
 
 namespace sptune::cli {
@@ -68,7 +69,7 @@ MpiRun::~MpiRun() {
 }
 
 void MpiRun::serve(const ga::Problem& problem) const {
-  ga::serve_mpi_tasks(problem, MPI_COMM_WORLD, threads_, fault_for(rank_));
+  ga::serve_mpi_tasks_with_fault({&problem}, MPI_COMM_WORLD, threads_, fault_for(rank_));
 }
 
 std::unique_ptr<ga::Evaluator> MpiRun::evaluator() const {

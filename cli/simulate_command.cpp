@@ -9,6 +9,8 @@
 #include "cli/run_folder.hpp"
 #include "cli/simulation_runner.hpp"
 #include "lib/config/atomic_file.hpp"
+#include "lib/config/did_you_mean.hpp"
+#include "lib/config/input_error.hpp"
 #include "lib/scenario/scenario_file.hpp"
 #include "lib/version.hpp"
 #include "optim/integrator_choice.hpp"
@@ -28,7 +30,12 @@ void run_simulate(const SimulateArgs& a, GlobalOptions& global) {
   auto [spec, source] = load_scenario_input(a.scenario, "simulate");
   if (a.ts) spec.simulation.sample_period = *a.ts;
   if (a.horizon) spec.simulation.horizon = *a.horizon;
-  if (!a.integrator.empty()) spec.simulation.integrator.method = a.integrator;
+  if (!a.integrator.empty()) {
+    const auto method = enum_from_name<IntegratorMethod>(a.integrator);
+    if (!method)
+      throw InputError("--integrator", unknown_name_message("value", a.integrator, enum_name_list<IntegratorMethod>()));
+    spec.simulation.integrator.method = *method;
+  }
   if (a.ts || a.horizon)
     for (auto& c : spec.cases) {
       if (a.ts) c.sample_period = *a.ts;
@@ -76,10 +83,11 @@ void run_simulate(const SimulateArgs& a, GlobalOptions& global) {
     record["integrator_choice"] = integrator_choice_json(*auto_choice);
   if (a.certify) {
     const IntegratorSpec& used = prepared.cases[indices.front()].options.integrator;
-    if (used.method == "rk4") {
+    if (used.method == IntegratorMethod::rk4) {
       // The runs above are the fixed-step side (unless one did not finish).
       const FixedStepCertificate c =
-          certify_simulations(prepared, indices, controller, a.seed, used, 0, all_ok ? &metrics : nullptr);
+          certify_simulations(prepared, controller,
+                              {.cases = indices, .seed = a.seed, .checked = used, .fixed_step = all_ok ? &metrics : nullptr});
       record["fixed_step_certificate"] = certificate_json(c);
       std::cout << certificate_summary(c) << "\n";
       if (!c.passed && !global.quiet)

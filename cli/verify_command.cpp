@@ -280,8 +280,9 @@ void run_verify(const VerifyArgs& a, GlobalOptions& global) {
     // The nominal scenario's cases, as `simulate --certify` checks them.
     const PreparedScenario nominal = prepare_scenario(in.spec, in.source);
     const IntegratorSpec& used = in.spec.simulation.integrator;
-    if (used.method == "rk4") {
-      const FixedStepCertificate c = certify_simulations(nominal, all_cases(nominal), in.controller, a.seed, used, a.threads);
+    if (used.method == IntegratorMethod::rk4) {
+      const FixedStepCertificate c =
+          certify_simulations(nominal, in.controller, {.seed = a.seed, .checked = used, .threads = a.threads});
       run["fixed_step_certificate"] = certificate_json(c);
       if (!global.quiet) std::cerr << "sptune: " << certificate_summary(c) << "\n";
     } else {

@@ -10,6 +10,7 @@
 #include <deque>
 #include <thread>
 
+#include "ga/mpi_fault.hpp"
 #include "ga/openmp_evaluator.hpp"
 
 namespace sptune::ga {
@@ -165,11 +166,16 @@ void MpiEvaluator::evaluate(const Problem& problem, const EvaluationBatch& batch
   if (failed) throw MpiTaskError(error_rank, batch.generation, error_index, error_text);
 }
 
-void serve_mpi_tasks(const Problem& problem, MPI_Comm comm, int threads, const MpiFault& fault) {
-  serve_mpi_tasks(std::vector<const Problem*>{&problem}, comm, threads, fault);
+void serve_mpi_tasks(const Problem& problem, MPI_Comm comm, int threads) {
+  serve_mpi_tasks_with_fault(std::vector<const Problem*>{&problem}, comm, threads, MpiFault{});
 }
 
-void serve_mpi_tasks(const std::vector<const Problem*>& problems, MPI_Comm comm, int threads, const MpiFault& fault) {
+void serve_mpi_tasks(const std::vector<const Problem*>& problems, MPI_Comm comm, int threads) {
+  serve_mpi_tasks_with_fault(problems, comm, threads, MpiFault{});
+}
+
+void serve_mpi_tasks_with_fault(const std::vector<const Problem*>& problems, MPI_Comm comm, int threads,
+                                const MpiFault& fault) {
   int rank = 0;
   PMPI_Comm_rank(comm, &rank);
   OpenMpEvaluator team(threads);

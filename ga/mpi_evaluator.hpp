@@ -72,19 +72,10 @@ class MpiEvaluator final : public Evaluator {
   std::vector<const Problem*> problems_;
 };
 
-// A fault to inject on a worker, for the tests: when the first task of
-// `generation` arrives, `abort` ends the whole job (as a worker that dies
-// would), otherwise the task throws (as a candidate whose evaluation fails).
-struct MpiFault {
-  long generation = -1;  // < 0: none
-  bool abort = true;
-};
-
 // On ranks 1..N-1: evaluates the tasks of `problem` on `threads` OpenMP
 // threads (0: the OpenMP default) until rank 0 shuts the farm down.
-void serve_mpi_tasks(const Problem& problem, MPI_Comm comm, int threads, const MpiFault& fault = {});
+void serve_mpi_tasks(const Problem& problem, MPI_Comm comm, int threads);
 // The same for several problems (a task names its problem by its index here).
-void serve_mpi_tasks(const std::vector<const Problem*>& problems, MPI_Comm comm, int threads,
-                     const MpiFault& fault = {});
+void serve_mpi_tasks(const std::vector<const Problem*>& problems, MPI_Comm comm, int threads);
 
 }  // namespace sptune::ga

@@ -2,7 +2,7 @@
 // How the engine sees an optimisation problem: genes (bounds and kinds), the
 // number of objectives (all minimised) and constraints (g(x) <= 0 satisfied),
 // and the evaluation of one individual. Whole populations are evaluated as a
-// batch by an Evaluator (serial, OpenMP, later MPI), which calls evaluate()
+// batch by an Evaluator (serial, OpenMP, MPI), which calls evaluate()
 // for each member, possibly concurrently: implementations must be const-safe
 // and keep per-thread scratch in a ProblemWorkspace, never in members.
 #include <cstddef>

@@ -55,7 +55,8 @@ FixedStepCertificate certify_design_params(const DesignProblem& problem, const s
 std::optional<FixedStepCertificate> certify_design(const DesignProblem& problem, const DesignResult& result,
                                                    int threads) {
   if (result.front.empty()) return std::nullopt;
-  if (problem.scenario().cases[problem.cases().front()].options.integrator.method != "rk4") return std::nullopt;
+  if (problem.scenario().cases[problem.cases().front()].options.integrator.method != IntegratorMethod::rk4)
+    return std::nullopt;
 
   // Rows of the population with their roles; the chosen point first.
   const auto& pop = result.ga.population;

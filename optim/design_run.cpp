@@ -78,7 +78,12 @@ DesignResult run_design(const DesignProblem& problem, const DesignRunOptions& o)
   out.chosen_result = problem.evaluate_candidate(out.final_x, sim);
   out.final_result = out.chosen_result;
   if (spec.refine.enabled) {
-    out.refined = refine_design(problem, out.final_x, out.chosen_result, front_scale(fronts), out.weights, sim);
+    out.refined = refine_design(problem,
+                                {.start = out.final_x,
+                                 .start_result = out.chosen_result,
+                                 .scale = front_scale(fronts),
+                                 .weights = out.weights},
+                                sim);
     if (out.refined->improved) {
       out.final_x = out.refined->x;
       out.final_result = out.refined->result;

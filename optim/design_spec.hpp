@@ -1,5 +1,5 @@
 #pragma once
-// The `design` section of a scenario (SPEC section 6): which controller, which
+// The `design` section of a scenario (docs/design.md): which controller, which
 // of its gains are searched (bounds, log scale, shared or per axis/leg) and
 // which are fixed, the cases, the objectives and constraints, the GA
 // settings, how the chosen point is picked and refined.

@@ -111,7 +111,7 @@ IntegratorSpec certificate_reference() {
   IntegratorSpec r;
   // Ten times tighter than the fast defaults in every absolute tolerance and
   // a hundred in the relative one: about 1e-4 of the metrics, measured.
-  r.method = "cvode_adams";
+  r.method = IntegratorMethod::cvode_adams;
   r.rtol = 1e-6;
   r.atol_position = r.atol_angle = 1e-12;
   r.atol_velocity = r.atol_angular_velocity = 1e-8;
@@ -136,14 +136,15 @@ double smallest_sample_period(const PreparedScenario& prepared, const std::vecto
   return ts;
 }
 
-nlohmann::json skipped_certificate_json(const std::string& method) {
-  return {{"skipped", "integrated with " + method + " (error-controlled), not a fixed step"}};
+nlohmann::json skipped_certificate_json(IntegratorMethod method) {
+  return {{"skipped", "integrated with " + std::string(enum_name(method)) + " (error-controlled), not a fixed step"}};
 }
 
 FixedStepCertificate certify_fixed_step(const CertificateRequest& request, const PartEvaluation& evaluate,
                                         const PartCombination& combine) {
-  if (request.checked.method != "rk4")
-    throw InputError("fixed-step certificate", "checks the rk4 integrator, not \"" + request.checked.method + "\"");
+  if (request.checked.method != IntegratorMethod::rk4)
+    throw InputError("fixed-step certificate",
+                     "checks the rk4 integrator, not \"" + std::string(enum_name(request.checked.method)) + "\"");
   if (request.roles.size() != request.fixed_step.size())
     throw InputError("fixed-step certificate", "one role and one (possibly absent) value set per candidate");
   if (request.parts < 1) throw InputError("fixed-step certificate", "needs at least one simulation per candidate");

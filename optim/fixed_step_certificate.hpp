@@ -80,7 +80,7 @@ double rk4_step(double rk4_max_step, double ts);
 // The smallest Ts of `cases` (non-empty): where the RK4 step is smallest.
 double smallest_sample_period(const PreparedScenario& prepared, const std::vector<std::size_t>& cases);
 // What a record says where no certificate is made because `method` is adaptive.
-nlohmann::json skipped_certificate_json(const std::string& method);
+nlohmann::json skipped_certificate_json(IntegratorMethod method);
 
 // Throws InputError when `checked` is not RK4.
 FixedStepCertificate certify_fixed_step(const CertificateRequest& request, const PartEvaluation& evaluate,

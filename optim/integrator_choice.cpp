@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "lib/config/input_error.hpp"
 #include "lib/config/json_saver.hpp"
@@ -24,10 +25,18 @@ std::vector<double> tracking_quantities(const SimMetrics& m) {
   return {std::sqrt(rms_t), std::sqrt(rms_r), max_t, max_r, m.effort.rms_force, m.effort.peak_force, m.effort.chattering};
 }
 
-FixedStepCertificate certify_simulations(const PreparedScenario& prepared, const std::vector<std::size_t>& cases,
-                                         const ControllerSpec& controller, std::uint64_t seed,
-                                         const IntegratorSpec& checked, int threads,
-                                         const std::vector<SimMetrics>* fixed_step) {
+FixedStepCertificate certify_simulations(const PreparedScenario& prepared, const ControllerSpec& controller,
+                                         const SimulationCertificateOptions& options) {
+  const std::vector<std::size_t> cases = options.cases.empty() ? all_cases(prepared) : options.cases;
+  for (std::size_t k : cases)
+    if (k >= prepared.cases.size())
+      throw InputError("certificate options: cases", "case " + std::to_string(k) + " of a scenario with " +
+                                                         std::to_string(prepared.cases.size()));
+  const std::vector<SimMetrics>* fixed_step = options.fixed_step;
+  if (fixed_step && fixed_step->size() != cases.size())
+    throw InputError("certificate options: fixed_step", "needs one metrics set per case (" +
+                                                            std::to_string(cases.size()) + ")");
+  const std::uint64_t seed = options.seed;
   CertificateRequest request;
   for (std::size_t k : cases)
     for (const std::string& n : tracking_quantity_names()) request.quantity_names.push_back(prepared.cases[k].name + ": " + n);
@@ -42,9 +51,9 @@ FixedStepCertificate certify_simulations(const PreparedScenario& prepared, const
     }
     request.fixed_step = {q};
   }
-  request.checked = checked;
+  request.checked = options.checked;
   request.parts = cases.size();
-  request.threads = threads;
+  request.threads = options.threads;
   const PartEvaluation evaluate = [&](std::size_t, std::size_t part,
                                       ClosedLoopSimulator& sim) -> std::optional<std::vector<double>> {
     const std::size_t k = cases[part];
@@ -65,19 +74,20 @@ FixedStepCertificate certify_simulations(const PreparedScenario& prepared, const
 std::optional<IntegratorChoice> resolve_auto_integrator(PreparedScenario& prepared, const std::vector<std::size_t>& cases,
                                                         const ControllerSpec& controller, std::uint64_t seed, int threads) {
   bool any = false;
-  for (const PreparedCase& c : prepared.cases) any = any || c.options.integrator.method == "auto";
+  for (const PreparedCase& c : prepared.cases) any = any || c.options.integrator.method == IntegratorMethod::automatic;
   if (!any) return std::nullopt;
   IntegratorSpec rk4 = prepared.cases[cases.front()].options.integrator;
-  rk4.method = "rk4";
+  rk4.method = IntegratorMethod::rk4;
   IntegratorChoice choice;
-  choice.certificate = certify_simulations(prepared, cases, controller, seed, rk4, threads);
+  choice.certificate =
+      certify_simulations(prepared, controller, {.cases = cases, .seed = seed, .checked = rk4, .threads = threads});
   choice.chosen = rk4;
   if (choice.certificate.passed) {
     // RK4 as asked.
   } else if (choice.certificate.passing_rk4_max_step) {
     choice.chosen.rk4_max_step = *choice.certificate.passing_rk4_max_step;
   } else {
-    choice.chosen.method = "cvode_adams";
+    choice.chosen.method = IntegratorMethod::cvode_adams;
   }
   for (PreparedCase& c : prepared.cases) c.options.integrator = choice.chosen;
   return choice;
@@ -85,7 +95,7 @@ std::optional<IntegratorChoice> resolve_auto_integrator(PreparedScenario& prepar
 
 std::optional<IntegratorChoice> resolve_auto_integrator(ScenarioSpec& spec, const std::string& source,
                                                         const ControllerSpec& controller, std::uint64_t seed, int threads) {
-  if (spec.simulation.integrator.method != "auto") return std::nullopt;
+  if (spec.simulation.integrator.method != IntegratorMethod::automatic) return std::nullopt;
   PreparedScenario prepared = prepare_scenario(spec, source);
   auto choice = resolve_auto_integrator(prepared, all_cases(prepared), controller, seed, threads);
   if (choice) spec.simulation.integrator = choice->chosen;
@@ -104,10 +114,11 @@ nlohmann::json integrator_choice_json(const IntegratorChoice& choice) {
 
 std::string integrator_choice_summary(const IntegratorChoice& choice) {
   char buf[160];
-  if (choice.chosen.method == "rk4")
+  if (choice.chosen.method == IntegratorMethod::rk4)
     std::snprintf(buf, sizeof buf, "integrator auto: rk4 with rk4_max_step = %g s", choice.chosen.rk4_max_step);
   else
-    std::snprintf(buf, sizeof buf, "integrator auto: %s (no RK4 step tried passed)", choice.chosen.method.c_str());
+    std::snprintf(buf, sizeof buf, "integrator auto: %s (no RK4 step tried passed)",
+                  std::string(enum_name(choice.chosen.method)).c_str());
   return std::string(buf) + "\n  " + certificate_summary(choice.certificate);
 }
 

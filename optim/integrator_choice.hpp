@@ -19,14 +19,22 @@ namespace sptune {
 std::vector<std::string> tracking_quantity_names();
 std::vector<double> tracking_quantities(const SimMetrics& m);
 
-// `controller` on `cases` of `prepared`, seeded as `sptune simulate` seeds
-// them; the candidate is the controller itself. `checked` must be RK4.
-// `fixed_step`: the runs' own metrics, one per case, when the caller has just
-// simulated them with `checked` (not simulated again).
-FixedStepCertificate certify_simulations(const PreparedScenario& prepared, const std::vector<std::size_t>& cases,
-                                         const ControllerSpec& controller, std::uint64_t seed,
-                                         const IntegratorSpec& checked, int threads,
-                                         const std::vector<SimMetrics>* fixed_step = nullptr);
+struct SimulationCertificateOptions {
+  std::vector<std::size_t> cases;  // indices into the scenario's cases; empty: every case
+  std::uint64_t seed = 1;          // the runs' seed, as `sptune simulate --seed`
+  IntegratorSpec checked;          // the fixed-step integrator certified: RK4 (the default), as the runs used it
+  int threads = 0;                 // 0: all cores
+  // The runs' own metrics, one per case in `cases` order, when the caller has
+  // just simulated them with `checked` (not simulated again); null: simulated here.
+  const std::vector<SimMetrics>* fixed_step = nullptr;
+};
+
+// `controller` on the cases of `prepared`, seeded as `sptune simulate` seeds
+// them; the candidate is the controller itself. Throws InputError naming the
+// option that does not fit (a case out of range, fixed_step of another size,
+// `checked` not RK4).
+FixedStepCertificate certify_simulations(const PreparedScenario& prepared, const ControllerSpec& controller,
+                                         const SimulationCertificateOptions& options = {});
 
 // Indices of every case of `prepared`.
 std::vector<std::size_t> all_cases(const PreparedScenario& prepared);

@@ -2,7 +2,10 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
+#include <utility>
 
+#include "lib/config/input_error.hpp"
 #include "optim/local_search.hpp"
 
 namespace sptune {
@@ -23,17 +26,37 @@ double achievement(const FrontScale& scale, const std::vector<double>& w, const 
   return achievement(scale, w, r.objectives, r.violation());
 }
 
-RefineResult refine_design(const DesignProblem& problem, const std::vector<double>& start,
-                           const CandidateResult& start_result, const FrontScale& scale,
-                           const std::vector<double>& weights, ClosedLoopSimulator& sim) {
-  RefineResult out{start, start_result, false, 0, "", 0.0, 0.0};
-  out.scalar_before = out.scalar_after = achievement(scale, weights, start_result);
+void RefineOptions::validate(const DesignProblem& problem) const {
+  const std::size_t m = problem.num_objectives();
+  if (start.size() != problem.genes().size())
+    throw InputError("refine options: start", "has " + std::to_string(start.size()) + " genes, the problem " +
+                                                  std::to_string(problem.genes().size()));
+  if (start_result && start_result->objectives.size() != m)
+    throw InputError("refine options: start_result", "has " + std::to_string(start_result->objectives.size()) +
+                                                         " objectives, the problem " + std::to_string(m));
+  if (scale.ideal.size() != m || scale.nadir.size() != m)
+    throw InputError("refine options: scale", "needs ideal and nadir of the " + std::to_string(m) + " objectives");
+  if (!weights.empty() && weights.size() != m)
+    throw InputError("refine options: weights", "needs one weight per objective (" + std::to_string(m) + ") or none");
+}
+
+RefineResult refine_design(const DesignProblem& problem, const RefineOptions& options, ClosedLoopSimulator& sim) {
+  options.validate(problem);
+  const FrontScale& scale = options.scale;
+  const std::vector<double> weights =
+      options.weights.empty() ? std::vector<double>(problem.num_objectives(), 1.0) : options.weights;
+  CandidateResult start_result =
+      options.start_result ? *options.start_result : problem.evaluate_candidate(options.start, sim);
+  const std::vector<double>& start = options.start;
+  RefineResult out{start, std::move(start_result), false, 0, "", 0.0, 0.0};
+  out.scalar_before = out.scalar_after = achievement(scale, weights, out.result);
   const LocalScore score = [&](const std::vector<double>& x, bool& keep) {
-    CandidateResult r = problem.evaluate_candidate(x, sim);
+    CandidateResult r = problem.score_candidate(x, sim);  // parameters written for the kept one only
     const double s = achievement(scale, weights, r);
     keep = r.violation() == 0.0;
     if (keep && s < out.scalar_after) {
       out.scalar_after = s;
+      r.params = problem.layout().parameters(x);
       out.result = std::move(r);
     }
     return s;

@@ -5,6 +5,7 @@
 // around the chosen point, plus a penalty for constraint violation. The
 // refined design replaces the GA's only when its s is lower and it is
 // feasible; both are reported.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,8 +27,17 @@ double achievement(const FrontScale& scale, const std::vector<double>& weights, 
                    double violation);
 double achievement(const FrontScale& scale, const std::vector<double>& weights, const CandidateResult& r);
 
-RefineResult refine_design(const DesignProblem& problem, const std::vector<double>& start,
-                           const CandidateResult& start_result, const FrontScale& scale,
-                           const std::vector<double>& weights, ClosedLoopSimulator& sim);
+// Where the refinement starts and how it scores; the algorithm and its
+// evaluation budget are the scenario's (DesignSpec::refine).
+struct RefineOptions {
+  std::vector<double> start;                    // gene vector to start from (the point chosen on the front)
+  std::optional<CandidateResult> start_result;  // its evaluation; nullopt: evaluated first
+  FrontScale scale;                             // ideal_i and nadir_i of s(f)
+  std::vector<double> weights;                  // w_i, one per objective; empty: 1 each
+  // Throws InputError naming the field that does not fit `problem`.
+  void validate(const DesignProblem& problem) const;
+};
+
+RefineResult refine_design(const DesignProblem& problem, const RefineOptions& options, ClosedLoopSimulator& sim);
 
 }  // namespace sptune

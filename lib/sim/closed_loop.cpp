@@ -33,18 +33,19 @@ ClosedLoopSimulator::~ClosedLoopSimulator() = default;
 
 PlantIntegrator& ClosedLoopSimulator::integrator_for(const IntegratorSpec& spec) {
   if (!integrator_ || !(spec == integrator_spec_)) {
-    if (spec.method == "rk4") {
+    if (spec.method == IntegratorMethod::rk4) {
       integrator_ = std::make_unique<Rk4Integrator>(spec.rk4_max_step);
     } else if (spec.is_cvode()) {
       CvodeOptions o;
-      o.method = spec.method == "cvode_bdf" ? CvodeMethod::bdf : CvodeMethod::adams;
+      o.method = spec.method == IntegratorMethod::cvode_bdf ? CvodeMethod::bdf : CvodeMethod::adams;
       o.rtol = spec.rtol;
       o.atol_per_state = spec.atol_per_state();
       o.first_step = spec.first_step == "estimate" ? CvodeFirstStep::estimate : CvodeFirstStep::learnt;
       integrator_ = std::make_unique<CvodeIntegrator>(12, o);
     } else {
       throw InputError("simulation.integrator.method",
-                       "\"" + spec.method + "\" must be resolved to an integrator before a simulation runs "
+                       "\"" + std::string(enum_name(spec.method)) +
+                           "\" must be resolved to an integrator before a simulation runs "
                        "(the sptune commands choose one for \"auto\")");
     }
     integrator_spec_ = spec;
@@ -104,7 +105,7 @@ SimSummary ClosedLoopSimulator::run(const SimulationSetup& setup, Controller& co
   in.ts = ts;
   in.seed = controller_seed;
   const bool joint_ref = controller.uses_joint_reference();
-  const bool estimated_pose = opt.measurement.mode != "ideal" && controller.uses_measured_pose();
+  const bool estimated_pose = opt.measurement.mode != MeasurementMode::ideal && controller.uses_measured_pose();
   // Commands in flight: slot k mod (d+1) holds the command computed at k, and
   // slot (k+1) mod (d+1) the one computed at k-d. Before d samples have passed
   // the first command acts (the loop starts as if it had been holding it).

@@ -12,7 +12,7 @@ LegSensor::LegSensor(const MeasurementSpec& spec, const Platform& geometry, doub
     : spec_(spec),
       geometry_(geometry),
       ts_(sample_period),
-      ideal_(spec.mode == "ideal"),
+      ideal_(spec.mode == MeasurementMode::ideal),
       estimate_pose_(estimate_pose),
       rng_(seed) {
   // A real estimator runs a few Newton steps per sample; leg noise makes a
@@ -20,9 +20,10 @@ LegSensor::LegSensor(const MeasurementSpec& spec, const Platform& geometry, doub
   fk_options_.max_iterations = 20;
   fk_options_.tolerance = std::max(1e-12, 1e-3 * std::max(spec.noise_std, spec.quantum));
   if (spec.uses_network()) {
-    if (!spec.fk_network) throw InputError("measurement/network", "mode " + spec.mode + " needs a loaded network");
+    if (!spec.fk_network)
+      throw InputError("measurement/network", "mode " + std::string(enum_name(spec.mode)) + " needs a loaded network");
     spec.fk_network->check_platform(geometry, spec.network.value_or("measurement/network"));
-    method_ = spec.mode == "legs_nn" ? FkMethod::network : FkMethod::hybrid;
+    method_ = spec.mode == MeasurementMode::legs_nn ? FkMethod::network : FkMethod::hybrid;
     net_ws_.emplace(spec.fk_network->mlp());
   }
   sensing_.method = std::string(to_string(method_));

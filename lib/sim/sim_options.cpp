@@ -10,8 +10,8 @@
 namespace sptune {
 
 void MeasurementSpec::check(const FieldChecker& c) const {
-  check_choice(c, "mode", mode, {"ideal", "legs", "legs_nn", "legs_hybrid"});
-  if (uses_network() && !network) c.fail("network", "mode " + mode + " needs a trained network file (sptune fk-train)");
+  if (uses_network() && !network)
+    c.fail("network", "mode " + std::string(enum_name(mode)) + " needs a trained network file (sptune fk-train)");
   if (!uses_network() && network) c.fail("network", "only modes legs_nn and legs_hybrid use a network");
 }
 
@@ -26,7 +26,6 @@ void MeasurementSpec::resolve(const FieldChecker& c) {
 }
 
 void IntegratorSpec::check(const FieldChecker& c) const {
-  check_choice(c, "method", method, {"rk4", "cvode_adams", "cvode_bdf", "auto"});
   check_choice(c, "first_step", first_step, {"learnt", "estimate"});
 }
 
@@ -52,7 +51,7 @@ void SimOptions::validate() const {
     if (!measurement.fk_network)
       throw InputError(at.key("measurement").key("network").where(), "the network was not loaded");
     doc["measurement"].erase("network");
-    doc["measurement"]["mode"] = "legs";
+    doc["measurement"]["mode"] = save_value(MeasurementMode::legs);
   }
   load_value(doc, at, copy, FieldDoc{});
 }

@@ -1,12 +1,14 @@
 #pragma once
-// Settings of one closed-loop simulation (SPEC section 4), loadable from JSON.
+// Settings of one closed-loop simulation (docs/simulation.md), loadable from JSON.
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "lib/config/field_checker.hpp"
 #include "lib/config/field_doc.hpp"
-#include "lib/config/json_loader.hpp"
+#include "lib/config/named_enum.hpp"
 #include "lib/nn/fk_network.hpp"
 #include "lib/sim/metrics_options.hpp"
 
@@ -18,8 +20,16 @@ namespace sptune {
 // is Newton-Raphson warm-started from the last estimate; `legs_nn` a trained
 // network alone; `legs_hybrid` Newton-Raphson from the network's estimate
 // (thesis Fig. 5.4). The last two name the network file in `network`.
+enum class MeasurementMode { ideal, legs, legs_nn, legs_hybrid };
+constexpr std::array<EnumName<MeasurementMode>, 4> enum_names(MeasurementMode) {
+  return {{{MeasurementMode::ideal, "ideal"},
+           {MeasurementMode::legs, "legs"},
+           {MeasurementMode::legs_nn, "legs_nn"},
+           {MeasurementMode::legs_hybrid, "legs_hybrid"}}};
+}
+
 struct MeasurementSpec {
-  std::string mode = "ideal";
+  MeasurementMode mode = MeasurementMode::ideal;
   std::optional<std::string> network;  // file, relative to the document naming it
   double noise_std = 0.0;          // m, Gaussian, per leg and sample
   double quantum = 0.0;            // m, 0 = no quantisation
@@ -40,7 +50,7 @@ struct MeasurementSpec {
   }
   void check(const FieldChecker& c) const;
   void resolve(const FieldChecker& c);
-  bool uses_network() const { return mode == "legs_nn" || mode == "legs_hybrid"; }
+  bool uses_network() const { return mode == MeasurementMode::legs_nn || mode == MeasurementMode::legs_hybrid; }
 
   // The loaded network (set by resolve). Shared: networks are immutable.
   std::shared_ptr<const FkNetwork> fk_network;
@@ -51,8 +61,16 @@ struct MeasurementSpec {
 // passes, else CVODE (resolved by the commands before any run;
 // docs/simulation.md). CVODE's absolute tolerances are per state kind, in
 // the units of the metrics; an absent one is `atol`.
+enum class IntegratorMethod { rk4, cvode_adams, cvode_bdf, automatic };
+constexpr std::array<EnumName<IntegratorMethod>, 4> enum_names(IntegratorMethod) {
+  return {{{IntegratorMethod::rk4, "rk4"},
+           {IntegratorMethod::cvode_adams, "cvode_adams"},
+           {IntegratorMethod::cvode_bdf, "cvode_bdf"},
+           {IntegratorMethod::automatic, "auto"}}};
+}
+
 struct IntegratorSpec {
-  std::string method = "rk4";  // rk4 | cvode_adams | cvode_bdf | auto
+  IntegratorMethod method = IntegratorMethod::rk4;
   double rk4_max_step = 1e-3;  // s; one step per sample at Ts <= 1 ms (docs/simulation.md)
   // CVODE tolerances. rtol applies to the change of the state within a
   // sample; the absolute ones are set to the size of the tracking errors
@@ -95,7 +113,7 @@ struct IntegratorSpec {
   }
   void check(const FieldChecker& c) const;
   bool operator==(const IntegratorSpec&) const = default;
-  bool is_cvode() const { return method == "cvode_adams" || method == "cvode_bdf"; }
+  bool is_cvode() const { return method == IntegratorMethod::cvode_adams || method == IntegratorMethod::cvode_bdf; }
   // Absolute tolerance of each of the 12 plant states (pose, then its rate).
   std::vector<double> atol_per_state() const;
 };

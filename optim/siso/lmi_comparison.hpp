@@ -1,5 +1,5 @@
 #pragma once
-// The SISO ISMC benchmark study (thesis 6.3.5, SPEC §8): LQR alone, the
+// The SISO ISMC benchmark study (thesis 6.3.5, docs/siso-lmi.md): LQR alone, the
 // Choi-type LMI design, the thesis' published GA design, a rerun of the
 // thesis GA as stated, and sptune's well-posed multi-objective GA design,
 // all simulated the same way and certified by the same decay-rate LMI.

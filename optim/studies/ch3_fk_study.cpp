@@ -322,19 +322,22 @@ StudyResult run(const StudyContext& ctx) {
   // --- Fig. 5.4: the closed loop with the pose from leg lengths ---
   ctx.say("closed loop ch5_fast: ideal, legs, legs_hybrid");
   struct LoopCase {
-    std::string label, mode;
+    std::string label;
+    MeasurementMode mode;
     double noise;
   };
-  const std::vector<LoopCase> loops = {{"ideal", "ideal", 0.0},          {"legs", "legs", 0.0},
-                                       {"legs_hybrid", "legs_hybrid", 0.0}, {"legs_noise", "legs", 1e-6},
-                                       {"legs_hybrid_noise", "legs_hybrid", 1e-6}};
+  const std::vector<LoopCase> loops = {{"ideal", MeasurementMode::ideal, 0.0},
+                                       {"legs", MeasurementMode::legs, 0.0},
+                                       {"legs_hybrid", MeasurementMode::legs_hybrid, 0.0},
+                                       {"legs_noise", MeasurementMode::legs, 1e-6},
+                                       {"legs_hybrid_noise", MeasurementMode::legs_hybrid, 1e-6}};
   std::vector<PreparedScenario> prepared;
   prepared.reserve(loops.size());
   for (const LoopCase& l : loops) {
     ScenarioSpec spec = thesis_scenario("thesis/ch5_fast_loaded");
     spec.simulation.measurement.mode = l.mode;
     spec.simulation.measurement.noise_std = l.noise;
-    if (l.mode == "legs_hybrid") {
+    if (l.mode == MeasurementMode::legs_hybrid) {
       spec.simulation.measurement.network = (ctx.dir / "fk-network-25-35.json").string();
       spec.simulation.measurement.fk_network = net;
     }

@@ -56,7 +56,7 @@ StudyResult run(const StudyContext& ctx) {
   if (tuned.found) controllers.push_back({"fuzzy_pid_ga", "GA-tuned fuzzy part (ga-fuzzy-pid/pareto.csv)", {}, tuned.chosen});
 
   const PreparedScenario scenario = prepared_thesis_scenario("thesis/ch4_fuzzy_pid");
-  const ControllerComparison c = compare_controllers(ctx, result, scenario, controllers, true, ctx.quick ? 0.25 : 0.0);
+  const ControllerComparison c = compare_controllers(ctx, result, scenario, controllers, {.horizon = ctx.quick ? 0.25 : 0.0});
   std::map<std::string, double> joint, task;
   for (const auto& r : c.runs) {
     const std::string key = r.label + "." + r.case_name;

@@ -34,7 +34,7 @@ const char* kPid = "";
 StudyResult run(const StudyContext& ctx) {
   StudyResult result;
   const PreparedScenario scenario = prepared_thesis_scenario("thesis/ch5_controllers");
-  const ControllerComparison c = compare_controllers(ctx, result, scenario, kControllers, true, ctx.quick ? 1.0 : 0.0);
+  const ControllerComparison c = compare_controllers(ctx, result, scenario, kControllers, {.horizon = ctx.quick ? 1.0 : 0.0});
   result.measured["pid.no_load"] = max_translation_error_mm(c.run("pid_ga", "circle_no_load").summary);
   result.measured["jsmc.no_load"] = max_translation_error_mm(c.run("jsmc", "circle_no_load").summary);
   result.measured["tsmc.no_load"] = max_translation_error_mm(c.run("tsmc", "circle_no_load").summary);

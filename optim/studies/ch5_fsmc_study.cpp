@@ -30,7 +30,7 @@ StudyResult run(const StudyContext& ctx) {
   if (pi_ga.found) controllers.push_back({"fsmcip_ga", "GA-tuned switching (ga-fsmcip/pareto.csv)", {}, pi_ga.chosen});
 
   const PreparedScenario scenario = prepared_thesis_scenario("thesis/ch5_fsmc");
-  const ControllerComparison c = compare_controllers(ctx, result, scenario, controllers, true, ctx.quick ? 0.5 : 0.0);
+  const ControllerComparison c = compare_controllers(ctx, result, scenario, controllers, {.horizon = ctx.quick ? 0.5 : 0.0});
 
   // Figs. 5.10-5.12: FSMCIP "slightly better" in tracking, fast trajectory.
   const auto err = [&](const char* label, const char* k) { return max_translation_error_mm(c.run(label, k).summary); };

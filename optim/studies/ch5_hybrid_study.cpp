@@ -24,7 +24,7 @@ const std::vector<ComparedController> kControllers = {
 };
 
 const char* kPid =
-    "The thesis does not say how it normalises z and the angles (SPEC §12) and measured the task-space errors "
+    "The thesis does not say how it normalises z and the angles (a project decision) and measured the task-space errors "
     "through a numerical FK estimate; x and y, normalised alike, agree.";
 const char* kSmcNoLoad =
     "With no load and no friction the nominal-model feed-forward of sptune's hybrid SMC is exact, so only sampling "
@@ -73,7 +73,7 @@ double rms_between(const std::vector<std::pair<double, Vec6>>& eps, double t0, d
 StudyResult run(const StudyContext& ctx) {
   StudyResult result;
   const PreparedScenario scenario = prepared_thesis_scenario("thesis/ch6_tables");
-  const ControllerComparison c = compare_controllers(ctx, result, scenario, kControllers, true, ctx.quick ? 1.0 : 0.0);
+  const ControllerComparison c = compare_controllers(ctx, result, scenario, kControllers, {.horizon = ctx.quick ? 1.0 : 0.0});
   measure_percent_errors(kThesis, c, result);
 
   // Ordering PID > simple SMC > new SMC (max translational percent error), per case.

@@ -22,7 +22,7 @@ const char* kCases[] = {"no_load", "loaded_200kg", "no_load_legs", "loaded_200kg
 StudyResult run(const StudyContext& ctx) {
   StudyResult result;
   const PreparedScenario scenario = prepared_thesis_scenario("thesis/ch6_joint_vs_task");
-  const ControllerComparison c = compare_controllers(ctx, result, scenario, kControllers, true, ctx.quick ? 1.0 : 0.0);
+  const ControllerComparison c = compare_controllers(ctx, result, scenario, kControllers, {.horizon = ctx.quick ? 1.0 : 0.0});
 
   std::string ev_track, ev_force;
   int task_better = 0, joint_smaller = 0;

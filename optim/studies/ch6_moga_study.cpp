@@ -3,7 +3,7 @@
 // objectives Σ|s|·Ts and Σ|ṡ|·Ts, Ts = 0.1 ms), its front next to the thesis'
 // chosen point (6.59)-(6.62); the same search space re-posed at Ts = 1 ms
 // with practical objectives; and the sensitivity of the results to G1 over
-// Ts = 1, 0.5, 0.25 ms (SPEC §6: G1 acts only through discretisation).
+// Ts = 1, 0.5, 0.25 ms (docs/simulation.md: G1 acts only through discretisation).
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -198,7 +198,7 @@ StudyDefinition ch6_moga_study() {
       .conditions =
           "As published: `scenarios/thesis/design_task_ismc.json` — task ISMC, G1 ∈ [100, 400] and K ∈ [5000, "
           "15000] per axis, Kp = 4e4, Kd = 200, φ = 0.01; ch5_fast with no load, Ts = 0.1 ms, 5 s; population 20, "
-          "20 generations, pc 0.8, pm 0.01; objectives Σ|s|·Ts and Σ|ṡ|·Ts (max over the six axes; SPEC §6: the "
+          "20 generations, pc 0.8, pm 0.01; objectives Σ|s|·Ts and Σ|ṡ|·Ts (max over the six axes; docs/simulation.md: the "
           "exp(−(Σ/w)²) fitness is monotone in the sums). Re-posed: `scenarios/thesis/ch6_moga_reposed.json` — the "
           "same search space at Ts = 1 ms, worst case over no load and 200 kg + friction + 50 N (ch5_fast, 3 s), "
           "objectives worst RMS error (x, y, z) and worst chattering index, population 40, 30 generations. The "
@@ -213,11 +213,11 @@ StudyDefinition ch6_moga_study() {
                   "(6.59)-(6.62) is one of the Pareto-optimal solutions of the multi-objective GA.",
                   "With G1 acting only through discretisation, Σ|s| and Σ|ṡ| are set mostly by K and the sampled "
                   "switching; rerun with the same settings, the GA finds designs that dominate the published one."},
-                 {"reposed_dominates", "SPEC §6 (sptune's re-posed problem)",
+                 {"reposed_dominates", "docs/simulation.md (sptune's re-posed problem)",
                   "Re-posed at Ts = 1 ms with practical objectives, the GA finds designs better than the thesis' on "
                   "both error and chattering.",
                   "No front point dominates the thesis' design in this run."},
-                 {"g1_discretisation", "SPEC §6, (6.57)",
+                 {"g1_discretisation", "docs/simulation.md, (6.57)",
                   "G1 multiplies e − e(0) − ∫ė dt, which is zero in continuous time, so it acts only through "
                   "discretisation: its effect shrinks as Ts decreases.",
                   "The spread does not shrink monotonically over these three sample periods: at 1 ms the thesis' "

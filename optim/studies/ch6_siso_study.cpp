@@ -134,7 +134,7 @@ StudyDefinition ch6_siso_study() {
       .section = "6.3.5, Figs. 6.3-6.7",
       .title = "SISO ISMC benchmark: LMI design vs the thesis' GA vs sptune's GA",
       .conditions =
-          "The Choi plant of 6.3.5 (SPEC §8) with its time-varying uncertainty, x(0) = [0, 0, 1], Ts = 1 ms, 5 s, "
+          "The Choi plant of 6.3.5 (docs/siso-lmi.md) with its time-varying uncertainty, x(0) = [0, 0, 1], Ts = 1 ms, 5 s, "
           "the sampled ISMC on RK4; LQR with Q = I, R = 1 (SLICOT), the Choi-type guaranteed-cost LMI design (SDPA), "
           "the published GA design G = [1.12 0.188 0.577], K1 = 6.9109, a rerun of the thesis GA as stated "
           "(population 20, 100 generations, pc 0.8, pm 0.2) and sptune's NSGA-II design (ISE, TV(u), u_m; K1 above "

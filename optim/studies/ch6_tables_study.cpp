@@ -15,7 +15,7 @@ namespace {
 
 const char* kPidZ =
     "The thesis does not say how it normalises z and the angles (its heave amplitude '400 mm' fits none of its "
-    "formulas; SPEC §12), and it measured task-space errors through a numerical FK estimate whose own error it "
+    "formulas; a project decision), and it measured task-space errors through a numerical FK estimate whose own error it "
     "mentions for the angles; x and y, normalised the same way by both, agree.";
 const char* kIsmc =
     "sptune measures the true pose at the samples with ideal sensing at Ts = 0.1 ms; the thesis measured through "
@@ -43,7 +43,8 @@ const std::vector<ComparedController> kControllers = {
 StudyResult run(const StudyContext& ctx) {
   StudyResult result;
   const PreparedScenario scenario = prepared_thesis_scenario("thesis/ch6_tables");
-  const ControllerComparison c = compare_controllers(ctx, result, scenario, kControllers, false, ctx.quick ? 1.0 : 0.0);
+  const ControllerComparison c =
+      compare_controllers(ctx, result, scenario, kControllers, {.traces = false, .horizon = ctx.quick ? 1.0 : 0.0});
   measure_percent_errors(kThesis, c, result);
   // Claims of 6.4's text.
   const auto ex = [&](const char* label, const char* case_name) {

@@ -185,7 +185,7 @@ StudyResult run(const StudyContext& ctx) {
                                                        {"nfsmc", "task_nfsmc", {}, {}},
                                                        {"fsmc", "task_nfsmc, learning rate 0", {}, frozen}};
   const PreparedScenario scenario = prepared_thesis_scenario("thesis/ch5_fast_loaded");
-  const ControllerComparison c = compare_controllers(ctx, result, scenario, controllers, true, ctx.quick ? 1.0 : 0.0);
+  const ControllerComparison c = compare_controllers(ctx, result, scenario, controllers, {.horizon = ctx.quick ? 1.0 : 0.0});
   const auto& ci = c.run("ismc", "loaded_200kg").summary;
   const auto& cn = c.run("nfsmc", "loaded_200kg").summary;
   const auto& cf = c.run("fsmc", "loaded_200kg").summary;

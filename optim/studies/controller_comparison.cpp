@@ -18,8 +18,9 @@ const ComparisonRun& ControllerComparison::run(const std::string& label, const s
 
 ControllerComparison compare_controllers(const StudyContext& context, StudyResult& result,
                                          const PreparedScenario& scenario,
-                                         const std::vector<ComparedController>& controllers, bool traces,
-                                         double horizon) {
+                                         const std::vector<ComparedController>& controllers,
+                                         const ComparisonOptions& options) {
+  const double horizon = options.horizon;
   std::vector<SimulationJob> jobs;
   ControllerComparison out;
   for (const auto& c : controllers) {
@@ -29,7 +30,7 @@ ControllerComparison compare_controllers(const StudyContext& context, StudyResul
       if (!c.cases.empty() && std::find(c.cases.begin(), c.cases.end(), pc.name) == c.cases.end()) continue;
       SimulationJob j{.scenario = &scenario, .case_index = k, .controller = spec, .seed = case_seed(context.seed, k)};
       j.horizon = horizon;
-      if (traces) {
+      if (options.traces) {
         const double h = horizon > 0 ? std::min(horizon, pc.options.horizon) : pc.options.horizon;
         TraceOptions t;
         t.decimation = odd_decimation(std::lround(h / pc.options.sample_period), 1000);

@@ -31,14 +31,18 @@ struct ControllerComparison {
   const ComparisonRun& run(const std::string& label, const std::string& case_name) const;
 };
 
-// Runs every controller on its cases. With `traces`, writes
-// trace-<label>-<case>.csv (about 1000 rows, an odd
-// decimation so that a period-2 chatter shows) for each run. `horizon`, when
-// positive, shortens every case (quick runs).
+struct ComparisonOptions {
+  // Write trace-<label>-<case>.csv for each run: about 1000 rows, an odd
+  // decimation so that a period-2 chatter shows.
+  bool traces = true;
+  double horizon = 0.0;  // s; positive: shortens every case (quick runs), 0: the cases' own
+};
+
+// Runs every controller on its cases.
 ControllerComparison compare_controllers(const StudyContext& context, StudyResult& result,
                                          const PreparedScenario& scenario,
-                                         const std::vector<ComparedController>& controllers, bool traces,
-                                         double horizon = 0.0);
+                                         const std::vector<ComparedController>& controllers,
+                                         const ComparisonOptions& options = {});
 
 // Per run: status and the metrics that the tables use, for study.json.
 nlohmann::json comparison_details(const ControllerComparison& c);

@@ -9,6 +9,7 @@
 #include "lib/config/json_saver.hpp"
 #include "lib/config/json_schema.hpp"
 #include "lib/scenario/scenario_file.hpp"
+#include "lib/sim/sim_options.hpp"
 
 namespace sptune {
 namespace {
@@ -92,6 +93,85 @@ TEST(JsonFields, SchemaFollowsFieldList) {
   EXPECT_EQ(sch["properties"]["gain"]["exclusiveMinimum"], 0.0);
   EXPECT_EQ(sch["properties"]["limit"]["maximum"], 10.0);
   EXPECT_EQ(sch["properties"]["v"]["minItems"], 3);
+}
+
+enum class Shade { dark, light_blue };
+constexpr std::array<EnumName<Shade>, 2> enum_names(Shade) { return {{{Shade::dark, "dark"}, {Shade::light_blue, "light_blue"}}}; }
+
+struct Painted {
+  Shade shade = Shade::dark;
+  std::optional<Shade> trim;
+
+  template <class V>
+  void visit_fields(V& f) {
+    f.field("shade", shade, {.description = "the colour", .required = false});
+    f.field("trim", trim);
+  }
+};
+
+std::string painted_error(const char* text) {
+  try {
+    load_from_json<Painted>(nlohmann::json::parse(text), JsonPath{"p.json", "/paint"});
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(JsonFields, NamedEnumsLoadSaveAndListTheirNames) {
+  const auto p = load_from_json<Painted>(nlohmann::json::parse(R"({"shade":"light_blue","trim":"dark"})"), {});
+  EXPECT_EQ(p.shade, Shade::light_blue);
+  EXPECT_EQ(p.trim, Shade::dark);
+  EXPECT_EQ(save_value(p), nlohmann::json::parse(R"({"shade":"light_blue","trim":"dark"})"));
+  EXPECT_EQ(load_from_json<Painted>(nlohmann::json::object(), {}).shade, Shade::dark);
+  EXPECT_EQ(enum_name(Shade::light_blue), "light_blue");
+  EXPECT_EQ(enum_from_name<Shade>("dark"), Shade::dark);
+  EXPECT_FALSE(enum_from_name<Shade>("Dark").has_value());
+  const nlohmann::json sch = schema_of<Painted>(FieldDoc{});
+  EXPECT_EQ(sch["properties"]["shade"]["type"], "string");
+  EXPECT_EQ(sch["properties"]["shade"]["enum"], nlohmann::json::array({"dark", "light_blue"}));
+  EXPECT_EQ(sch["properties"]["trim"]["enum"], nlohmann::json::array({"dark", "light_blue"}));
+}
+
+TEST(JsonFields, NamedEnumsAreParsedOnceAndRefusedAtTheirKey) {
+  EXPECT_EQ(painted_error(R"({"shade":"light_bleu"})"),
+            "p.json: /paint/shade: unknown value \"light_bleu\" (did you mean \"light_blue\"?); allowed: dark, light_blue");
+  EXPECT_EQ(painted_error(R"({"trim":"red"})"), "p.json: /paint/trim: unknown value \"red\"; allowed: dark, light_blue");
+  EXPECT_EQ(painted_error(R"({"shade":1})"), "p.json: /paint/shade: expected a string, got a number");
+  // The integrator and the measurement, as a scenario names them.
+  try {
+    load_from_json<SimOptions>(nlohmann::json::parse(R"({"integrator":{"method":"rk5"}})"), JsonPath{"s.json", "/simulation"});
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "s.json: /simulation/integrator/method: unknown value \"rk5\" (did you mean \"rk4\"?); "
+                           "allowed: rk4, cvode_adams, cvode_bdf, auto");
+  }
+  try {
+    load_from_json<SimOptions>(nlohmann::json::parse(R"({"measurement":{"mode":"leg"}})"), JsonPath{"s.json", "/simulation"});
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "s.json: /simulation/measurement/mode: unknown value \"leg\" (did you mean \"legs\"?); "
+                           "allowed: ideal, legs, legs_nn, legs_hybrid");
+  }
+  const SimOptions automatic = load_from_json<SimOptions>(nlohmann::json::parse(R"({"integrator":{"method":"auto"}})"), {});
+  EXPECT_EQ(automatic.integrator.method, IntegratorMethod::automatic);
+  EXPECT_EQ(save_value(automatic)["integrator"]["method"], "auto");
+}
+
+TEST(JsonFields, CommittedResultsSaveTheirNamedEnumsAsTheyRead) {
+  // The integrators of the default design's certificate and the worst samples
+  // of the verification study (whole scenarios) save to the very same JSON.
+  const std::filesystem::path results = std::filesystem::path(SPTUNE_SCENARIO_DIR) / "../results";
+  const nlohmann::json run = read_json_file(results / "default-design/run.json");
+  for (const char* key : {"checked", "reference", "second_reference"}) {
+    const nlohmann::json& j = run.at("fixed_step_certificate").at(key);
+    EXPECT_EQ(save_value(load_from_json<IntegratorSpec>(j, {})).dump(2), j.dump(2)) << key;
+  }
+  for (const char* study : {"design-delay0", "thesis-delay1"}) {
+    const std::filesystem::path file = results / "verify-task-ismc" / study / "worst-sample.json";
+    const nlohmann::json j = read_json_file(file);
+    EXPECT_EQ(save_value(load_scenario(j, file.string())).dump(2), j.dump(2)) << file;
+  }
 }
 
 TEST(JsonFields, DefaultScenarioRoundTripsThroughSave) {

@@ -176,7 +176,7 @@ TEST(ClosedLoop, Rk4AgreesWithTightCvode) {
     rig.setup.disturbance_max = load > 0 ? 50.0 : 0.0;
     const json params = {{"kp", 4e4}, {"kd", 400}};
     const SimSummary fast = rig.run("computed_torque_pd", params, 3);
-    rig.setup.options.integrator.method = "cvode_adams";
+    rig.setup.options.integrator.method = IntegratorMethod::cvode_adams;
     rig.setup.options.integrator.rtol = 1e-11;
     rig.setup.options.integrator.atol = 1e-13;
     const SimSummary ref = rig.run("computed_torque_pd", params, 3);
@@ -195,7 +195,7 @@ TEST(ClosedLoop, TighterCvodeToleranceChangesMetricsByLessThanPointOnePercent) {
   rig.setup.options.sample_period = 1e-3;
   rig.setup.options.horizon = 1.0;
   rig.setup.friction = FrictionSpec{};
-  rig.setup.options.integrator.method = "cvode_adams";
+  rig.setup.options.integrator.method = IntegratorMethod::cvode_adams;
   const json params = {{"g1", 200}, {"k", 2000}, {"kp", 4e4}, {"kd", 400}, {"phi", 0.5}};
   rig.setup.options.integrator.rtol = 1e-7;
   rig.setup.options.integrator.atol = 1e-9;
@@ -214,7 +214,7 @@ TEST(ClosedLoop, SameSeedBitIdenticalOtherSeedDiffers) {
   rig.setup.options.horizon = 0.5;
   rig.setup.friction = FrictionSpec{};
   rig.setup.disturbance_max = 50.0;
-  rig.setup.options.measurement.mode = "legs";
+  rig.setup.options.measurement.mode = MeasurementMode::legs;
   rig.setup.options.measurement.noise_std = 1e-6;
   const json a = save_value(rig.run("task_ismc", test::thesis_task_ismc(), 11).metrics);
   const json b = save_value(rig.run("task_ismc", test::thesis_task_ismc(), 11).metrics);
@@ -234,7 +234,7 @@ TEST(ClosedLoop, LegSensorModeConvergesToIdealAsTsShrinks) {
     rig.setup.options.metrics.settle_time = 1.0;  // past the start-up transient
     const json params = {{"kp", 400}, {"kd", 40}};
     const SimSummary ideal = rig.run("computed_torque_pd", params);
-    rig.setup.options.measurement.mode = "legs";
+    rig.setup.options.measurement.mode = MeasurementMode::legs;
     const SimSummary legs = rig.run("computed_torque_pd", params);
     ASSERT_TRUE(ideal.ok() && legs.ok()) << legs.reason;
     gap.push_back(std::abs(legs.metrics.max_abs_error[kX] - ideal.metrics.max_abs_error[kX]));
@@ -285,7 +285,7 @@ TEST(ClosedLoop, ThesisPresetsOrderedLikeTheThesisUnderLoad) {
 }
 
 TEST(ClosedLoop, IsmcG1ActsOnlyThroughDiscretisation) {
-  // In continuous time G1 cancels from ds/dt (SPEC section 6): with ideal
+  // In continuous time G1 cancels from ds/dt (docs/simulation.md): with ideal
   // measurement its effect on the tracking error is a sampling effect and
   // shrinks with Ts. Compare G1 = 100 and 400 at Ts = 1 ms and 0.25 ms.
   std::vector<double> effect;
@@ -312,14 +312,8 @@ TEST(ClosedLoop, BadOptionsAreInputErrors) {
   rig.setup.options.sample_period = 0.01;
   rig.setup.options.horizon = 0.005;
   EXPECT_THROW(rig.run("pid", {{"kp", 1}, {"kd", 1}}), InputError);
-  rig.setup.options.horizon = 1.0;
-  rig.setup.options.integrator.method = "rk5";
-  try {
-    rig.run("pid", {{"kp", 1}, {"kd", 1}});
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("did you mean \"rk4\""), std::string::npos) << e.what();
-  }
+  // A misspelt integrator cannot reach a simulation: it is refused where the
+  // document is read (JsonFields.NamedEnumsAreParsedOnceAndRefusedAtTheirKey).
 }
 
 }  // namespace

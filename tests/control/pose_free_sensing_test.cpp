@@ -55,7 +55,7 @@ LegsRun run_legs(const std::string& type, const json& params, bool report_uses_p
   test::SimRig rig(json{{"type", "ch5_fast"}}, 200.0);
   rig.setup.options.sample_period = 1e-3;
   rig.setup.options.horizon = 1.0;
-  rig.setup.options.measurement = {.mode = "legs", .noise_std = 2e-6, .quantum = 1e-6, .derivative_filter = 2e-3};
+  rig.setup.options.measurement = {.mode = MeasurementMode::legs, .noise_std = 2e-6, .quantum = 1e-6, .derivative_filter = 2e-3};
   auto inner = make_controller({type, params}, rig.nominal, {});
   LegsRun r;
   PoseNeed wrapped(*inner, report_uses_pose, r.log);

@@ -1,6 +1,6 @@
 // Integrates the passive platform on conservative leg springs with CVODE and
 // checks that T + V is conserved, and that with viscous leg friction it drops
-// by exactly the dissipated work (SPEC section 2).
+// by exactly the dissipated work (docs/model.md).
 #include <gtest/gtest.h>
 
 #include <sstream>

@@ -1,5 +1,5 @@
 // Physics checks of M, Cv, G over random workspace states, with and without
-// payload (SPEC section 2): no snapshots, only identities the model must obey.
+// payload (docs/model.md): no snapshots, only identities the model must obey.
 #include "lib/model/platform_dynamics.hpp"
 
 #include <gtest/gtest.h>

@@ -21,7 +21,7 @@ ScenarioSpec coarse_loaded_case() {
   ScenarioSpec spec = embedded_scenario("design");
   std::erase_if(spec.cases, [](const CaseSpec& c) { return c.name != "loaded_200kg"; });
   spec.simulation.sample_period = 5e-3;
-  spec.simulation.integrator.method = "rk4";
+  spec.simulation.integrator.method = IntegratorMethod::rk4;
   spec.simulation.integrator.rk4_max_step = 5e-3;
   return spec;
 }
@@ -31,7 +31,7 @@ TEST(FixedStepCertificate, FlagsOneRk4StepPerSampleAt5msAndNamesAStepThatPasses)
   ASSERT_EQ(spec.cases.size(), 1u);
   const PreparedScenario prepared = prepare_scenario(spec, "test");
   const FixedStepCertificate c =
-      certify_simulations(prepared, {0}, *spec.controller, 1, spec.simulation.integrator, 2);
+      certify_simulations(prepared, *spec.controller, {.cases = {0}, .checked = spec.simulation.integrator, .threads = 2});
   EXPECT_FALSE(c.passed);
   EXPECT_GT(c.worst, c.threshold);
   EXPECT_DOUBLE_EQ(c.step, 5e-3);
@@ -41,7 +41,8 @@ TEST(FixedStepCertificate, FlagsOneRk4StepPerSampleAt5msAndNamesAStepThatPasses)
   // The advice holds: certified again at the suggested step, it passes.
   IntegratorSpec finer = spec.simulation.integrator;
   finer.rk4_max_step = *c.passing_rk4_max_step;
-  const FixedStepCertificate again = certify_simulations(prepared, {0}, *spec.controller, 1, finer, 2);
+  const FixedStepCertificate again =
+      certify_simulations(prepared, *spec.controller, {.cases = {0}, .checked = finer, .threads = 2});
   EXPECT_TRUE(again.passed) << certificate_summary(again);
   EXPECT_LE(again.worst, again.threshold);
 }
@@ -107,12 +108,12 @@ ScenarioSpec default_simulation(double horizon = 1.0) {
 
 TEST(IntegratorChoice, AutoPicksRk4ForTheDefaultScenarioAndSimulatesAsExplicitRk4) {
   ScenarioSpec spec = default_simulation();
-  spec.simulation.integrator.method = "auto";
+  spec.simulation.integrator.method = IntegratorMethod::automatic;
   PreparedScenario prepared = prepare_scenario(spec, "default");
   const auto choice = resolve_auto_integrator(prepared, all_cases(prepared), *spec.controller, 1, 2);
   ASSERT_TRUE(choice.has_value());
-  EXPECT_EQ(choice->chosen.method, "rk4") << integrator_choice_summary(*choice);
-  for (const PreparedCase& c : prepared.cases) EXPECT_EQ(c.options.integrator.method, "rk4");
+  EXPECT_EQ(choice->chosen.method, IntegratorMethod::rk4) << integrator_choice_summary(*choice);
+  for (const PreparedCase& c : prepared.cases) EXPECT_EQ(c.options.integrator.method, IntegratorMethod::rk4);
 
   ScenarioSpec explicit_rk4 = default_simulation();
   explicit_rk4.simulation.integrator = choice->chosen;
@@ -135,7 +136,7 @@ TEST(IntegratorChoice, AutoPicksRk4ForTheDefaultScenarioAndSimulatesAsExplicitRk
 
 TEST(IntegratorChoice, AutoMustBeResolvedBeforeASimulationRuns) {
   ScenarioSpec spec = default_simulation(0.01);
-  spec.simulation.integrator.method = "auto";
+  spec.simulation.integrator.method = IntegratorMethod::automatic;
   const PreparedScenario prepared = prepare_scenario(spec, "default");
   ClosedLoopSimulator sim;
   auto ctrl = make_controller(*spec.controller, prepared.nominal, {});

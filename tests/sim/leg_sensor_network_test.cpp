@@ -32,7 +32,7 @@ std::shared_ptr<const FkNetwork> network() {
   return net;
 }
 
-MeasurementSpec network_mode(const std::string& mode) {
+MeasurementSpec network_mode(MeasurementMode mode) {
   MeasurementSpec m;
   m.mode = mode;
   m.network = "net.json";
@@ -41,7 +41,7 @@ MeasurementSpec network_mode(const std::string& mode) {
 }
 
 TEST(LegSensorNetwork, NetworkModeGivesTheNetworkEstimateAndHybridTheExactPose) {
-  LegSensor nn(network_mode("legs_nn"), platform(), 1e-3, 1), hybrid(network_mode("legs_hybrid"), platform(), 1e-3, 1);
+  LegSensor nn(network_mode(MeasurementMode::legs_nn), platform(), 1e-3, 1), hybrid(network_mode(MeasurementMode::legs_hybrid), platform(), 1e-3, 1);
   ControllerInput a, b;
   Vec6 pose = platform().home_pose();
   for (int k = 0; k < 20; ++k) {
@@ -64,7 +64,7 @@ TEST(LegSensorNetwork, NetworkModeGivesTheNetworkEstimateAndHybridTheExactPose) 
 }
 
 TEST(LegSensorNetwork, LegsOutsideTheNetworksRangeFallBackToNewtonAndAreCounted) {
-  LegSensor s(network_mode("legs_hybrid"), platform(), 1e-3, 1);
+  LegSensor s(network_mode(MeasurementMode::legs_hybrid), platform(), 1e-3, 1);
   ControllerInput in;
   Vec6 pose = platform().home_pose();
   ASSERT_TRUE(s.measure(pose, Vec6::Zero(), true, in));
@@ -85,8 +85,8 @@ TEST(LegSensorNetwork, ANetworkForAnotherPlatformIsRefused) {
   PlatformSpec other = default_scenario().platform;
   other.platform_joints.radius = 0.45;
   const Platform p = Platform::from_spec(other);
-  EXPECT_THROW(LegSensor(network_mode("legs_hybrid"), p, 1e-3, 1), InputError);
-  MeasurementSpec missing = network_mode("legs_nn");
+  EXPECT_THROW(LegSensor(network_mode(MeasurementMode::legs_hybrid), p, 1e-3, 1), InputError);
+  MeasurementSpec missing = network_mode(MeasurementMode::legs_nn);
   missing.fk_network.reset();
   EXPECT_THROW(LegSensor(missing, platform(), 1e-3, 1), InputError);
 }

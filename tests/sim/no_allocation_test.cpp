@@ -175,7 +175,7 @@ TEST(NoAllocation, LegSensorsWithAndWithoutPoseEstimate) {
   // `legs` mode with noise, quantisation and filtered rates: the FK estimate
   // for a task-space law, leg lengths alone for the hybrid SMC (no FK).
   const Platform nominal = Platform::from_spec(default_scenario().platform);
-  const MeasurementSpec spec{.mode = "legs", .noise_std = 2e-6, .quantum = 1e-6, .derivative_filter = 2e-3};
+  const MeasurementSpec spec{.mode = MeasurementMode::legs, .noise_std = 2e-6, .quantum = 1e-6, .derivative_filter = 2e-3};
   const ControllerSpec specs[] = {
       {"hybrid_sync_smc", {{"lambda1", 1000}, {"lambda3", 500}, {"k", 1000}, {"mu", 2}}},
       {"task_ismc", {{"g1", 100}, {"k", 1000}, {"kp", 4e4}, {"kd", 200}}}};
@@ -216,7 +216,7 @@ TEST(NoAllocation, NetworkEstimatesInTheSampleLoop) {
   o.test_samples = 50;
   o.max_evaluations = 200;
   const auto net = std::make_shared<const FkNetwork>(train_fk_network(nominal, o));
-  for (const char* mode : {"legs_nn", "legs_hybrid"}) {
+  for (const MeasurementMode mode : {MeasurementMode::legs_nn, MeasurementMode::legs_hybrid}) {
     MeasurementSpec spec;
     spec.mode = mode;
     spec.network = "net.json";
@@ -231,7 +231,7 @@ TEST(NoAllocation, NetworkEstimatesInTheSampleLoop) {
       pose(kX) = 0.01 * std::sin(k * 1e-2);
       ASSERT_TRUE(sensor.measure(pose, rate, false, in)) << sensor.error();
     }
-    EXPECT_EQ(g_allocations.load() - before, 0) << mode;
+    EXPECT_EQ(g_allocations.load() - before, 0) << enum_name(mode);
   }
 }
 
@@ -245,7 +245,7 @@ TEST(NoAllocation, TheSampleLoopAllocatesNothingPerSample) {
   ASSERT_FALSE(prepared.cases.empty());
   ASSERT_TRUE(spec.controller.has_value());
   ClosedLoopSimulator sim;
-  for (const char* method : {"rk4", "cvode_adams", "cvode_bdf"})
+  for (const IntegratorMethod method : {IntegratorMethod::rk4, IntegratorMethod::cvode_adams, IntegratorMethod::cvode_bdf})
     for (const int delay : {0, 1})
       for (const bool traced : {false, true}) {
         auto allocations_of_run = [&](double horizon) {
@@ -259,15 +259,15 @@ TEST(NoAllocation, TheSampleLoopAllocatesNothingPerSample) {
           const long before = g_allocations.load();
           const SimSummary r = sim.run(setup, *controller, 7, traced ? &trace : nullptr);
           const long count = g_allocations.load() - before;
-          EXPECT_TRUE(r.ok()) << method << ": " << r.reason;
-          EXPECT_EQ(r.samples, std::lround(horizon / setup.options.sample_period)) << method;
+          EXPECT_TRUE(r.ok()) << enum_name(method) << ": " << r.reason;
+          EXPECT_EQ(r.samples, std::lround(horizon / setup.options.sample_period)) << enum_name(method);
           return count;
         };
         (void)allocations_of_run(0.05);  // the simulator makes its integrator once per method
         const long short_run = allocations_of_run(0.1), long_run = allocations_of_run(1.0);
-        const std::string what = std::string(method) + ", delay " + std::to_string(delay) + (traced ? ", traced" : "") +
+        const std::string what = std::string(enum_name(method)) + ", delay " + std::to_string(delay) + (traced ? ", traced" : "") +
                                  ": 900 more samples made " + std::to_string(long_run - short_run) + " more allocations";
-        if (std::string(method) == "cvode_bdf") {
+        if (method == IntegratorMethod::cvode_bdf) {
           // SUNDIALS 6 clones BDF's saved Jacobian (a dense SUNMatrix: 4 mallocs) in
           // cvLsInitialize, which the first CVode call after each CVodeReInit runs;
           // sptune restarts CVODE every sample, where the held force jumps. Bounded
