@@ -6,10 +6,12 @@
 
 #include "cli/commands.hpp"
 #include "cli/mpi_run.hpp"
+#include "cli/thread_environment.hpp"
 #include "lib/config/input_error.hpp"
 #include "lib/version.hpp"
 
 int main(int argc, char** argv) {
+  sptune::cli::share_threads_with_the_machine(argv);
   if (const int ranks = sptune::cli::launcher_ranks(); ranks > 1) {
     bool mpi = false;
     for (int i = 1; i < argc; ++i) mpi = mpi || std::strcmp(argv[i], "--mpi") == 0;
