@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <string>
 
+#include "lib/config/json_loader.hpp"
 #include "lib/control/controller_registry.hpp"
 #include "lib/scenario/prepared_scenario.hpp"
 #include "lib/scenario/scenario_file.hpp"

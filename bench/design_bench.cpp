@@ -1,8 +1,13 @@
-// Design-run throughput: simulations per second of the default robust design
-// (task-space ISMC, no load + 200 kg, Ts = 1 ms, 3 s per case), population
-// 40 for 3 generations, on 1 and 2 threads, and the GA engine's share of the
-// wall time (target < 1 %).
+// Design-run throughput in simulated samples per second for the example
+// designs (task-space ISMC, FSMC + PI, fuzzy PID, NFSMC), population of the
+// scenario for 2 generations without refinement, on 1 and 2 threads, and the
+// GA engine's share of the wall time (target < 1 %). Compare the four designs'
+// per-sample cost and each one's 2-thread scaling within one run.
 #include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
 
 #include "lib/config/json_loader.hpp"
 #include "lib/scenario/scenario_file.hpp"
@@ -12,26 +17,48 @@ namespace {
 
 using namespace sptune;
 
-void BM_DefaultDesignThroughput(benchmark::State& state) {
-  const ScenarioSpec spec = embedded_scenario("design");
-  DesignSpec design = load_from_json<DesignSpec>(*spec.design, JsonPath{"bench", "/design"});
-  design.ga.generations = 3;
+void design_throughput(benchmark::State& state, const std::string& file) {
+  const std::string path = std::string(SPTUNE_SCENARIO_DIR) + "/examples/" + file;
+  const ScenarioSpec spec = load_scenario_file(path);
+  DesignSpec design = load_from_json<DesignSpec>(*spec.design, JsonPath{path, "/design"});  // files relative to it
+  design.ga.generations = 2;
   design.refine.enabled = false;
-  const PreparedScenario prepared = prepare_scenario(spec, "bench");
-  const DesignProblem problem(design, prepared, {0, 1}, 1, spec.name);
+  const PreparedScenario prepared = prepare_scenario(spec, path);
+  std::vector<std::size_t> cases;
+  double samples_per_candidate = 0.0;
+  for (std::size_t i = 0; i < prepared.cases.size(); ++i) {
+    const auto& names = design.cases;  // none named: every case
+    if (!names.empty() && std::find(names.begin(), names.end(), prepared.cases[i].name) == names.end()) continue;
+    cases.push_back(i);
+    const SimOptions& o = prepared.cases[i].options;
+    samples_per_candidate += std::round(o.horizon / o.sample_period);
+  }
+  const DesignProblem problem(design, prepared, cases, 1, spec.name);
   DesignRunOptions opt;
   opt.threads = static_cast<int>(state.range(0));
-  double sims = 0.0, wall = 0.0, engine = 0.0;
+  double samples = 0.0, wall = 0.0, engine = 0.0;
   for (auto _ : state) {
     const DesignResult r = run_design(problem, opt);
-    sims += 2.0 * static_cast<double>(r.ga.summary.evaluations);
+    samples += samples_per_candidate * static_cast<double>(r.ga.summary.evaluations);
     wall += r.ga.summary.wall_seconds;
     engine += r.ga.summary.engine_seconds;
   }
-  state.counters["simulations_per_second"] = sims / wall;
+  state.counters["samples_per_second"] = samples / wall;
+  state.counters["ns_per_sample"] = 1e9 * wall / samples * static_cast<double>(state.range(0));
   state.counters["engine_share_percent"] = 100.0 * engine / wall;
 }
-BENCHMARK(BM_DefaultDesignThroughput)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
+void BM_TaskIsmcDesign(benchmark::State& s) { design_throughput(s, "robust_task_ismc.json"); }
+void BM_FsmcPiDesign(benchmark::State& s) { design_throughput(s, "robust_fsmc_pi.json"); }
+void BM_FuzzyPidDesign(benchmark::State& s) { design_throughput(s, "robust_fuzzy_pid.json"); }
+void BM_NfsmcDesign(benchmark::State& s) { design_throughput(s, "robust_nfsmc.json"); }
+
+#define SPTUNE_DESIGN_BENCH(fn) \
+  BENCHMARK(fn)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime()
+SPTUNE_DESIGN_BENCH(BM_TaskIsmcDesign);
+SPTUNE_DESIGN_BENCH(BM_FsmcPiDesign);
+SPTUNE_DESIGN_BENCH(BM_FuzzyPidDesign);
+SPTUNE_DESIGN_BENCH(BM_NfsmcDesign);
 
 }  // namespace
 

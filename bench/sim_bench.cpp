@@ -48,7 +48,7 @@ struct IntegratorChoice {
   IntegratorSpec spec;
 };
 
-IntegratorSpec cvode(const char* method, bool old_settings) {
+IntegratorSpec cvode(IntegratorMethod method, bool old_settings) {
   IntegratorSpec s;
   s.method = method;
   if (old_settings) {
@@ -61,10 +61,10 @@ IntegratorSpec cvode(const char* method, bool old_settings) {
 
 const IntegratorChoice kChoices[] = {
     {"rk4", IntegratorSpec{}},
-    {"cvode_adams", cvode("cvode_adams", false)},
-    {"cvode_adams old settings", cvode("cvode_adams", true)},
-    {"cvode_bdf", cvode("cvode_bdf", false)},
-    {"cvode_bdf old settings", cvode("cvode_bdf", true)},
+    {"cvode_adams", cvode(IntegratorMethod::cvode_adams, false)},
+    {"cvode_adams old settings", cvode(IntegratorMethod::cvode_adams, true)},
+    {"cvode_bdf", cvode(IntegratorMethod::cvode_bdf, false)},
+    {"cvode_bdf old settings", cvode(IntegratorMethod::cvode_bdf, true)},
 };
 
 // Every metric the certificate and the designs look at, flattened.
@@ -121,7 +121,7 @@ void BM_Ch5FastTaskIsmc(benchmark::State& state) {
   const BenchCase b = bench_case(static_cast<int>(state.range(2)), ts);
   ClosedLoopSimulator sim;
   // The reference: CVODE Adams at rtol 1e-12 (atol 1e-14 on every state).
-  IntegratorSpec tight = cvode("cvode_adams", false);
+  IntegratorSpec tight = cvode(IntegratorMethod::cvode_adams, false);
   tight.rtol = 1e-12;
   tight.atol = 1e-14;
   const std::vector<double> reference = metric_vector(run_case(b, tight, sim).metrics);
@@ -160,7 +160,7 @@ BENCHMARK(BM_Ch5FastTaskIsmc)
 // the hybrid law's extra work. Both in one run, so load does not skew it.
 void BM_LegSensorsHybridVsTaskIsmc(benchmark::State& state) {
   ScenarioSpec spec = embedded_scenario("simulate");
-  spec.simulation.measurement.mode = "legs";
+  spec.simulation.measurement.mode = MeasurementMode::legs;
   spec.cases[0].sample_period = 1e-4;
   const PreparedScenario prepared = prepare_scenario(spec, "bench");
   const PreparedCase& c = prepared.cases[0];

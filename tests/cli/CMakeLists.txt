@@ -9,3 +9,7 @@ target_compile_definitions(cli_tests PRIVATE
 if(SPTUNE_SANITIZE)
   target_compile_definitions(cli_tests PRIVATE SPTUNE_SANITIZED=1)
 endif()
+
+# sptune beside busy processes (bench/thread_sharing.py) is a benchmark, run by
+# hand: on 2 cores its short form gave wall/CPU from 2.5 to 4.0 on the same
+# build and an idle machine, too noisy for a pass/fail test (docs/user-guide.md).

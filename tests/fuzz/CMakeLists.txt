@@ -1,7 +1,9 @@
-# libFuzzer harnesses, one per loader (tests/fuzz/README.md). Each is two
-# ctest tests, labelled "fuzz": the committed corpus replayed input by input,
-# and a short fuzzing run from it (SPTUNE_FUZZ_SECONDS, default 20 s) whose
-# new inputs go to the build tree, never to the committed corpus.
+# libFuzzer harnesses, one per loader (tests/fuzz/README.md), built in the
+# sanitizer tree (preset asan: SPTUNE_FUZZ with SPTUNE_SANITIZE) beside the
+# GoogleTest suite. Each is two ctest tests, labelled "fuzz": the committed
+# corpus replayed input by input, and a short fuzzing run from it
+# (SPTUNE_FUZZ_SECONDS, default 20 s) whose new inputs go to the build tree,
+# never to the committed corpus.
 set(SPTUNE_FUZZ_SECONDS 20 CACHE STRING "Seconds each harness fuzzes in its ctest run")
 set(SPTUNE_FUZZ_CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 
@@ -28,8 +30,11 @@ function(sptune_fuzzer name)
            COMMAND fuzz_${name} ${options} -max_total_time=${SPTUNE_FUZZ_SECONDS} -seed=1 -print_final_stats=1
                    -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/crash-${name}- ${scratch} ${corpus}
            WORKING_DIRECTORY ${where})
+  # libFuzzer reports and stops by itself: no abort_on_error, which the
+  # GoogleTest suite of the same tree gets (CMakePresets.json); and fuzzylite's
+  # leaks on refused files are suppressed for the harnesses alone.
   set_tests_properties(fuzz.${name}.corpus fuzz.${name}.run PROPERTIES LABELS fuzz TIMEOUT 300
-                       ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 endfunction()
 
 sptune_fuzzer(scenario JSON LIBS sptune_cli_input sptune_optim sptune_core)

@@ -2,7 +2,7 @@
 # Runs a copy of tools/quickstart with cmake, ctest, dpkg-query and the sptune
 # binary replaced by recorders: `run` must build only the CLI target (tests and
 # benchmarks cost minutes the main job does not need), `test` must build all and
-# run every suite (release, debug, fuzz, tsan).
+# run every suite (release, asan, tsan), printing the wall time of each phase.
 # Usage: quickstart_targets_test.sh SOURCE_DIR
 set -euo pipefail
 source_dir="$1"
@@ -29,15 +29,18 @@ done <<< "$builds"
 grep -q '^sptune design' "$log" || fail "run: sptune design was not started"
 
 : > "$log"
-PATH="$work/bin:$PATH" bash "$work/repo/tools/quickstart" test > /dev/null
+PATH="$work/bin:$PATH" bash "$work/repo/tools/quickstart" test > /dev/null 2> "$work/stderr"
 builds="$(grep '^cmake --build' "$log" || true)"
-for preset in release debug fuzz tsan; do
+for preset in release asan tsan; do
   grep -q -- "--preset $preset\b" <<< "$builds" || fail "test: no $preset build"
 done
-# Release and debug build every target; the fuzz and tsan presets name their own.
+# Release and asan build every target (tests, benchmarks, fuzz harnesses); the tsan preset names its own.
 if grep -q -- '--target' <<< "$builds"; then fail "test: must build every target"; fi
 tests="$(grep '^ctest' "$log" || true)"
-for preset in release debug fuzz tsan; do
+for preset in release asan tsan; do
   grep -q -- "--preset $preset\b" <<< "$tests" || fail "test: ctest --preset $preset did not run"
+done
+for phase in "build release" "test release" "build asan" "test asan" "build tsan" "test tsan"; do
+  grep -Eq "^quickstart: == $phase: [0-9]+ s$" "$work/stderr" || fail "test: no wall time for phase '$phase'"
 done
 echo "quickstart targets ok"
