@@ -46,7 +46,7 @@ class EmptyProblem final : public ga::Problem {
 };
 
 struct Setup {
-  ScenarioSpec spec = embedded_scenario("design");
+  ScenarioSpec spec = embedded_scenario("examples/robust_task_ismc");  // two fixed cases
   PreparedScenario prepared = prepare_scenario(spec, "bench");
   DesignSpec design = load_from_json<DesignSpec>(*spec.design, JsonPath{"bench", "/design"});
   DesignProblem problem{design, prepared, {0, 1}, 1, spec.name};

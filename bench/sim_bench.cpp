@@ -94,7 +94,7 @@ BenchCase bench_case(int which, double ts) {
   if (which == 0) {
     b.spec = embedded_scenario("simulate");
   } else {
-    b.spec = embedded_scenario("design");
+    b.spec = embedded_scenario("examples/robust_task_ismc");  // no load, 200 kg
     b.spec.controller->params = {{"g1", {117.0, 113.0, 87.0, 155.0, 157.0, 150.0}},
                                  {"k", 5781.276039495067},
                                  {"kd", 1169.7138879105241},

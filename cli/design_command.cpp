@@ -23,7 +23,10 @@
 #include "lib/config/json_saver.hpp"
 #include "lib/scenario/scenario_file.hpp"
 #include "lib/version.hpp"
+#include "lib/config/number_text.hpp"
+#include "optim/bound_contact.hpp"
 #include "optim/design_certificate.hpp"
+#include "optim/design_proof.hpp"
 #include "optim/design_report.hpp"
 #include "optim/integrator_choice.hpp"
 
@@ -88,7 +91,8 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
   // computes the same choice).
   const std::optional<IntegratorChoice> auto_choice =
       resolve_auto_integrator(prepared, cases, ControllerSpec{design.controller, design.params}, a.seed, a.threads);
-  const DesignProblem problem(design, prepared, cases, a.seed, spec.name);
+  const DesignProblem problem(design, prepared, cases, a.seed, spec.name,
+                              draw_design_samples(spec, source, design, cases, a.seed), source);
   const MpiRun mpi(a.mpi, a.threads, global.quiet);
   if (mpi.worker()) return mpi.serve(problem);  // rank 0 writes everything
   const auto evaluator = mpi.evaluator();        // releases the workers however this ends
@@ -177,13 +181,15 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
   }
   const GainsContext ctx{spec.name, fnv1a_hex(save_value(spec).dump()), kVersion, a.seed};
   write_file_atomically(dir / "gains.json", gains_json(problem, r, prepared, ctx).dump(2) + "\n");
-  // Traces of the final design, one per case, for the plots.
+  // Traces of the final design, one per case as the scenario gives it, for the plots.
   std::vector<TraceRecorder> traces;
   for (std::size_t k : cases) {
     const auto& c = prepared.cases[k];
     traces.emplace_back(plot_trace_options(c.options.horizon, c.options.sample_period));
   }
-  const CandidateResult final_again = problem.evaluate_candidate(r.final_x, sim, &traces);
+  const CandidateResult final_again = problem.samples() ? problem.evaluate_candidate(r.final_x, sim)
+                                                        : problem.evaluate_candidate(r.final_x, sim, &traces);
+  if (problem.samples()) (void)problem.evaluate_cases(r.final_x, sim, traces);
   for (std::size_t k = 0; k < cases.size(); ++k) {
     const std::string name = prepared.cases[cases[k]].name;
     traces[k].write_csv(dir / ("trace-" + name + ".csv"));
@@ -202,6 +208,24 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
   } else {
     run["fixed_step_certificate"] = skipped_certificate_json(prepared.cases[cases.front()].options.integrator.method);
   }
+  // Genes against a search bound: the optimum may lie outside the range.
+  nlohmann::json contacts = nlohmann::json::array();
+  for (const BoundContact& b : bound_contacts(problem.layout(), r.final_x)) {
+    contacts.push_back({{"gene", b.gene}, {"bound", b.bound}, {"value", b.value}, {"limit", b.limit}});
+    if (!global.quiet)
+      std::cerr << "sptune: note: gene " << b.gene << " = " << sig(b.value, 6) << " lies at its " << b.bound
+                << " search bound " << sig(b.limit, 6) << ": the optimum may lie outside the range\n";
+  }
+  run["bound_contacts"] = contacts;
+  // The proof on samples the design never saw.
+  std::vector<DesignProof> proofs;
+  if (problem.samples()) {
+    const DesignSamples& s = *problem.samples();
+    run["design_samples"] = {{"parameters", s.names}, {"values", s.values}};
+    proofs = prove_design(problem, spec, source, r, {.seed = a.seed, .threads = a.threads});
+    run["out_of_sample"] = nlohmann::json::array();
+    for (const DesignProof& p : proofs) run["out_of_sample"].push_back(proof_json(p));
+  }
   write_file_atomically(dir / "run.json", run.dump(2) + "\n");
   plot_design(dir, problem, global.quiet);
   std::cout << "chosen design (" << (design.prefer ? "preference" : "knee") << " of " << r.front.size()
@@ -216,6 +240,11 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
     if (it->is_object() && (it->contains("fll") || it->contains("fis")))
       *it = "<fuzzy system: gains.json; sptune export --fuzzy-dir DIR>";
   std::cout << "gains: " << shown.dump() << "\n";
+  for (const DesignProof& p : proofs) {
+    std::cout << proof_summary(p) << "\n";
+    if (!global.quiet)
+      for (const std::string& w : p.warnings) std::cerr << "sptune: warning: " << w << "\n";
+  }
   if (!global.quiet)
     std::cerr << "sptune: wrote " << dir.string() << " (gains.json, pareto.csv, history.csv, run.json)\n";
   if (r.ga.summary.reason == ga::TerminationReason::stopped_by_user) {

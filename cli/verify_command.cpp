@@ -309,6 +309,9 @@ void run_verify(const VerifyArgs& a, GlobalOptions& global) {
     for (const GainSensitivity& g : r.sensitivity) std::printf("  %s %.3g", g.gain.c_str(), g.rank_key);
     std::printf("\n");
   }
+  if (u.target_failure_probability && r.failure_interval[1] > *u.target_failure_probability && !global.quiet)
+    std::cerr << "sptune: warning: the failure probability's 95 % upper bound, " << r.failure_interval[1]
+              << ", exceeds the scenario's target_failure_probability " << *u.target_failure_probability << "\n";
   if (!global.quiet) std::cerr << "sptune: wrote " << dir.string() << " (verify.json, samples.csv, worst-sample.json)\n";
 }
 

@@ -20,11 +20,15 @@ endfunction()
 
 # Files compiled into the binary: the thesis platform (the default of
 # summary/model/fk and the platform of scenarios that omit one) and the
-# default scenarios of the subcommands, by name.
+# default scenarios of the subcommands, by name, and the two task-space ISMC
+# designs by their paths: over sampled uncertainty (the default) and over
+# two fixed cases.
 set(SPTUNE_EMBEDDED_SCENARIOS
   "platform=thesis/platform.json"
   "simulate=thesis/ch5_fast_loaded.json"
-  "design=examples/robust_task_ismc.json"
+  "design=examples/sampled_task_ismc.json"
+  "examples/sampled_task_ismc=examples/sampled_task_ismc.json"
+  "examples/robust_task_ismc=examples/robust_task_ismc.json"
   "verify=thesis/verify_task_ismc.json")
 # Every thesis preset too, named by its path ("thesis/ch5_fast_cases",
 # "thesis/controllers/task_smc"): the studies of `sptune reproduce` run from

@@ -3,8 +3,12 @@
 add_library(sptune_optim
   design_spec.cpp
   objective_catalogue.cpp
+  objective_aggregate.cpp
   gain_layout.cpp
+  design_samples.cpp
   design_problem.cpp
+  bound_contact.cpp
+  design_proof.cpp
   front_choice.cpp
   local_search.cpp
   refinement.cpp

@@ -3,14 +3,17 @@
 #include <algorithm>
 
 #include "optim/front_choice.hpp"
+#include "optim/objective_aggregate.hpp"
 #include "optim/objective_catalogue.hpp"
 
 namespace sptune {
 
 namespace {
 
-// One simulation per (candidate, case), as DesignProblem::evaluate_params
-// runs them; the case values are aggregated as the objectives are.
+// One simulation per (candidate, simulation of a candidate), as the design
+// runs them -- every case under every design sample when it has samples, so
+// the values certified are the ones the GA ranked; the values are aggregated
+// as the objectives are.
 FixedStepCertificate certify_with(const DesignProblem& problem, CertificateRequest request,
                                   const std::vector<nlohmann::json>& params, int threads) {
   const auto& scenario_cases = problem.cases();
@@ -19,25 +22,22 @@ FixedStepCertificate certify_with(const DesignProblem& problem, CertificateReque
   request.checked = first.options.integrator;
   request.sample_period = smallest_sample_period(problem.scenario(), scenario_cases);
   request.threads = threads;
-  request.parts = scenario_cases.size();
+  request.parts = problem.simulation_count();
   const auto& objectives = problem.spec().objectives;
   const PreparedScenario& scenario = problem.scenario();
   const PartEvaluation evaluate = [&](std::size_t i, std::size_t part,
                                       ClosedLoopSimulator& sim) -> std::optional<std::vector<double>> {
-    const PreparedCase& c = scenario.cases[scenario_cases[part]];
+    const PreparedCase& c = problem.simulated_case(part);
     auto controller = make_controller(ControllerSpec{problem.spec().controller, params[i]}, scenario.nominal,
                                       JsonPath{"", "/design"});
-    const SimSummary r = sim.run(c.setup(scenario.nominal), *controller, problem.case_seed_of(part));
+    const SimSummary r = sim.run(c.setup(scenario.nominal), *controller, problem.simulation_seed(part));
     if (!r.ok()) return std::nullopt;
     std::vector<double> v;
     for (const ObjectiveSpec& o : objectives) v.push_back(objective_value(o, r.metrics));
     return v;
   };
   const PartCombination aggregate = [&](std::size_t, const std::vector<std::vector<double>>& parts) {
-    std::vector<double> f(objectives.size(), 0.0);
-    for (const auto& v : parts)
-      for (std::size_t q = 0; q < f.size(); ++q) aggregate_objective(objectives[q], v[q], parts.size(), f[q]);
-    return f;
+    return aggregate_rows(objectives, parts);
   };
   return certify_fixed_step(request, evaluate, aggregate);
 }

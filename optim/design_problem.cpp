@@ -1,10 +1,13 @@
 #include "optim/design_problem.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "lib/config/input_error.hpp"
 #include "lib/control/controller_registry.hpp"
+#include "optim/objective_aggregate.hpp"
 #include "optim/objective_catalogue.hpp"
 
 namespace sptune {
@@ -25,9 +28,22 @@ double CandidateResult::violation() const {
   return v;
 }
 
+std::size_t CandidateResult::failures() const {
+  return static_cast<std::size_t>(std::count(sample_failed.begin(), sample_failed.end(), true));
+}
+
 DesignProblem::DesignProblem(const DesignSpec& spec, const PreparedScenario& scenario, std::vector<std::size_t> cases,
-                             std::uint64_t seed, std::string name)
-    : spec_(spec), scenario_(scenario), cases_(std::move(cases)), seed_(seed), name_(std::move(name)), layout_(spec) {
+                             std::uint64_t seed, std::string name, std::optional<DesignSamples> samples,
+                             std::string source)
+    : spec_(spec),
+      scenario_(scenario),
+      cases_(std::move(cases)),
+      seed_(seed),
+      name_(std::move(name)),
+      layout_(spec),
+      samples_(std::move(samples)) {
+  if (spec_.uncertainty.has_value() != samples_.has_value())
+    throw std::invalid_argument("DesignProblem: design.uncertainty and the drawn samples go together");
   // Fail on bad parameter names or values before any simulation: build the
   // controller at both corners of the search box.
   std::vector<double> lo, hi;
@@ -37,12 +53,36 @@ DesignProblem::DesignProblem(const DesignSpec& spec, const PreparedScenario& sce
   }
   // The layout has read the parameters at the lower corner already.
   (void)layout_.typed_parameters()->make_controller(scenario_.nominal);
-  (void)make_controller({spec_.controller, layout_.parameters(hi)}, scenario_.nominal, JsonPath{"", "/design"});
+  (void)make_controller({spec_.controller, layout_.parameters(hi)}, scenario_.nominal, JsonPath{source, "/design"});
   // min_gain acts on a parameter the design gives or searches (not on a default).
   const nlohmann::json given = layout_.parameters(lo);
   for (const ConstraintSpec& c : spec_.constraints)
     if (c.type == "min_gain" && !given.contains(*c.param))
-      throw InputError(JsonPath{"", "/design/constraints"}.where(), "min_gain: no parameter \"" + *c.param + "\"");
+      throw InputError(JsonPath{source, "/design/constraints"}.where(), "min_gain: no parameter \"" + *c.param + "\"");
+  constraint_cases_ = constraint_cases(source);
+}
+
+std::vector<std::vector<bool>> DesignProblem::constraint_cases(const std::string& source) const {
+  std::vector<std::vector<bool>> acts_on;
+  for (std::size_t i = 0; i < spec_.constraints.size(); ++i) {
+    const ConstraintSpec& c = spec_.constraints[i];
+    const JsonPath at = JsonPath{source, "/design/constraints"}.key(std::to_string(i));
+    std::vector<bool> on(cases_.size(), !c.step_limit() || c.cases.empty());
+    for (const std::string& n : c.cases) {
+      const auto it = std::find_if(cases_.begin(), cases_.end(), [&](std::size_t k) { return scenario_.cases[k].name == n; });
+      if (it == cases_.end()) throw InputError(at.key("cases").where(), "\"" + n + "\" is not a design case");
+      on[static_cast<std::size_t>(it - cases_.begin())] = true;
+    }
+    if (c.step_limit())
+      for (std::size_t k = 0; k < cases_.size(); ++k)
+        if (on[k] && !scenario_.cases[cases_[k]].options.metrics.step)
+          throw InputError(at.key(c.cases.empty() ? "type" : "cases").where(),
+                           c.type + " acts on case \"" + scenario_.cases[cases_[k]].name +
+                               "\", which has no step analysis (its trajectory is not a step); name the step cases "
+                               "in \"cases\"");
+    acts_on.push_back(std::move(on));
+  }
+  return acts_on;
 }
 
 std::unique_ptr<ga::ProblemWorkspace> DesignProblem::make_workspace() const {
@@ -52,6 +92,12 @@ std::unique_ptr<ga::ProblemWorkspace> DesignProblem::make_workspace() const {
 }
 
 std::uint64_t DesignProblem::case_seed_of(std::size_t k) const { return case_seed(seed_, cases_[k]); }
+
+std::size_t DesignProblem::simulation_count() const { return samples_ ? samples_->cases.size() : cases_.size(); }
+
+const PreparedCase& DesignProblem::simulated_case(std::size_t i) const {
+  return samples_ ? samples_->cases[i] : scenario_.cases[cases_[i]];
+}
 
 CandidateResult DesignProblem::evaluate_candidate(std::span<const double> x, ClosedLoopSimulator& sim,
                                                   std::vector<TraceRecorder>* traces) const {
@@ -75,44 +121,125 @@ CandidateResult DesignProblem::evaluate_params(const nlohmann::json& params, Clo
   return r;
 }
 
-CandidateResult DesignProblem::simulate(const ControllerParameters& params, ClosedLoopSimulator& sim,
-                                        std::vector<TraceRecorder>* traces) const {
-  CandidateResult r;
-  const std::size_t m = spec_.objectives.size();
-  r.objectives.assign(m, 0.0);
-  double unfinished = 0.0, peak = 0.0;
-  // One controller for all cases: the loop resets it at each case's first sample.
-  const auto controller = params.make_controller(scenario_.nominal);
-  for (std::size_t k = 0; k < cases_.size(); ++k) {
-    const PreparedCase& c = scenario_.cases[cases_[k]];
-    TraceRecorder* trace = traces ? &(*traces)[k] : nullptr;
-    SimSummary s = sim.run(c.setup(scenario_.nominal), *controller, case_seed_of(k), trace);
-    if (!s.ok()) unfinished += 1e-3 + (1.0 - s.stop_time / c.options.horizon);
-    peak = std::max(peak, s.metrics.effort.peak_force);
-    std::vector<double> values(m);
-    for (std::size_t i = 0; i < m; ++i) values[i] = objective_value(spec_.objectives[i], s.metrics);
-    for (std::size_t i = 0; i < m; ++i) aggregate_objective(spec_.objectives[i], values[i], cases_.size(), r.objectives[i]);
-    r.per_case.push_back(std::move(values));
-    r.summaries.push_back(std::move(s));
+CandidateResult DesignProblem::evaluate_cases(std::span<const double> x, ClosedLoopSimulator& sim,
+                                              std::vector<TraceRecorder>& traces) const {
+  const auto params = layout_.typed_parameters();
+  layout_.apply(x, *params);
+  CandidateResult r = simulate(*params, sim, &traces, true);
+  r.params = layout_.parameters(x);
+  return r;
+}
+
+std::vector<std::pair<std::vector<double>, SimStatus>> DesignProblem::objectives_per_case(
+    const CandidateResult& r) const {
+  const std::size_t nc = cases_.size(), n = r.per_case.size() / nc;
+  std::vector<std::pair<std::vector<double>, SimStatus>> out;
+  for (std::size_t k = 0; k < nc; ++k) {
+    std::vector<std::vector<double>> rows;
+    SimStatus status = SimStatus::completed;
+    for (std::size_t j = 0; j < n; ++j) {
+      rows.push_back(r.per_case[j * nc + k]);
+      const SimStatus st = r.summaries[j * nc + k].status;
+      if (status == SimStatus::completed) status = st;
+    }
+    out.emplace_back(n == 1 ? rows.front() : aggregate_rows(spec_.objectives, rows), status);
   }
-  r.constraints.push_back(unfinished);
-  for (const ConstraintSpec& c : spec_.constraints) {
-    if (c.type == "max_peak_force") {
-      r.constraints.push_back((peak - *c.limit) / *c.limit);
-      continue;
+  return out;
+}
+
+CandidateResult DesignProblem::simulate(const ControllerParameters& params, ClosedLoopSimulator& sim,
+                                        std::vector<TraceRecorder>* traces, bool as_given) const {
+  CandidateResult r;
+  const std::size_t m = spec_.objectives.size(), nc = cases_.size();
+  const bool sampled = samples_ && !as_given;
+  const std::size_t n = sampled ? samples_->count() : 1;
+  // Failure limits of the samples (as verify judges them).
+  const std::vector<LimitSpec> no_limits;
+  const std::vector<LimitSpec>& limits = sampled ? samples_->uncertainty.limits : no_limits;
+  std::vector<double> limit_worst(limits.size(), 0.0);
+  double unfinished = 0.0, peak = 0.0, rms_force = 0.0, chattering = 0.0;
+  std::vector<double> step_worst(spec_.constraints.size(), 0.0);
+  std::vector<std::vector<double>> finished_rows;
+  // One controller for all simulations: the loop resets it at each one's first sample.
+  const auto controller = params.make_controller(scenario_.nominal);
+  for (std::size_t j = 0; j < n; ++j) {
+    bool finished = true;
+    std::fill(limit_worst.begin(), limit_worst.end(), 0.0);
+    for (std::size_t k = 0; k < nc; ++k) {
+      const PreparedCase& c = sampled ? simulated_case(j * nc + k) : scenario_.cases[cases_[k]];
+      TraceRecorder* trace = traces && !sampled ? &(*traces)[k] : nullptr;
+      SimSummary s = sim.run(c.setup(scenario_.nominal), *controller, case_seed_of(k), trace);
+      if (!s.ok()) {
+        unfinished += 1e-3 + (1.0 - s.stop_time / c.options.horizon);
+        finished = false;
+      }
+      peak = std::max(peak, s.metrics.effort.peak_force);
+      rms_force = std::max(rms_force, s.metrics.effort.rms_force);
+      chattering = std::max(chattering, s.metrics.effort.chattering);
+      for (std::size_t i = 0; i < spec_.constraints.size(); ++i) {
+        const ConstraintSpec& cs = spec_.constraints[i];
+        if (!cs.step_limit() || !constraint_cases_[i][k]) continue;
+        double v = std::numeric_limits<double>::infinity();
+        if (s.metrics.step) {
+          const StepMetrics& st = *s.metrics.step;
+          v = cs.type == "max_overshoot"       ? st.overshoot_percent
+              : cs.type == "max_rise_time"     ? st.rise_time.value_or(v)
+                                               : st.settling_time.value_or(v);
+        }
+        step_worst[i] = std::max(step_worst[i], std::isnan(v) ? std::numeric_limits<double>::infinity() : v);
+      }
+      for (std::size_t i = 0; i < limits.size(); ++i)
+        limit_worst[i] = std::max(limit_worst[i], objective_value(limits[i].objective(), s.metrics));
+      std::vector<double> values(m);
+      for (std::size_t i = 0; i < m; ++i) values[i] = objective_value(spec_.objectives[i], s.metrics);
+      r.per_case.push_back(std::move(values));
+      r.summaries.push_back(std::move(s));
     }
-    // min_gain on the parameter as simulated (one value or six).
-    const auto numbers = params.numbers(*c.param);
-    if (!numbers)
-      throw InputError(JsonPath{"", "/design/constraints"}.where(), "min_gain: no number parameter \"" + *c.param + "\"");
-    const std::vector<double>& v = *numbers;
-    double g = -std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < std::max(v.size(), c.bound->size()); ++i) {
-      const double value = v[std::min(i, v.size() - 1)];
-      const double bound = (*c.bound)[std::min(i, c.bound->size() - 1)];
-      g = std::max(g, (bound - value) / bound);
+    if (sampled) {
+      bool failed = !finished;
+      for (std::size_t i = 0; i < limits.size(); ++i) failed = failed || !(limit_worst[i] <= limits[i].max);
+      r.sample_failed.push_back(failed);
     }
-    r.constraints.push_back(g);
+    if (finished)
+      for (std::size_t k = 0; k < nc; ++k) finished_rows.push_back(r.per_case[j * nc + k]);
+  }
+  // Objectives over the samples that finished (a diverged run's metrics stop
+  // where it did); over everything when none did, which is infeasible anyway.
+  r.objectives = aggregate_rows(spec_.objectives, finished_rows.empty() || !sampled ? r.per_case : finished_rows);
+  const bool rate_limited = sampled && std::any_of(spec_.constraints.begin(), spec_.constraints.end(), [](const auto& c) {
+                              return c.type == "max_failure_rate";
+                            });
+  // With a failure-rate limit, a sample that did not finish is one of the failures it counts.
+  r.constraints.push_back(rate_limited ? 0.0 : unfinished);
+  for (std::size_t ci = 0; ci < spec_.constraints.size(); ++ci) {
+    const ConstraintSpec& c = spec_.constraints[ci];
+    if (c.type == "min_gain") {
+      // On the parameter as simulated (one value or six).
+      const auto numbers = params.numbers(*c.param);
+      if (!numbers)
+        throw InputError(JsonPath{"", "/design/constraints"}.where(),
+                         "min_gain: no number parameter \"" + *c.param + "\"");
+      const std::vector<double>& v = *numbers;
+      double g = -std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < std::max(v.size(), c.bound->size()); ++i) {
+        const double value = v[std::min(i, v.size() - 1)];
+        const double bound = (*c.bound)[std::min(i, c.bound->size() - 1)];
+        g = std::max(g, (bound - value) / bound);
+      }
+      r.constraints.push_back(g);
+    } else if (c.type == "max_failure_rate") {
+      // As simulated without samples (evaluate_cases): not judged.
+      const double rate = sampled ? static_cast<double>(r.failures()) / static_cast<double>(n) : 0.0;
+      r.constraints.push_back(rate - *c.limit);
+    } else {
+      const double worst = c.type == "max_peak_force"   ? peak
+                           : c.type == "max_rms_force"  ? rms_force
+                           : c.type == "max_chattering" ? chattering
+                                                        : step_worst[ci];
+      // Relative excess, at most 10: a step that never settles is very infeasible, not infinitely.
+      const double g = (worst - *c.limit) / *c.limit;
+      r.constraints.push_back(std::isnan(g) ? 10.0 : std::min(g, 10.0));
+    }
   }
   return r;
 }

@@ -95,9 +95,10 @@ nlohmann::json gains_json(const DesignProblem& problem, const DesignResult& r, c
                         {"refined", r.refined && r.refined->improved}};
   out["objectives"] = objectives_json(problem, r.final_result.objectives);
   out["objectives_per_case"] = nlohmann::json::object();
+  const auto per_case = problem.objectives_per_case(r.final_result);  // over the design samples, if any
   for (std::size_t k = 0; k < case_names.size(); ++k) {
-    nlohmann::json o = objectives_json(problem, r.final_result.per_case[k]);
-    o["status"] = std::string(to_string(r.final_result.summaries[k].status));
+    nlohmann::json o = objectives_json(problem, per_case[k].first);
+    o["status"] = std::string(to_string(per_case[k].second));
     out["objectives_per_case"][case_names[k]] = o;
   }
   out["before_refinement"] = {{"params", r.chosen_result.params},

@@ -18,15 +18,26 @@ void GainRange::check(const FieldChecker& c) const {
 
 void ObjectiveSpec::check(const FieldChecker& c) const {
   check_choice(c, "metric", metric, objective_metric_names());
-  check_choice(c, "aggregate", aggregate, {"worst", "mean"});
+  check_choice(c, "aggregate", aggregate, {"worst", "mean", "quantile", "cvar"});
+  if (aggregate == "quantile" && !p) c.fail("p", "a quantile needs \"p\", its probability in (0, 1)");
+  if (aggregate == "cvar" && !alpha) c.fail("alpha", "a cvar needs \"alpha\", the worst fraction in (0, 1]");
+  if (p && aggregate != "quantile") c.fail("p", "\"p\" belongs to the quantile aggregate");
+  if (alpha && aggregate != "cvar") c.fail("alpha", "\"alpha\" belongs to the cvar aggregate");
   if (dofs.empty()) c.fail("dofs", "give at least one DOF");
   for (std::size_t i = 0; i < dofs.size(); ++i)
     check_choice(FieldChecker(c.path().key("dofs")), std::to_string(i), dofs[i],
                  {"x", "y", "z", "alpha", "beta", "gamma"});
 }
 
+const std::vector<std::string>& constraint_types() {
+  static const std::vector<std::string> types = {"min_gain",      "max_peak_force",    "max_rms_force",
+                                                 "max_chattering", "max_overshoot",     "max_settling_time",
+                                                 "max_rise_time",  "max_failure_rate"};
+  return types;
+}
+
 void ConstraintSpec::check(const FieldChecker& c) const {
-  check_choice(c, "type", type, {"min_gain", "max_peak_force"});
+  check_choice(c, "type", type, constraint_types());
   if (type == "min_gain") {
     if (!param) c.fail("param", "min_gain needs \"param\"");
     if (!bound || (bound->size() != 1 && bound->size() != 6))
@@ -34,8 +45,13 @@ void ConstraintSpec::check(const FieldChecker& c) const {
     for (double b : *bound)
       if (!(b > 0.0) || !std::isfinite(b)) c.fail("bound", "bounds must be finite and > 0");
   } else if (!limit) {
-    c.fail("limit", "max_peak_force needs \"limit\"");
+    c.fail("limit", type + " needs \"limit\"");
+  } else if (type == "max_failure_rate") {
+    if (!(*limit < 1.0)) c.fail("limit", "a failure rate limit lies in [0, 1)");
+  } else if (!(*limit > 0.0)) {
+    c.fail("limit", type + ": the limit must be > 0");
   }
+  if (!cases.empty() && !step_limit()) c.fail("cases", "\"cases\" belongs to the step limits");
 }
 
 void DesignSpec::resolve(const FieldChecker& c) { inline_fuzzy_files(params, c.path().key("params")); }
@@ -50,6 +66,11 @@ void DesignSpec::check(const FieldChecker& c) const {
     c.fail("prefer", "give one weight per objective (" + std::to_string(objectives.size()) + ")");
   if (reference_point && reference_point->size() != objectives.size())
     c.fail("reference_point", "give one value per objective (" + std::to_string(objectives.size()) + ")");
+  for (std::size_t i = 0; i < constraints.size(); ++i)
+    if (constraints[i].type == "max_failure_rate" && !uncertainty)
+      FieldChecker(c.path().key("constraints")).fail(std::to_string(i),
+                                                     "max_failure_rate counts failed design samples: add "
+                                                     "design.uncertainty {\"samples\": N}");
   if (prefer)
     for (double w : *prefer)
       if (!(w >= 0.0) || !std::isfinite(w)) c.fail("prefer", "weights must be finite and >= 0");

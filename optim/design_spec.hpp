@@ -43,38 +43,78 @@ struct GainRange {
 };
 
 // An objective from the catalogue, reduced over DOFs by the max and
-// aggregated over cases (worst case by default).
+// aggregated over the simulations of a candidate (the cases, or the cases
+// under each design sample): worst case by default (objective_aggregate.hpp).
 struct ObjectiveSpec {
   std::string metric;  // see objective_catalogue.hpp
   std::string aggregate = "worst";
   std::vector<std::string> dofs = {"x", "y", "z"};
+  std::optional<double> p;      // quantile: its probability, in (0, 1)
+  std::optional<double> alpha;  // cvar: the worst fraction averaged, in (0, 1]
 
   template <class V>
   void visit_fields(V& v) {
     v.field("metric", metric, {.description = "objective from the catalogue (docs/design.md)"});
-    v.field("aggregate", aggregate, {.description = "worst | mean over the cases", .required = false});
+    v.field("aggregate", aggregate,
+            {.description = "worst | mean | quantile | cvar over the cases (and design samples)", .required = false});
     v.field("dofs", dofs, {.description = "DOFs or sliding axes the metric is taken over (max)", .required = false});
+    v.field("p", p, {.description = "quantile: its probability, e.g. 0.95 (linear interpolation, as verify's P95)",
+                     .bounds = {0.0, 1.0, true, true}});
+    v.field("alpha", alpha, {.description = "cvar: the mean of the worst fraction alpha of the values",
+                             .bounds = {0.0, 1.0, true, false}});
   }
   void check(const FieldChecker& c) const;
 };
 
 // g <= 0 constraints: a gain floor (e.g. the Lyapunov bound of the switching
-// gain from the uncertainty bounds, (5.15)/(6.56)) or a force limit.
+// gain from the uncertainty bounds, (5.15)/(6.56)), a limit on the worst
+// simulation's force, chattering or step response, or the largest fraction
+// of design samples allowed to fail (docs/design.md).
 struct ConstraintSpec {
-  std::string type;                    // min_gain | max_peak_force
+  std::string type;                    // see constraint_types()
   std::optional<std::string> param;    // min_gain: the gain
   std::optional<std::vector<double>> bound;  // min_gain: one value or six
-  std::optional<double> limit;         // max_peak_force: N
+  std::optional<double> limit;         // max_*: in the metric's unit; max_failure_rate: a fraction
+  std::vector<std::string> cases;      // step limits: the cases they apply to (default every design case)
 
   template <class V>
   void visit_fields(V& v) {
-    v.field("type", type, {.description = "min_gain | max_peak_force"});
+    v.field("type", type,
+            {.description = "min_gain | max_peak_force | max_rms_force | max_chattering | max_overshoot | "
+                            "max_settling_time | max_rise_time | max_failure_rate"});
     v.field("param", param, {.description = "min_gain: controller parameter"});
     v.field("bound", bound, {.description = "min_gain: lower bound (one value or one per axis)"});
-    v.field("limit", limit, {.description = "max_peak_force: worst-case peak leg force", .unit = "N",
-                             .bounds = Bounds::positive()});
+    v.field("limit", limit,
+            {.description = "max_*: largest allowed worst-case value (N, N, N/s, %, s, s); max_failure_rate: the "
+                            "largest fraction of design samples that may fail, in [0, 1)",
+             .bounds = Bounds::non_negative()});
+    v.field("cases", cases,
+            {.description = "step limits: the design cases with step analysis they apply to (default all)",
+             .required = false});
   }
   void check(const FieldChecker& c) const;
+  bool step_limit() const { return type == "max_overshoot" || type == "max_settling_time" || type == "max_rise_time"; }
+};
+
+const std::vector<std::string>& constraint_types();
+
+// Sampled conditions (docs/design.md): every candidate is simulated on each
+// design case under each of `samples` draws from the scenario's
+// `uncertainty` section, drawn once before the run; the chosen design is then
+// verified on `verify_samples` fresh draws from a disjoint seed stream.
+struct DesignUncertaintySpec {
+  int samples = 0;
+  int verify_samples = 1000;
+
+  template <class V>
+  void visit_fields(V& v) {
+    v.field("samples", samples,
+            {.description = "draws of the scenario's uncertainty section every candidate is simulated on",
+             .bounds = Bounds::closed(1, 100000)});
+    v.field("verify_samples", verify_samples,
+            {.description = "fresh draws the chosen design (and the knee) is verified on after the run",
+             .bounds = Bounds::closed(1, 10000000), .required = false});
+  }
 };
 
 struct GaSettings {
@@ -120,6 +160,7 @@ struct DesignSpec {
   nlohmann::json params = nlohmann::json::object();  // base (fixed) parameters
   std::map<std::string, GainRange> search;  // searched parameters
   std::vector<std::string> cases;           // scenario case names (empty = all)
+  std::optional<DesignUncertaintySpec> uncertainty;  // sampled conditions; absent: the cases as given
   std::vector<ObjectiveSpec> objectives;
   std::vector<ConstraintSpec> constraints;
   GaSettings ga;
@@ -133,6 +174,8 @@ struct DesignSpec {
     v.field("params", params, {.description = "fixed parameters (and defaults of the searched ones)", .required = false});
     v.field("search", search, {.description = "searched parameters: name -> range"});
     v.field("cases", cases, {.description = "cases of the scenario to design over (default all)", .required = false});
+    v.field("uncertainty", uncertainty,
+            {.description = "design over samples of the scenario's uncertainty section (docs/design.md)"});
     v.field("objectives", objectives);
     v.field("constraints", constraints, {.required = false});
     v.field("ga", ga, {.required = false});

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "lib/config/number_text.hpp"
 #include "lib/sim/dof_name.hpp"
 
 namespace sptune {
@@ -56,14 +57,9 @@ std::string objective_label(const ObjectiveSpec& o) {
   for (const auto& d : o.dofs) dofs += (dofs.empty() ? "" : ",") + d;
   const bool per_dof = o.metric != "chattering" && o.metric != "peak_force" && o.metric != "rms_force" &&
                        o.metric.rfind("step_", 0) != 0;
-  return o.aggregate + " " + o.metric + (per_dof ? "[" + dofs + "]" : "");
+  std::string aggregate = o.aggregate;
+  if (o.aggregate == "quantile" && o.p) aggregate += "(" + sig(*o.p, 6) + ")";
+  if (o.aggregate == "cvar" && o.alpha) aggregate += "(" + sig(*o.alpha, 6) + ")";
+  return aggregate + " " + o.metric + (per_dof ? "[" + dofs + "]" : "");
 }
-
-void aggregate_objective(const ObjectiveSpec& objective, double value, std::size_t cases, double& into) {
-  if (objective.aggregate == "mean")
-    into += value / static_cast<double>(cases);
-  else
-    into = std::max(into, value);
-}
-
 }  // namespace sptune

@@ -18,10 +18,6 @@ const std::vector<std::string>& objective_metric_names();
 // for this run (e.g. no sliding variable, no step).
 double objective_value(const ObjectiveSpec& objective, const SimMetrics& metrics);
 
-// Folds one case's value into the objective over `cases` cases: the max
-// (worst) or the average (mean); `into` starts at 0.
-void aggregate_objective(const ObjectiveSpec& objective, double value, std::size_t cases, double& into);
-
 // Display name, e.g. "worst rms_error[x,y,z]".
 std::string objective_label(const ObjectiveSpec& objective);
 

@@ -27,7 +27,8 @@ StudyDesign run_study_design(const StudyContext& ctx, StudyResult& result, const
   const PreparedScenario prepared = prepare_scenario(spec, source);
   std::vector<std::size_t> cases(prepared.cases.size());
   for (std::size_t i = 0; i < cases.size(); ++i) cases[i] = i;
-  const DesignProblem problem(design, prepared, cases, ctx.seed, spec.name);
+  const DesignProblem problem(design, prepared, cases, ctx.seed, spec.name,
+                              draw_design_samples(spec, source, design, cases, ctx.seed), source);
   DesignRunOptions opt;
   opt.seed = ctx.seed;
   opt.threads = ctx.threads;

@@ -10,7 +10,10 @@ double quantile_of_sorted(const std::vector<double>& sorted, double p) {
   const double h = p * static_cast<double>(sorted.size() - 1);
   const auto lo = static_cast<std::size_t>(std::floor(h));
   const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
-  return sorted[lo] + (h - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
+  const double t = h - static_cast<double>(lo);
+  if (t == 0.0 || sorted[hi] == sorted[lo]) return sorted[lo];  // also keeps inf - inf out
+  if (std::isinf(sorted[hi])) return sorted[hi];
+  return sorted[lo] + t * (sorted[hi] - sorted[lo]);
 }
 
 SampleStatistics summarise(std::vector<double> values) {

@@ -31,6 +31,20 @@ std::vector<ObjectiveSpec> default_verify_metrics() {
           {"max_error", "worst", orientation}, {"chattering", "worst", position}, {"peak_force", "worst", position}};
 }
 
+std::vector<std::string> UncertaintySpec::parameter_names() const {
+  std::vector<std::string> names;
+  for (const auto& p : uncertain_parameters())
+    if (parameters.count(p.name)) names.push_back(p.name);
+  return names;
+}
+
+std::vector<double> UncertaintySpec::draw(std::uint64_t sample_seed) const {
+  RandomStream random(sample_seed);
+  std::vector<double> v;
+  for (const std::string& n : parameter_names()) v.push_back(parameters.at(n).draw(random));
+  return v;
+}
+
 std::vector<ObjectiveSpec> UncertaintySpec::evaluated_metrics() const {
   std::vector<ObjectiveSpec> out = metrics.value_or(default_verify_metrics());
   for (const LimitSpec& l : limits) {

@@ -3,6 +3,7 @@
 // `sptune verify` draws each sample's conditions from, the cases every sample
 // runs, the metrics it reports, the limits beyond which a sample counts as a
 // failure and the step of the gain sensitivity.
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -36,6 +37,7 @@ struct UncertaintySpec {
   std::optional<std::vector<ObjectiveSpec>> metrics;  // default: default_verify_metrics()
   std::vector<LimitSpec> limits;
   double sensitivity_step = 0.1;  // relative change of each gain, +/-
+  std::optional<double> target_failure_probability;  // warn when the 95 % upper bound exceeds it
 
   template <class V>
   void visit_fields(V& v) {
@@ -49,6 +51,10 @@ struct UncertaintySpec {
     v.field("sensitivity_step", sensitivity_step,
             {.description = "relative step of the one-at-a-time gain sensitivity (+/-)",
              .bounds = Bounds::closed(1e-4, 0.5), .required = false});
+    v.field("target_failure_probability", target_failure_probability,
+            {.description = "largest acceptable failure probability: a verification (and a design's out-of-sample "
+                            "proof) warns when its 95 % Clopper-Pearson upper bound exceeds it",
+             .bounds = {0.0, 1.0, true, true}});
   }
   void check(const FieldChecker& c) const;
   // Each distribution checked against its parameter's range (normal
@@ -56,6 +62,10 @@ struct UncertaintySpec {
   void resolve(const FieldChecker& c);
   // Metrics then limits, without repeats: what each sample evaluates.
   std::vector<ObjectiveSpec> evaluated_metrics() const;
+  // The uncertain parameters this section draws, in application order, and
+  // one sample's values of them (one stream per sample seed).
+  std::vector<std::string> parameter_names() const;
+  std::vector<double> draw(std::uint64_t sample_seed) const;
 };
 
 std::vector<ObjectiveSpec> default_verify_metrics();

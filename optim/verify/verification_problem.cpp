@@ -3,6 +3,7 @@
 #include <cfloat>
 
 #include "lib/config/input_error.hpp"
+#include "optim/objective_aggregate.hpp"
 #include "optim/objective_catalogue.hpp"
 #include "optim/verify/uncertain_parameter.hpp"
 
@@ -33,8 +34,7 @@ VerificationProblem::VerificationProblem(const ScenarioSpec& scenario, std::stri
   // Held parsed in uncertainty_, so not copied into every sample's scenario.
   // The design section stays: the sensitivity varies its searched gains.
   scenario_.uncertainty.reset();
-  for (const auto& p : uncertain_parameters())
-    if (uncertainty_.parameters.count(p.name)) names_.push_back(p.name);
+  names_ = uncertainty_.parameter_names();
   const JsonPath at{source_, "/uncertainty/parameters"};
   for (const std::string& n : names_) {
     if (n != "noise_std" && n != "quantum") continue;
@@ -83,12 +83,7 @@ std::unique_ptr<ga::ProblemWorkspace> VerificationProblem::make_workspace() cons
   return std::make_unique<VerificationWorkspace>();
 }
 
-std::vector<double> VerificationProblem::draw(std::uint64_t seed) const {
-  RandomStream random(seed);
-  std::vector<double> v;
-  for (const std::string& n : names_) v.push_back(uncertainty_.parameters.at(n).draw(random));
-  return v;
-}
+std::vector<double> VerificationProblem::draw(std::uint64_t seed) const { return uncertainty_.draw(seed); }
 
 ScenarioSpec VerificationProblem::verified_scenario() const {
   ScenarioSpec s = scenario_;
@@ -117,16 +112,17 @@ SampleOutcome VerificationProblem::run_sample(std::span<const double> values, st
                                               ClosedLoopSimulator& sim, std::vector<TraceRecorder>* traces) const {
   const ScenarioSpec s = sample_scenario(values);
   SampleOutcome out;
-  out.metrics.assign(metrics_.size(), 0.0);
+  std::vector<std::vector<double>> rows;
   // One controller for the sample's cases: the loop resets it at each case's first sample.
   const auto controller = params_->make_controller(nominal_);
   for (std::size_t k = 0; k < s.cases.size(); ++k) {
     const PreparedCase c = prepare_case(s, s.cases[k], JsonPath{source_, "/cases/" + std::to_string(cases_[k])});
     SimSummary r = sim.run(c.setup(nominal_), *controller, case_seed(seed, k), traces ? &(*traces)[k] : nullptr);
-    for (std::size_t i = 0; i < metrics_.size(); ++i)
-      aggregate_objective(metrics_[i], objective_value(metrics_[i], r.metrics), s.cases.size(), out.metrics[i]);
+    std::vector<double>& row = rows.emplace_back();
+    for (const ObjectiveSpec& m : metrics_) row.push_back(objective_value(m, r.metrics));
     out.summaries.push_back(std::move(r));
   }
+  out.metrics = aggregate_rows(metrics_, rows);
   return out;
 }
 

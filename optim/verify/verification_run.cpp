@@ -8,6 +8,7 @@
 #include "ga/openmp_evaluator.hpp"
 #include "lib/config/number_text.hpp"
 #include "optim/simulation_batch.hpp"
+#include "optim/objective_aggregate.hpp"
 #include "optim/objective_catalogue.hpp"
 #include "optim/verify/clopper_pearson.hpp"
 
@@ -141,15 +142,15 @@ VerificationResult run_verification(const VerificationProblem& problem, const Ve
     const auto outcomes = run_simulations(jobs, o.threads);
     const auto& metric_specs = problem.metrics();
     auto metrics_of = [&](std::size_t ci, bool& ok) {
-      std::vector<double> v(m, 0.0);
+      std::vector<std::vector<double>> rows;
       ok = true;
       for (std::size_t k = 0; k < prepared.cases.size(); ++k) {
         const SimSummary& s = outcomes[ci * prepared.cases.size() + k].summary;
         ok = ok && s.ok();
-        for (std::size_t i = 0; i < m; ++i)
-          aggregate_objective(metric_specs[i], objective_value(metric_specs[i], s.metrics), prepared.cases.size(), v[i]);
+        std::vector<double>& row = rows.emplace_back();
+        for (std::size_t i = 0; i < m; ++i) row.push_back(objective_value(metric_specs[i], s.metrics));
       }
-      return v;
+      return aggregate_rows(metric_specs, rows);
     };
     bool ok0 = true;
     r.nominal_metrics = metrics_of(0, ok0);

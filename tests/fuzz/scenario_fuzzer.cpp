@@ -2,6 +2,8 @@
 // up to the point where they start simulating: the document, the model, the
 // prepared cases, the design section and its problem, the uncertainty
 // section and its problem.
+#include <algorithm>
+
 #include "cli/simulation_runner.hpp"
 #include "lib/config/json_loader.hpp"
 #include "lib/model/platform.hpp"
@@ -22,9 +24,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)Platform::from_spec(s.platform, s.payload);  // validate
     const PreparedScenario prepared = prepare_scenario(s, source);
     if (s.design) {
-      const DesignSpec design = load_from_json<DesignSpec>(*s.design, JsonPath{source, "/design"});
+      DesignSpec design = load_from_json<DesignSpec>(*s.design, JsonPath{source, "/design"});
       const auto cases = cli::case_indices(s, design.cases, JsonPath{source, "/design/cases"}, "no cases");
-      const DesignProblem problem(design, prepared, cases, 1, s.name);
+      if (design.uncertainty) design.uncertainty->samples = std::min(design.uncertainty->samples, 3);  // the checks, not the size
+      const DesignProblem problem(design, prepared, cases, 1, s.name, draw_design_samples(s, source, design, cases, 1),
+                                  source);
       (void)problem.genes();
     }
     if (s.uncertainty && s.controller) {

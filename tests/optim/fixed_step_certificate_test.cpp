@@ -15,10 +15,10 @@
 namespace sptune {
 namespace {
 
-// The default design's scenario reduced to its loaded case (200 kg +
+// The two-case design's scenario reduced to its loaded case (200 kg +
 // friction + 50 N) at Ts = 5 ms, one RK4 step per sample, thesis gains.
 ScenarioSpec coarse_loaded_case() {
-  ScenarioSpec spec = embedded_scenario("design");
+  ScenarioSpec spec = embedded_scenario("examples/robust_task_ismc");
   std::erase_if(spec.cases, [](const CaseSpec& c) { return c.name != "loaded_200kg"; });
   spec.simulation.sample_period = 5e-3;
   spec.simulation.integrator.method = IntegratorMethod::rk4;
@@ -48,20 +48,21 @@ TEST(FixedStepCertificate, FlagsOneRk4StepPerSampleAt5msAndNamesAStepThatPasses)
 }
 
 TEST(FixedStepCertificate, PassesTheDefaultDesignSettingsWithItsCommittedGains) {
-  // The default design's objectives, at its settings, for the gains it
-  // committed and for the thesis gains it starts from.
+  // The default design's objectives, at its settings and over its design
+  // samples, for the gains it committed.
   const std::filesystem::path root = SPTUNE_SOURCE_DIR;
   const nlohmann::json gains = read_json_file(root / "results/default-design/gains.json");
   const ScenarioSpec spec = embedded_scenario("design");
   ASSERT_TRUE(spec.design.has_value());
   const DesignSpec design = load_from_json<DesignSpec>(*spec.design, JsonPath{"design", "/design"});
   const PreparedScenario prepared = prepare_scenario(spec, "design");
-  const DesignProblem problem(design, prepared, all_cases(prepared), 1, spec.name);
-  const FixedStepCertificate c = certify_design_params(
-      problem, {gains.at("controller").at("params"), design.params}, {"committed gains", "thesis gains"}, 2);
+  const DesignProblem problem(design, prepared, all_cases(prepared), 1, spec.name,
+                              draw_design_samples(spec, "design", design, all_cases(prepared), 1), "design");
+  const FixedStepCertificate c =
+      certify_design_params(problem, {gains.at("controller").at("params")}, {"committed gains"}, 2);
   EXPECT_TRUE(c.passed) << certificate_summary(c);
-  EXPECT_EQ(c.candidates.size(), 2u);
-  EXPECT_DOUBLE_EQ(c.step, 1e-3);
+  EXPECT_EQ(c.candidates.size(), 1u);
+  EXPECT_DOUBLE_EQ(c.step, spec.simulation.integrator.rk4_max_step);
   // And the committed run says the same of its candidates.
   const nlohmann::json run = read_json_file(root / "results/default-design/run.json");
   ASSERT_TRUE(run.contains("fixed_step_certificate"));
