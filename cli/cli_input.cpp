@@ -4,12 +4,15 @@
 #include <iterator>
 
 #include "lib/scenario/scenario_file.hpp"
+#include "optim/scenario_check.hpp"
 
 namespace sptune::cli {
 
 ScenarioInput load_scenario_input(const std::string& path, std::string_view embedded) {
-  if (path.empty()) return {embedded_scenario(embedded), embedded_scenario_source(embedded)};
-  return {load_scenario_file(path), path};
+  ScenarioInput in = path.empty() ? ScenarioInput{embedded_scenario(embedded), embedded_scenario_source(embedded)}
+                                  : ScenarioInput{load_scenario_file(path), path};
+  (void)check_scenario(in.spec, in.source);  // what `validate` checks, before anything runs
+  return in;
 }
 
 nlohmann::json read_json_input(const std::string& path, std::string& source) {

@@ -15,7 +15,8 @@ struct ScenarioInput {
 };
 
 // Loads `path`, or the embedded scenario `embedded` ("platform", "simulate",
-// "design") when `path` is empty.
+// "design") when `path` is empty, and runs every check `validate` runs on it
+// (InputError before anything simulates).
 ScenarioInput load_scenario_input(const std::string& path, std::string_view embedded);
 
 // Reads a JSON document from `path`, or from stdin when `path` is empty or "-".

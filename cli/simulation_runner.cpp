@@ -46,22 +46,6 @@ std::vector<const PreparedCase*> choose_cases(const PreparedScenario& p, const s
   throw InputError("--case", unknown_name_message("case", name, names));
 }
 
-std::vector<std::size_t> case_indices(const ScenarioSpec& s, const std::vector<std::string>& names, const JsonPath& at,
-                                      const std::string& empty_message) {
-  std::vector<std::string> all;
-  for (const auto& c : s.cases) all.push_back(c.name);
-  std::vector<std::size_t> out;
-  if (names.empty())
-    for (std::size_t i = 0; i < s.cases.size(); ++i) out.push_back(i);
-  for (std::size_t j = 0; j < names.size(); ++j) {
-    const auto it = std::find(all.begin(), all.end(), names[j]);
-    if (it == all.end()) throw InputError(at.index(j).where(), unknown_name_message("case", names[j], all));
-    out.push_back(static_cast<std::size_t>(it - all.begin()));
-  }
-  if (out.empty()) throw InputError(JsonPath{at.file, "/cases"}.where(), empty_message);
-  return out;
-}
-
 nlohmann::json summary_json(const std::string& case_name, const SimSummary& r) {
   return {{"name", case_name},
           {"status", std::string(to_string(r.status))},

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "lib/scenario/case_selection.hpp"
 #include "lib/scenario/prepared_scenario.hpp"
 
 namespace sptune::cli {
@@ -22,12 +23,6 @@ ControllerSpec choose_controller(const ScenarioSpec& s, const std::string& sourc
 // The case named `name` (with a suggestion when unknown), or all cases.
 std::vector<const PreparedCase*> choose_cases(const PreparedScenario& p, const std::string& name,
                                               const std::string& source);
-
-// Indices of the cases named in `names` (at `at`/0, `at`/1, ...; unknown
-// names fail with a suggestion), all cases when `names` is empty; throws
-// `empty_message` at the scenario's /cases when that leaves none.
-std::vector<std::size_t> case_indices(const ScenarioSpec& s, const std::vector<std::string>& names, const JsonPath& at,
-                                      const std::string& empty_message);
 
 // One case's summary as JSON: status, reason, stop_time, counts, metrics.
 nlohmann::json summary_json(const std::string& case_name, const SimSummary& r);

@@ -24,6 +24,7 @@
 #include "lib/version.hpp"
 #include "optim/integrator_choice.hpp"
 #include "optim/design_report.hpp"
+#include "optim/scenario_check.hpp"
 #include "optim/verify/verification_report.hpp"
 
 namespace sptune::cli {
@@ -89,6 +90,7 @@ VerifyInput load_input(const VerifyArgs& a, bool quiet) {
     } else {
       in.spec = load_scenario(doc, a.input);
       in.source = a.input;
+      (void)check_scenario(in.spec, in.source);  // what `validate` checks
     }
     in.controller = choose_controller(in.spec, in.source, a.controller, controller_at);
     in.controller_source = a.controller.empty() ? in.source + " (controller)" : a.controller;

@@ -7,6 +7,7 @@ add_library(sptune_optim
   gain_layout.cpp
   design_samples.cpp
   design_problem.cpp
+  scenario_check.cpp
   bound_contact.cpp
   design_proof.cpp
   front_choice.cpp

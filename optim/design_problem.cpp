@@ -40,7 +40,7 @@ DesignProblem::DesignProblem(const DesignSpec& spec, const PreparedScenario& sce
       cases_(std::move(cases)),
       seed_(seed),
       name_(std::move(name)),
-      layout_(spec),
+      layout_(spec, source),
       samples_(std::move(samples)) {
   if (spec_.uncertainty.has_value() != samples_.has_value())
     throw std::invalid_argument("DesignProblem: design.uncertainty and the drawn samples go together");

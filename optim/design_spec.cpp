@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "lib/config/name_choice.hpp"
+#include "lib/control/controller_registry.hpp"
 #include "lib/fuzzy/fuzzy_system_spec.hpp"
 #include "optim/objective_catalogue.hpp"
 
@@ -57,6 +58,7 @@ void ConstraintSpec::check(const FieldChecker& c) const {
 void DesignSpec::resolve(const FieldChecker& c) { inline_fuzzy_files(params, c.path().key("params")); }
 
 void DesignSpec::check(const FieldChecker& c) const {
+  check_choice(c, "controller", controller, controller_types());
   if (search.empty()) c.fail("search", "search at least one parameter");
   if (objectives.empty()) c.fail("objectives", "give at least one objective");
   if (ga.population % 2 != 0) c.fail("ga", "population must be even (parents are paired)");

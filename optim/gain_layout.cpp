@@ -1,7 +1,9 @@
 #include "optim/gain_layout.hpp"
 
+#include <algorithm>
 #include <cmath>
 
+#include "lib/config/did_you_mean.hpp"
 #include "lib/config/input_error.hpp"
 #include "lib/control/controller_registry.hpp"
 #include "lib/fuzzy/fuzzy_system_spec.hpp"
@@ -15,15 +17,28 @@ bool ends_with(const std::string& s, const std::string& suffix) {
 
 }  // namespace
 
-GainLayout::GainLayout(const DesignSpec& spec) : base_(spec.params) {
-  const JsonPath search_at{"", "/design/search"};
+GainLayout::GainLayout(const DesignSpec& spec, const std::string& source) : base_(spec.params) {
+  const JsonPath search_at{source, "/design/search"};
+  // A searched name must be a parameter of the controller: said at the search
+  // key, not later where the design's params are read with it.
+  {
+    const nlohmann::json schema = controller_parameter_schema(spec.controller);
+    std::vector<std::string> known;
+    for (auto it = schema.at("properties").begin(); it != schema.at("properties").end(); ++it) known.push_back(it.key());
+    for (const auto& [key, range] : spec.search) {
+      const std::string head = key.substr(0, key.find('.'));
+      if (std::find(known.begin(), known.end(), head) == known.end())
+        throw InputError(search_at.key(key).where(),
+                         unknown_name_message("parameter of " + spec.controller, head, known));
+    }
+  }
   auto fuzzy_system = [&](const std::string& param, const std::string& key) {
     if (const auto it = fuzzy_base_.find(param); it != fuzzy_base_.end()) return it->second;
     const auto p = base_.find(param);
     if (p == base_.end() || !p->is_object())
       throw InputError(search_at.key(key).where(), "\"" + key + "\" searches the fuzzy system in parameter \"" + param +
                                                       "\", but the design's params give none there");
-    const auto s = load_from_json<FuzzySystemSpec>(*p, JsonPath{"", "/design/params/" + param});
+    const auto s = load_from_json<FuzzySystemSpec>(*p, JsonPath{source, "/design/params/" + param});
     fuzzy_base_[param] = s.system;
     fuzzy_compiled_[param] = s.compiled;  // compiled once, by the spec
     return s.system;
@@ -115,7 +130,7 @@ GainLayout::GainLayout(const DesignSpec& spec) : base_(spec.params) {
   std::vector<double> lower;
   for (const ga::Gene& g : genes_) lower.push_back(g.lower);
   std::unique_ptr<ControllerParameters> typed =
-      load_controller_parameters({spec.controller, parameters(lower)}, JsonPath{"", "/design"});
+      load_controller_parameters({spec.controller, parameters(lower)}, JsonPath{source, "/design"});
   for (const auto& [param, system] : fuzzy_base_) {
     FuzzySystemSpec* f = typed->fuzzy_system(param);
     if (!f) throw InputError(search_at.where(), "\"" + param + "\" is no fuzzy system parameter of " + spec.controller);

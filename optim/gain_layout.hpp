@@ -28,7 +28,8 @@ class GainLayout {
  public:
   // Throws InputError naming /design/search/<key> for a key that does not fit
   // the base parameters (no such fuzzy system, variable, ...).
-  explicit GainLayout(const DesignSpec& spec);
+  // Throws InputError naming `source` (the scenario file) and the key.
+  explicit GainLayout(const DesignSpec& spec, const std::string& source = "");
 
   const std::vector<ga::Gene>& genes() const { return genes_; }
   const std::vector<std::string>& gene_names() const { return names_; }  // "k", "g1[3]", "switching.rules[2]", ...

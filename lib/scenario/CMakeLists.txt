@@ -5,6 +5,7 @@ configure_file(embedded_scenarios.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_sc
 sptune_lib_folder(scenario
   scenario_file.cpp
   prepared_scenario.cpp
+  case_selection.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenarios.cpp
 )
 target_link_libraries(sptune_scenario PUBLIC sptune_sim)

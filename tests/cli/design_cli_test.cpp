@@ -146,7 +146,7 @@ TEST_F(DesignCli, BadDesignsFailBeforeSimulating) {
   expect_error(d, "did you mean \"rms_error\"");
   d = small_design();
   d["design"]["search"]["kq"] = {{"lower", 1}, {"upper", 2}};
-  expect_error(d, "unknown key \"kq\"");
+  expect_error(d, "/design/search/kq: unknown parameter of task_ismc \"kq\"");
   d = small_design();
   d["design"]["cases"] = {"no_lod"};
   expect_error(d, "unknown case \"no_lod\" (did you mean \"no_load\"?)");

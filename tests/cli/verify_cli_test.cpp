@@ -148,7 +148,9 @@ TEST_F(VerifyCli, SameSeedSameBytesForAnyThreadCountAndTheWorstSampleReruns) {
 TEST_F(VerifyCli, SensitivityVariesTheDesignSectionsSearchedGains) {
   json s = short_scenario({{"payload_mass", {{"distribution", "uniform"}, {"min", 150.0}, {"max", 250.0}}}});
   s["design"] = {{"controller", "task_ismc"}, {"search", {{"k", {{"lower", 100}, {"upper", 20000}}},
-                                                          {"kp", {{"lower", 1000}, {"upper", 200000}}}}}};
+                                                          {"kp", {{"lower", 1000}, {"upper", 200000}}}}},
+                 {"params", s["controller"]["params"]},
+                 {"objectives", {{{"metric", "rms_error"}}}}};  // a whole design section: the scenario is checked
   write_file(dir_ / "s.json", s.dump(2));
   const auto v = run_sptune("-q verify " + (dir_ / "s.json").string() + " -n 2 --out " + (dir_ / "v").string());
   ASSERT_EQ(v.exit_status, 0) << v.err;

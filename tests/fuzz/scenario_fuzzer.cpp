@@ -25,7 +25,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const PreparedScenario prepared = prepare_scenario(s, source);
     if (s.design) {
       DesignSpec design = load_from_json<DesignSpec>(*s.design, JsonPath{source, "/design"});
-      const auto cases = cli::case_indices(s, design.cases, JsonPath{source, "/design/cases"}, "no cases");
+      const auto cases = case_indices(s, design.cases, JsonPath{source, "/design/cases"}, "no cases");
       if (design.uncertainty) design.uncertainty->samples = std::min(design.uncertainty->samples, 3);  // the checks, not the size
       const DesignProblem problem(design, prepared, cases, 1, s.name, draw_design_samples(s, source, design, cases, 1),
                                   source);
@@ -34,7 +34,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (s.uncertainty && s.controller) {
       const JsonPath at{source, "/uncertainty"};
       const auto u = load_from_json<UncertaintySpec>(*s.uncertainty, at);
-      const auto cases = cli::case_indices(s, u.cases, at.key("cases"), "no cases");
+      const auto cases = case_indices(s, u.cases, at.key("cases"), "no cases");
       const VerificationProblem problem(s, source, u, cases, *s.controller);
       (void)problem.genes();
     }

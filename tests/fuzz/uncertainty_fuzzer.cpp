@@ -19,7 +19,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string source = "fuzz-uncertainty.json";
     const JsonPath at{source, ""};
     const auto u = load_from_json<UncertaintySpec>(parse_json_text(fuzz::as_text(data, size), source), at);
-    const auto cases = cli::case_indices(scenario, u.cases, at.key("cases"), "no cases");
+    const auto cases = case_indices(scenario, u.cases, at.key("cases"), "no cases");
     const VerificationProblem problem(scenario, scenario_source, u, cases, *scenario.controller);
     (void)problem.genes();
   });
