@@ -8,10 +8,13 @@
 
 namespace sptune::cli {
 
-ScenarioInput load_scenario_input(const std::string& path, std::string_view embedded) {
+ScenarioInput load_scenario_input(const std::string& path, std::string_view embedded, bool quiet) {
   ScenarioInput in = path.empty() ? ScenarioInput{embedded_scenario(embedded), embedded_scenario_source(embedded)}
                                   : ScenarioInput{load_scenario_file(path), path};
-  (void)check_scenario(in.spec, in.source);  // what `validate` checks, before anything runs
+  // What `validate` checks, before anything runs.
+  const ScenarioCheck check = check_scenario(in.spec, in.source);
+  if (!quiet)
+    for (const std::string& w : check.warnings) std::cerr << "sptune: warning: " << w << "\n";
   return in;
 }
 

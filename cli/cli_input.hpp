@@ -16,8 +16,9 @@ struct ScenarioInput {
 
 // Loads `path`, or the embedded scenario `embedded` ("platform", "simulate",
 // "design") when `path` is empty, and runs every check `validate` runs on it
-// (InputError before anything simulates).
-ScenarioInput load_scenario_input(const std::string& path, std::string_view embedded);
+// (InputError before anything simulates); its warnings go to stderr unless
+// `quiet`.
+ScenarioInput load_scenario_input(const std::string& path, std::string_view embedded, bool quiet = false);
 
 // Reads a JSON document from `path`, or from stdin when `path` is empty or "-".
 // Returns the document and sets `source` to the name used in error messages.

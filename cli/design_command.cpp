@@ -77,7 +77,7 @@ void plot_design(const std::filesystem::path& dir, const DesignProblem& problem,
 }
 
 void run_design_command(const DesignArgs& a, GlobalOptions& global) {
-  const auto [spec, source] = load_scenario_input(a.scenario, "design");
+  const auto [spec, source] = load_scenario_input(a.scenario, "design", global.quiet);
   if (!spec.design) throw InputError(JsonPath{source, ""}.where(), "the scenario has no \"design\" section");
   DesignSpec design = load_from_json<DesignSpec>(*spec.design, JsonPath{source, "/design"});
   if (a.no_refine) design.refine.enabled = false;

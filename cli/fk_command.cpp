@@ -23,7 +23,7 @@ struct FkArgs {
 };
 
 void run_fk(const FkArgs& a, GlobalOptions& global) {
-  const ScenarioSpec s = load_scenario_input(a.scenario, "platform").spec;
+  const ScenarioSpec s = load_scenario_input(a.scenario, "platform", global.quiet).spec;
   const Platform platform = Platform::from_spec(s.platform, s.payload);
   std::string source;
   const nlohmann::json doc = read_json_input(a.request, source);

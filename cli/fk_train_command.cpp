@@ -26,7 +26,7 @@ struct FkTrainArgs {
 };
 
 void run_fk_train(FkTrainArgs& a, GlobalOptions& global) {
-  const ScenarioInput in = load_scenario_input(a.scenario, "platform");
+  const ScenarioInput in = load_scenario_input(a.scenario, "platform", global.quiet);
   const Platform platform = Platform::from_spec(in.spec.platform, in.spec.payload);
   FkTrainingOptions o = a.options;
   o.seed = static_cast<std::uint64_t>(a.seed);

@@ -27,7 +27,7 @@ struct SimulateArgs {
 };
 
 void run_simulate(const SimulateArgs& a, GlobalOptions& global) {
-  auto [spec, source] = load_scenario_input(a.scenario, "simulate");
+  auto [spec, source] = load_scenario_input(a.scenario, "simulate", global.quiet);
   if (a.ts) spec.simulation.sample_period = *a.ts;
   if (a.horizon) spec.simulation.horizon = *a.horizon;
   if (!a.integrator.empty()) {

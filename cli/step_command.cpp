@@ -24,7 +24,7 @@ struct StepArgs {
 };
 
 void run_step(const StepArgs& a, GlobalOptions& global) {
-  auto [spec, source] = load_scenario_input(a.scenario, "simulate");
+  auto [spec, source] = load_scenario_input(a.scenario, "simulate", global.quiet);
   if (spec.cases.empty()) spec.cases.push_back(CaseSpec{.name = "no_load", .trajectory = {.type = "step"}});
   // The chosen case's conditions with a step trajectory instead of its own.
   std::size_t index = 0;

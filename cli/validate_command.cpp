@@ -17,6 +17,7 @@ void add_validate_command(CLI::App& app, GlobalOptions& global) {
     const ScenarioSpec s = load_scenario_file(*path);
     const ScenarioCheck check = check_scenario(s, *path);
     if (global.quiet) return;
+    for (const std::string& w : check.warnings) std::cerr << "sptune: warning: " << w << "\n";
     std::cout << *path << ": valid scenario \"" << s.name << "\" (";
     for (std::size_t i = 0; i < check.checked.size(); ++i) std::cout << (i ? "; " : "") << check.checked[i];
     std::cout << ")\n";

@@ -70,7 +70,7 @@ VerifyInput load_input(const VerifyArgs& a, bool quiet) {
       in.spec = designed;
       in.source = embedded_scenario_source("design");
     } else {
-      auto s = load_scenario_input(a.scenario, "verify");
+      auto s = load_scenario_input(a.scenario, "verify", quiet);
       in.spec = std::move(s.spec);
       in.source = std::move(s.source);
     }
@@ -90,7 +90,9 @@ VerifyInput load_input(const VerifyArgs& a, bool quiet) {
     } else {
       in.spec = load_scenario(doc, a.input);
       in.source = a.input;
-      (void)check_scenario(in.spec, in.source);  // what `validate` checks
+      const ScenarioCheck check = check_scenario(in.spec, in.source);  // what `validate` checks
+      if (!quiet)
+        for (const std::string& w : check.warnings) std::cerr << "sptune: warning: " << w << "\n";
     }
     in.controller = choose_controller(in.spec, in.source, a.controller, controller_at);
     in.controller_source = a.controller.empty() ? in.source + " (controller)" : a.controller;

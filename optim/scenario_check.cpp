@@ -5,6 +5,7 @@
 #include "lib/config/json_loader.hpp"
 #include "lib/control/controller_registry.hpp"
 #include "lib/scenario/case_selection.hpp"
+#include "lib/scenario/plausibility.hpp"
 #include "lib/scenario/prepared_scenario.hpp"
 #include "optim/design_problem.hpp"
 #include "optim/verify/verification_problem.hpp"
@@ -18,6 +19,8 @@ ScenarioCheck check_scenario(const ScenarioSpec& s, const std::string& source) {
   s.simulation.validate();
   const PreparedScenario prepared = prepare_scenario(s, source);  // every case: trajectory, payload, options
   out.checked.push_back(std::to_string(prepared.cases.size()) + " case(s)");
+  for (const PlausibilityNote& n : check_plausibility(prepared, source)) out.warnings.push_back(n.where + ": " + n.message);
+  out.checked.push_back("plausibility");
   if (s.controller) {
     (void)make_controller(*s.controller, prepared.nominal, JsonPath{source, "/controller"});
     out.checked.push_back("controller " + s.controller->type);

@@ -6,6 +6,7 @@ sptune_lib_folder(scenario
   scenario_file.cpp
   prepared_scenario.cpp
   case_selection.cpp
+  plausibility.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenarios.cpp
 )
 target_link_libraries(sptune_scenario PUBLIC sptune_sim)

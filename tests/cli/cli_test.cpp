@@ -379,14 +379,26 @@ TEST_F(CliTest, SimulateCertifiesOnRequestAndResolvesAuto) {
 }
 
 TEST_F(CliTest, SimulateLeavingTheWorkspaceIsReported) {
+  // Legs far too soft to hold the platform: it sinks out of the safety box.
   const std::string scen = write("out.json", R"({"schema_version":1,"name":"escape",
-    "controller":{"type":"computed_torque_pd","params":{"kp":400,"kd":40}},
+    "controller":{"type":"pid","params":{"kp":1,"kd":1}},
     "simulation":{"sample_period":0.001,"horizon":2},
-    "cases":[{"name":"up","trajectory":{"type":"step","dof":"z","size":0.8}}]})");
+    "cases":[{"name":"hold","trajectory":{"type":"step","dof":"z","size":0.01}}]})");
   const CommandResult r = run_sptune("simulate " + scen + " -q --out " + (dir_ / "esc").string());
   EXPECT_EQ(r.exit_status, 1) << r.err;
   const json m = json::parse(std::ifstream((dir_ / "esc/metrics.json").string()));
   EXPECT_EQ(m["cases"][0]["status"], "left_safety_box");
+  // A reference that itself leaves the box is refused before the run, naming where.
+  const std::string up = write("up.json", R"({"schema_version":1,"name":"escape",
+    "controller":{"type":"computed_torque_pd","params":{"kp":400,"kd":40}},
+    "simulation":{"sample_period":0.001,"horizon":2},
+    "cases":[{"name":"up","trajectory":{"type":"step","dof":"z","size":0.8}}]})");
+  const CommandResult refused = run_sptune("simulate " + up + " -q --out " + (dir_ / "up").string());
+  EXPECT_EQ(refused.exit_status, 2) << refused.err;
+  EXPECT_NE(refused.err.find("/cases/0/trajectory: case \"up\": the reference leaves the safety box at t = "),
+            std::string::npos)
+      << refused.err;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "up"));
 }
 
 TEST_F(CliTest, SimulateBadInputFailsBeforeRunning) {
