@@ -150,9 +150,9 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
   const nlohmann::json base = {{"params", b.params}, {"objectives", b.objectives}, {"violation", b.violation()}};
   std::cout << "base design (design.params): " << objectives_text(labels, b.objectives)
             << (b.violation() > 0 ? "  [infeasible: a case did not finish or a constraint is violated]" : "") << "\n";
-  if (design.ga.seed_with_base && problem.layout().from_base().empty() && !global.quiet)
-    std::cerr << "sptune: note: the base design did not seed the GA: a searched value is missing from "
-                 "design.params or lies outside its search range\n";
+  std::string why_not_seeded;
+  if (design.ga.seed_with_base && problem.layout().from_base(&why_not_seeded).empty() && !global.quiet)
+    std::cerr << "sptune: note: the base design did not seed the GA: " << why_not_seeded << "\n";
   nlohmann::json run = {{"sptune_version", kVersion},
                         {"scenario", spec.name},
                         {"scenario_source", source},

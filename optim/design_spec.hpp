@@ -129,7 +129,7 @@ struct GaSettings {
   template <class V>
   void visit_fields(V& v) {
     v.field("population", population, {.bounds = Bounds::closed(4, 100000), .required = false});
-    v.field("generations", generations, {.bounds = Bounds::closed(0, 1000000), .required = false});
+    v.field("generations", generations, {.bounds = Bounds::closed(1, 1000000), .required = false});
     v.field("crossover", crossover, {.bounds = Bounds::closed(0, 1), .required = false});
     v.field("mutation", mutation, {.description = "per-gene mutation probability (default 1/n)",
                                    .bounds = Bounds::closed(0, 1)});

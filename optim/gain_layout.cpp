@@ -199,7 +199,11 @@ std::vector<double> GainLayout::values(std::span<const double> x, const std::str
   return {};
 }
 
-std::vector<double> GainLayout::from_base() const {
+std::vector<double> GainLayout::from_base(std::string* why) const {
+  const auto refuse = [why](const std::string& reason) {
+    if (why) *why = reason;
+    return std::vector<double>{};
+  };
   std::vector<double> x(genes_.size());
   for (const Entry& e : entries_) {
     std::vector<double> v;
@@ -212,7 +216,7 @@ std::vector<double> GainLayout::from_base() const {
       for (double w : v) mean += w / static_cast<double>(v.size());
       for (double& w : v) w /= mean;
     } else {
-      if (!base_.contains(e.pointer)) return {};
+      if (!base_.contains(e.pointer)) return refuse("design.params gives no \"" + e.param + "\"");
       const auto it = &base_.at(e.pointer);
       for (std::size_t i = 0; i < e.count; ++i) {
         if (it->is_number()) {
@@ -220,17 +224,21 @@ std::vector<double> GainLayout::from_base() const {
         } else if (it->is_array() && it->size() == 6 && (*it)[e.per_axis ? i : 0].is_number()) {
           if (!e.per_axis) {  // a shared gene can only start from equal values
             for (const auto& y : *it)
-              if (y != (*it)[0]) return {};
+              if (y != (*it)[0])
+                return refuse("design.params gives \"" + e.param + "\" six different values " + it->dump() +
+                              " and it is searched as one shared gene (\"per_axis\": true searches six)");
           }
           v.push_back((*it)[e.per_axis ? i : 0].get<double>());
         } else {
-          return {};
+          return refuse("design.params' \"" + e.param + "\" is " + it->dump() + ", not a number or six");
         }
       }
     }
     for (std::size_t i = 0; i < e.count; ++i) {
       const ga::Gene& g = genes_[e.first + i];
-      if (!(v[i] >= g.lower && v[i] <= g.upper)) return {};
+      if (!(v[i] >= g.lower && v[i] <= g.upper))
+        return refuse(names_[e.first + i] + " = " + nlohmann::json(v[i]).dump() + " in design.params lies outside its search range [" +
+                      nlohmann::json(g.lower).dump() + ", " + nlohmann::json(g.upper).dump() + "]");
       x[e.first + i] = v[i];
     }
   }

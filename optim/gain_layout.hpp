@@ -47,8 +47,9 @@ class GainLayout {
   std::unique_ptr<ControllerParameters> typed_parameters() const { return typed_->clone(); }
   void apply(std::span<const double> x, ControllerParameters& params) const;
   // The gene vector of the base parameters, when every searched value is
-  // given there and inside its range; empty otherwise.
-  std::vector<double> from_base() const;
+  // given there and inside its range; empty otherwise, and `why` (if given)
+  // names the value and the reason.
+  std::vector<double> from_base(std::string* why = nullptr) const;
   // The searched value of gain `param` in x (one or six numbers); empty if not searched.
   std::vector<double> values(std::span<const double> x, const std::string& param) const;
 
