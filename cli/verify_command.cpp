@@ -24,6 +24,7 @@
 #include "lib/version.hpp"
 #include "optim/integrator_choice.hpp"
 #include "optim/design_report.hpp"
+#include "optim/objective_catalogue.hpp"
 #include "optim/scenario_check.hpp"
 #include "optim/verify/verification_report.hpp"
 
@@ -297,12 +298,23 @@ void run_verify(const VerifyArgs& a, GlobalOptions& global) {
   plot_verification(dir, problem, r, global.quiet);
 
   const auto labels = problem.metric_labels();
-  std::printf("%-34s %12s %12s %12s %12s %12s %12s\n", "metric (completed samples)", "nominal", "mean", "P50", "P95",
-              "P99", "max");
+  // A percentile needs enough finished samples to lie between two of them:
+  // P95 at least 20, P99 at least 100; fewer print "-" (verify.json keeps the numbers and the count).
+  auto cell = [](double v, bool shown) {
+    char buf[32];
+    if (!shown || !std::isfinite(v)) return std::string("-");
+    std::snprintf(buf, sizeof buf, "%.4g", v);
+    return std::string(buf);
+  };
+  std::printf("%-34s %-8s %8s %12s %12s %12s %12s %12s %12s\n", "metric (finished samples)", "unit", "n", "nominal",
+              "mean", "P50", "P95", "P99", "max");
   for (std::size_t i = 0; i < labels.size(); ++i) {
     const SampleStatistics& s = r.statistics[i];
-    std::printf("%-34s %12.4g %12.4g %12.4g %12.4g %12.4g %12.4g\n", labels[i].c_str(),
-                i < r.nominal_metrics.size() ? r.nominal_metrics[i] : NAN, s.mean, s.p50, s.p95, s.p99, s.max);
+    const double nominal = i < r.nominal_metrics.size() ? r.nominal_metrics[i] : NAN;
+    std::printf("%-34s %-8s %8ld %12s %12s %12s %12s %12s %12s\n", labels[i].c_str(),
+                std::string(metric_unit(problem.metrics()[i])).c_str(), s.count, cell(nominal, true).c_str(),
+                cell(s.mean, s.count > 0).c_str(), cell(s.p50, s.count > 0).c_str(), cell(s.p95, s.count >= 20).c_str(),
+                cell(s.p99, s.count >= 100).c_str(), cell(s.max, s.count > 0).c_str());
   }
   std::printf("failures: %ld of %d samples, estimate %.4g, 95%% interval [%.4g, %.4g] (Clopper-Pearson)\n", r.failures,
               u.samples, static_cast<double>(r.failures) / u.samples, r.failure_interval[0], r.failure_interval[1]);

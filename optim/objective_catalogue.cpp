@@ -52,6 +52,21 @@ double objective_value(const ObjectiveSpec& o, const SimMetrics& m) {
   return kInf;
 }
 
+std::string metric_unit(const ObjectiveSpec& o) {
+  const std::string& k = o.metric;
+  if (k == "chattering") return "N/s";
+  if (k == "peak_force" || k == "rms_force") return "N";
+  if (k == "percent_error" || k == "step_overshoot") return "%";
+  if (k == "step_settling_time") return "s";
+  if (k == "sum_abs_s" || k == "sum_abs_sdot") return "-";
+  bool position = false, orientation = false;
+  for (const auto& d : o.dofs) (dof_index(d) < 3 ? position : orientation) = true;
+  const std::string length = position && orientation ? "m|rad" : orientation ? "rad" : "m";
+  if (k == "iae") return length + "*s";
+  if (k == "ise") return "(" + length + ")^2*s";
+  return length;  // max_error, rms_error, max_error_fine
+}
+
 std::string objective_label(const ObjectiveSpec& o) {
   std::string dofs;
   for (const auto& d : o.dofs) dofs += (dofs.empty() ? "" : ",") + d;

@@ -21,4 +21,9 @@ double objective_value(const ObjectiveSpec& objective, const SimMetrics& metrics
 // Display name, e.g. "worst rms_error[x,y,z]".
 std::string objective_label(const ObjectiveSpec& objective);
 
+// The unit of its values: "m", "rad", "m|rad" (DOFs of both kinds), "N",
+// "N/s", "%", "s", "m*s", "m^2*s"; "-" for the sliding sums (their unit is
+// the controller's).
+std::string metric_unit(const ObjectiveSpec& objective);
+
 }  // namespace sptune

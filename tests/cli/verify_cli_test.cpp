@@ -208,3 +208,36 @@ TEST_F(VerifyCli, BadInputFailsBeforeAnythingRuns) {
 
 }  // namespace
 }  // namespace sptune::test
+
+namespace sptune::test {
+namespace {
+
+TEST(VerifyConsole, StatisticsCarryTheirUnitAndCountAndNoPercentileOfTooFewSamples) {
+  const auto dir = make_temp_dir("verify-console");
+  json s = short_scenario({{"payload_mass", {{"distribution", "uniform"}, {"min", 0.0}, {"max", 250.0}}}},
+                          {{"limits", {{{"metric", "max_error"}, {"max", 0.005}}}}, {"sensitivity_step", 0.1}});
+  write_file(dir / "s.json", s.dump(2));
+  auto line_of = [](const std::string& out, const std::string& head) {  // the table row that starts with head
+    const auto at = out.find("\n" + head + " ");
+    return at == std::string::npos ? std::string() : out.substr(at + 1, out.find('\n', at + 1) - at - 1);
+  };
+  for (int n : {5, 25}) {
+    const auto r = run_sptune("verify " + (dir / "s.json").string() + " -n " + std::to_string(n) +
+                              " --threads 2 --out " + (dir / std::to_string(n)).string());
+    ASSERT_EQ(r.exit_status, 0) << r.err;
+    EXPECT_NE(r.out.find("metric (finished samples)          unit            n"), std::string::npos) << r.out;
+    std::istringstream cells(line_of(r.out, "worst rms_error[x,y,z]"));
+    std::vector<std::string> c;
+    for (std::string w; cells >> w;) c.push_back(w);
+    ASSERT_EQ(c.size(), 10u) << r.out;  // "worst" "rms_error[x,y,z]" unit n nominal mean P50 P95 P99 max
+    EXPECT_EQ(c[2], "m");
+    EXPECT_EQ(c[3], std::to_string(n));  // every sample of this controller finishes
+    EXPECT_EQ(c[7] == "-", n < 20) << "P95 of " << n << " samples: " << c[7];
+    EXPECT_EQ(c[8], "-") << "P99 of " << n << " samples";
+    EXPECT_NE(line_of(r.out, "worst chattering").find(" N/s "), std::string::npos) << r.out;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace sptune::test
