@@ -179,7 +179,11 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
     global.exit_status = 1;
     return;
   }
-  const GainsContext ctx{spec.name, fnv1a_hex(save_value(spec).dump()), kVersion, a.seed};
+  // Stopped by the user (Ctrl-C): the outputs of the last whole generation,
+  // marked so, without refinement, certificate or proof (a resume finishes them).
+  const bool interrupted = r.ga.summary.reason == ga::TerminationReason::stopped_by_user;
+  run["interrupted"] = interrupted;
+  const GainsContext ctx{spec.name, fnv1a_hex(save_value(spec).dump()), kVersion, a.seed, interrupted};
   write_file_atomically(dir / "gains.json", gains_json(problem, r, prepared, ctx).dump(2) + "\n");
   // Traces of the final design, one per case as the scenario gives it, for the plots.
   std::vector<TraceRecorder> traces;
@@ -197,7 +201,9 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
   }
   run["final_objectives_resimulated"] = final_again.objectives;
   // The evidence that the fixed step was accurate enough for these designs.
-  if (a.no_certificate) {
+  if (interrupted) {
+    run["fixed_step_certificate"] = {{"skipped", "interrupted: resume the run to certify its result"}};
+  } else if (a.no_certificate) {
     run["fixed_step_certificate"] = {{"skipped", "--no-certificate"}};
   } else if (const auto certificate = certify_design(problem, r, a.threads)) {
     run["fixed_step_certificate"] = certificate_json(*certificate);
@@ -222,9 +228,10 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
   if (problem.samples()) {
     const DesignSamples& s = *problem.samples();
     run["design_samples"] = {{"parameters", s.names}, {"values", s.values}};
-    proofs = prove_design(problem, spec, source, r, {.seed = a.seed, .threads = a.threads});
+    if (!interrupted) proofs = prove_design(problem, spec, source, r, {.seed = a.seed, .threads = a.threads});
     run["out_of_sample"] = nlohmann::json::array();
     for (const DesignProof& p : proofs) run["out_of_sample"].push_back(proof_json(p));
+    if (interrupted) run["out_of_sample"] = {{"skipped", "interrupted: resume the run to prove its result"}};
   }
   write_file_atomically(dir / "run.json", run.dump(2) + "\n");
   plot_design(dir, problem, global.quiet);
@@ -247,8 +254,9 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
   }
   if (!global.quiet)
     std::cerr << "sptune: wrote " << dir.string() << " (gains.json, pareto.csv, history.csv, run.json)\n";
-  if (r.ga.summary.reason == ga::TerminationReason::stopped_by_user) {
-    std::cerr << "sptune: stopped by the user; resume with --resume " << opt.checkpoint_path << "\n";
+  if (interrupted) {
+    std::cerr << "sptune: stopped by the user: these outputs are of generation " << r.ga.summary.generations
+              << ", not refined, certified or proved; resume with --resume " << opt.checkpoint_path << "\n";
     global.exit_status = 130;
   }
 }

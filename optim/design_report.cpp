@@ -93,6 +93,7 @@ nlohmann::json gains_json(const DesignProblem& problem, const DesignResult& r, c
                         {"seed", ctx.seed},
                         {"cases", case_names},
                         {"refined", r.refined && r.refined->improved}};
+  if (ctx.interrupted) out["interrupted"] = true;
   out["objectives"] = objectives_json(problem, r.final_result.objectives);
   out["objectives_per_case"] = nlohmann::json::object();
   const auto per_case = problem.objectives_per_case(r.final_result);  // over the design samples, if any

@@ -18,6 +18,7 @@ struct GainsContext {
   std::string scenario_hash;  // FNV-1a of the scenario as loaded (canonical JSON)
   std::string sptune_version;
   std::uint64_t seed = 0;
+  bool interrupted = false;  // stopped by the user: the outputs are of the last whole generation
 };
 
 void write_pareto_csv(const std::filesystem::path& path, const DesignProblem& problem, const DesignResult& r);

@@ -77,7 +77,9 @@ DesignResult run_design(const DesignProblem& problem, const DesignRunOptions& o)
   ClosedLoopSimulator sim;
   out.chosen_result = problem.evaluate_candidate(out.final_x, sim);
   out.final_result = out.chosen_result;
-  if (spec.refine.enabled) {
+  // A run stopped by the user ends with the GA's point: refining it would
+  // keep the user waiting after asking to stop.
+  if (spec.refine.enabled && out.ga.summary.reason != ga::TerminationReason::stopped_by_user) {
     out.refined = refine_design(problem,
                                 {.start = out.final_x,
                                  .start_result = out.chosen_result,

@@ -153,3 +153,48 @@ TEST_F(CrashSafety, AFullDiskKeepsThePreviousCheckpointAndSaysSo) {
 
 }  // namespace
 }  // namespace sptune::test
+
+namespace sptune::test {
+namespace {
+
+TEST_F(CrashSafety, CtrlCEndsWithTheLastGenerationMarkedAndNeitherRefinedNorCertified) {
+  // The design with refinement on, stopped by SIGINT once generation 2 is on disk.
+  json s = design_scenario(40);
+  s["design"]["refine"] = {{"enabled", true}, {"max_evaluations", 5}};
+  write_file(dir_ / "design.json", s.dump(2));
+  const std::string log = (dir_ / "int.log").string();
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    if (!std::freopen(log.c_str(), "w", stdout) || !std::freopen(log.c_str(), "a", stderr)) ::_exit(127);
+    const std::vector<std::string> words = {SPTUNE_EXE, "design", (dir_ / "design.json").string(), "--threads", "2",
+                                            "--out", (dir_ / "int").string()};
+    std::vector<char*> argv;
+    for (const auto& w : words) argv.push_back(const_cast<char*>(w.c_str()));
+    argv.push_back(nullptr);
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  ASSERT_GT(pid, 0);
+  const auto deadline = Clock::now() + std::chrono::minutes(5);
+  while (checkpoint_generation(dir_ / "int" / "checkpoint.json") < 2 && Clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ASSERT_EQ(::kill(pid, SIGINT), 0);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status)) << read_file(log);
+  EXPECT_EQ(WEXITSTATUS(status), 130) << read_file(log);
+  const json run = json::parse(read_file(dir_ / "int/run.json"));
+  EXPECT_TRUE(run["interrupted"].get<bool>());
+  EXPECT_EQ(run["termination"], "stopped_by_user");
+  EXPECT_LT(run["generations"].get<long>(), 40);
+  EXPECT_NE(run["fixed_step_certificate"]["skipped"].get<std::string>().find("interrupted"), std::string::npos);
+  const json gains = json::parse(read_file(dir_ / "int/gains.json"));
+  EXPECT_TRUE(gains["interrupted"].get<bool>());
+  EXPECT_FALSE(gains["refined"].get<bool>());
+  EXPECT_FALSE(gains.contains("refinement")) << "a stopped run was refined";
+  const std::string text = read_file(log);
+  EXPECT_NE(text.find("not refined, certified or proved; resume with --resume"), std::string::npos) << text;
+}
+
+}  // namespace
+}  // namespace sptune::test
