@@ -140,6 +140,16 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
     return;
   }
   if (show) std::fprintf(stderr, "\n");
+  // A resume runs on to this design's generation count; a checkpoint already past it runs nothing.
+  if (!a.resume.empty() && !global.quiet) {
+    const auto from = static_cast<long>(r.ga.summary.resumed_from_generation);
+    if (from >= design.ga.generations)
+      std::cerr << "sptune: note: the checkpoint is at generation " << from << ", at or past the "
+                << design.ga.generations << " generations this design asks for: no generation was run, the outputs "
+                << "are the checkpoint's population (raise design.ga.generations to go on)\n";
+    else
+      std::cerr << "sptune: resumed at generation " << from << ", ran to " << r.ga.summary.generations << "\n";
+  }
 
   write_pareto_csv(dir / "pareto.csv", problem, r);
   write_file_atomically(dir / "pareto.json", pareto_json(problem, r).dump(2) + "\n");

@@ -212,3 +212,33 @@ TEST_F(DesignCli, ThesisPresetRunsWithTheThesisGaSettings) {
 
 }  // namespace
 }  // namespace sptune::test
+
+namespace sptune::test {
+namespace {
+
+TEST(DesignResume, AResumeSaysHowFarItRanOrWhyItRanNothing) {
+  const auto dir = make_temp_dir("design-resume");
+  for (int g : {1, 2, 3}) {
+    json s = small_design(0.2, g);
+    write_file(dir / ("g" + std::to_string(g) + ".json"), s.dump());
+  }
+  const auto design = [&](int g, const std::string& out, const std::string& extra) {
+    return run_sptune("design " + (dir / ("g" + std::to_string(g) + ".json")).string() + " --no-refine --no-certificate --out " +
+                      (dir / out).string() + " " + extra);
+  };
+  ASSERT_EQ(design(2, "two", "-q").exit_status, 0);
+  const std::string checkpoint = (dir / "two/checkpoint.json").string();
+  const CommandResult longer = design(3, "three", "--resume " + checkpoint);
+  ASSERT_EQ(longer.exit_status, 0) << longer.err;
+  EXPECT_NE(longer.err.find("resumed at generation 2, ran to 3"), std::string::npos) << longer.err;
+  const CommandResult shorter = design(1, "one", "--resume " + checkpoint);
+  ASSERT_EQ(shorter.exit_status, 0) << shorter.err;
+  EXPECT_NE(shorter.err.find("the checkpoint is at generation 2, at or past the 1 generations this design asks for: "
+                             "no generation was run"),
+            std::string::npos)
+      << shorter.err;
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace sptune::test
