@@ -27,6 +27,7 @@
 #include "optim/bound_contact.hpp"
 #include "optim/design_certificate.hpp"
 #include "optim/design_proof.hpp"
+#include "optim/objective_catalogue.hpp"
 #include "optim/design_report.hpp"
 #include "optim/integrator_choice.hpp"
 
@@ -54,9 +55,12 @@ std::string objectives_text(const std::vector<std::string>& labels, const std::v
   return s;
 }
 
-void plot_design(const std::filesystem::path& dir, const DesignProblem& problem, bool quiet) {
+// The front (chosen point marked) and, when there is a reference point, the
+// hypervolume history.
+void plot_design(const std::filesystem::path& dir, const DesignProblem& problem, bool with_hypervolume, bool quiet) {
   if (!gnuplot_available()) return;  // plot_trace already said so
-  const auto labels = problem.objective_labels();
+  auto labels = problem.objective_labels();
+  for (std::size_t i = 0; i < labels.size(); ++i) labels[i] += " (" + metric_unit(problem.spec().objectives[i]) + ")";
   const std::string head = "set terminal svg size 800,560 dynamic font 'sans,11' noenhanced\nset output '@OUT@'\n"
                            "set datafile separator ','\nset grid\n";
   const std::size_t n = problem.layout().gene_names().size();
@@ -71,6 +75,7 @@ void plot_design(const std::filesystem::path& dir, const DesignProblem& problem,
                                " with points pt 9 ps 2.5 lc rgb 'red' title 'chosen'\n";
     if (!render_svg(script, dir / "pareto.svg", error) && !quiet) std::cerr << "sptune: warning: pareto plot: " << error << "\n";
   }
+  if (!with_hypervolume) return;  // said above, with the reason
   const std::string hv = head + "set title 'hypervolume per generation'\nset xlabel 'generation'\nset ylabel 'HV'\n"
                                 "plot '" + (dir / "history.csv").string() + "' every ::1 using 1:3 with linespoints pt 7 notitle\n";
   if (!render_svg(hv, dir / "hypervolume.svg", error) && !quiet) std::cerr << "sptune: warning: HV plot: " << error << "\n";
@@ -140,6 +145,7 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
     return;
   }
   if (show) std::fprintf(stderr, "\n");
+  if (r.reference_point.empty() && !global.quiet) std::cerr << "sptune: note: hypervolume: " << r.reference_source << "\n";
   // A resume runs on to this design's generation count; a checkpoint already past it runs nothing.
   if (!a.resume.empty() && !global.quiet) {
     const auto from = static_cast<long>(r.ga.summary.resumed_from_generation);
@@ -179,6 +185,7 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
                         {"engine_seconds", r.ga.summary.engine_seconds},
                         {"resumed_from_generation", r.ga.summary.resumed_from_generation},
                         {"reference_point", r.reference_point},
+                        {"reference_point_source", r.reference_source},
                         {"front_size", r.front.size()},
                         {"base_design", base}};
   if (auto_choice)
@@ -244,7 +251,7 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
     if (interrupted) run["out_of_sample"] = {{"skipped", "interrupted: resume the run to prove its result"}};
   }
   write_file_atomically(dir / "run.json", run.dump(2) + "\n");
-  plot_design(dir, problem, global.quiet);
+  plot_design(dir, problem, !r.reference_point.empty(), global.quiet);
   std::cout << "chosen design (" << (design.prefer ? "preference" : "knee") << " of " << r.front.size()
             << " front points): " << objectives_text(labels, r.chosen_result.objectives) << "\n";
   if (r.refined)

@@ -15,20 +15,30 @@ ga::Initialisation initialisation_of(const std::string& name) {
 }
 
 // Twice the base design's objectives (or the box centre's), so the front of
-// any useful design lies inside; empty when that design fails.
-std::vector<double> default_reference(const DesignProblem& problem) {
-  std::vector<double> x = problem.layout().from_base();
+// any useful design lies inside; empty when that design fails. `source`
+// says which, or why there is none.
+std::vector<double> default_reference(const DesignProblem& problem, std::string& source) {
+  std::string why_not_base;
+  std::vector<double> x = problem.layout().from_base(&why_not_base);
+  std::string of = "the base design's";
   if (x.empty()) {
     for (const auto& g : problem.genes())
       x.push_back(g.kind == ga::GeneKind::log ? std::sqrt(g.lower * g.upper) : 0.5 * (g.lower + g.upper));
+    of = "the search box centre's (the base design is not in the search space: " + why_not_base + ")";
   }
   ClosedLoopSimulator sim;
   const CandidateResult r = problem.evaluate_candidate(x, sim);
   std::vector<double> ref;
   for (double f : r.objectives) {
-    if (!std::isfinite(f) || r.violation() > 0.0) return {};
+    if (!std::isfinite(f) || r.violation() > 0.0) {
+      source = "none: " + of.substr(0, of.find(" (")) + " objectives are " +
+               (r.violation() > 0.0 ? "infeasible" : "not finite") +
+               ", so no hypervolume is recorded; give design.reference_point";
+      return {};
+    }
     ref.push_back(2.0 * f + 1e-12);
   }
+  source = "twice " + of + " objectives";
   return ref;
 }
 
@@ -50,7 +60,12 @@ DesignResult run_design(const DesignProblem& problem, const DesignRunOptions& o)
     if (!base.empty()) opt.seed_individuals.push_back(base);
   }
   DesignResult out;
-  out.reference_point = spec.reference_point ? *spec.reference_point : default_reference(problem);
+  if (spec.reference_point) {
+    out.reference_point = *spec.reference_point;
+    out.reference_source = "design.reference_point";
+  } else {
+    out.reference_point = default_reference(problem, out.reference_source);
+  }
   opt.reference_point = out.reference_point;
   opt.checkpoint_path = o.checkpoint_path;
   opt.resume_from = o.resume_from;

@@ -26,6 +26,7 @@ struct DesignRunOptions {
 struct DesignResult {
   ga::Nsga2Result ga;
   std::vector<double> reference_point;  // empty: no hypervolume
+  std::string reference_source;         // where it came from, or why there is none
   std::vector<std::size_t> front;       // feasible first-front rows of ga.population
   std::size_t chosen = 0;               // row of the chosen point
   CandidateResult chosen_result;        // its full record (re-simulated)

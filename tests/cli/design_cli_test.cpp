@@ -242,3 +242,32 @@ TEST(DesignResume, AResumeSaysHowFarItRanOrWhyItRanNothing) {
 
 }  // namespace
 }  // namespace sptune::test
+
+namespace sptune::test {
+namespace {
+
+TEST(DesignHypervolume, WithoutAReferencePointTheRunSaysWhyAndWhereItCameFromOtherwise) {
+  const auto dir = make_temp_dir("design-hv");
+  json s = small_design(0.2, 1);
+  s["design"]["refine"]["enabled"] = false;
+  write_file(dir / "ok.json", s.dump());
+  const CommandResult ok = run_sptune("design " + (dir / "ok.json").string() + " --no-certificate --out " + (dir / "ok").string());
+  ASSERT_EQ(ok.exit_status, 0) << ok.err;
+  EXPECT_EQ(json::parse(read_file(dir / "ok/run.json"))["reference_point_source"], "twice the base design's objectives");
+  // A force limit no design meets: the base design is infeasible, so there is no reference point.
+  s["design"]["constraints"] = json::array({{{"type", "max_peak_force"}, {"limit", 1.0}}});
+  write_file(dir / "none.json", s.dump());
+  const CommandResult none =
+      run_sptune("design " + (dir / "none.json").string() + " --no-certificate --out " + (dir / "none").string());
+  EXPECT_NE(none.err.find("note: hypervolume: none: the base design's objectives are infeasible, so no hypervolume is "
+                          "recorded; give design.reference_point"),
+            std::string::npos)
+      << none.err;
+  const json run = json::parse(read_file(dir / "none/run.json"));
+  EXPECT_EQ(run["reference_point"], json::array());
+  EXPECT_EQ(run["reference_point_source"].get<std::string>().rfind("none: ", 0), 0u);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace sptune::test
