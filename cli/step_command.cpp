@@ -56,7 +56,18 @@ void run_step(const StepArgs& a, GlobalOptions& global) {
                         {"status", std::string(to_string(r.status))},
                         {"reason", r.reason},
                         {"step", r.metrics.step ? save_value(*r.metrics.step) : nlohmann::json()},
-                        {"peak_force", r.metrics.effort.peak_force}};
+                        {"peak_force", r.metrics.effort.peak_force},
+                        {"peak_force_unit", "N"}};
+  // A peak at the force limit means the actuators saturated: the step metrics
+  // are then those of the saturated loop, not of the control law.
+  if (prepared.force_limit) {
+    const bool saturated = r.metrics.effort.peak_force >= *prepared.force_limit * (1.0 - 1e-9);
+    out["force_limit"] = *prepared.force_limit;
+    out["saturated"] = saturated;
+    if (saturated && !global.quiet)
+      std::cerr << "sptune: note: the leg forces reached the actuator limit of " << *prepared.force_limit
+                << " N: the actuators saturated, and the step response is that of the saturated loop\n";
+  }
   print_json(out);
   if (!r.ok()) global.exit_status = 1;
 }

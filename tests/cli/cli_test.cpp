@@ -477,3 +477,33 @@ TEST_F(CliTest, StepReportsStepMetrics) {
 
 }  // namespace
 }  // namespace sptune::test
+
+namespace sptune::test {
+namespace {
+
+TEST(StepCli, AStepThatDrivesTheActuatorsToTheirLimitSaysTheySaturated) {
+  const auto dir = make_temp_dir("step-saturation");
+  auto scenario = [&](double limit) {
+    nlohmann::json s = nlohmann::json::parse(R"({"schema_version":1,"name":"sat",
+      "controller":{"type":"task_ismc","params":{"g1":117,"k":7983,"kp":4e4,"kd":200,"phi":0.01}},
+      "simulation":{"sample_period":0.001,"horizon":0.3},
+      "cases":[{"name":"no_load","trajectory":{"type":"step","dof":"x","size":0.01}}]})");
+    s["actuators"] = {{"force_limit", limit}};
+    const auto file = dir / ("s" + std::to_string(static_cast<int>(limit)) + ".json");
+    write_file(file, s.dump());
+    return file.string();
+  };
+  const CommandResult low = run_sptune("step " + scenario(400) + " --dof x --size 0.05");
+  const nlohmann::json a = nlohmann::json::parse(low.out);
+  EXPECT_TRUE(a["saturated"].get<bool>()) << low.out;
+  EXPECT_EQ(a["peak_force"].get<double>(), 400.0);
+  EXPECT_NE(low.err.find("the actuators saturated"), std::string::npos) << low.err;
+  const CommandResult high = run_sptune("step " + scenario(50000) + " --dof x --size 0.001");
+  const nlohmann::json b = nlohmann::json::parse(high.out);
+  EXPECT_FALSE(b["saturated"].get<bool>()) << high.out;
+  EXPECT_LT(b["peak_force"].get<double>(), 50000.0);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace sptune::test
