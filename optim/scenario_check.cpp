@@ -36,13 +36,16 @@ ScenarioCheck check_scenario(const ScenarioSpec& s, const std::string& source) {
     out.checked.push_back("design: " + std::to_string(problem.genes().size()) + " gene(s), " +
                           std::to_string(problem.num_objectives()) + " objective(s), " +
                           std::to_string(problem.num_constraints() - 1) + " constraint(s)");
-    designed = ControllerSpec{design.controller, design.params};
+    // The design's parameters in full (design.params may leave a searched gain out).
+    std::vector<double> lower;
+    for (const ga::Gene& g : problem.genes()) lower.push_back(g.lower);
+    designed = ControllerSpec{design.controller, problem.layout().parameters(lower)};
   }
   if (s.uncertainty) {
     const JsonPath at{source, "/uncertainty"};
     const UncertaintySpec u = load_from_json<UncertaintySpec>(*s.uncertainty, at);
     const auto cases = case_indices(s, u.cases, at.key("cases"), "the scenario has no cases to verify");
-    // verify needs a controller: the scenario's, else the design's base.
+    // verify needs a controller: the scenario's, else the design's (at its lower corner).
     if (s.controller || designed) {
       const VerificationProblem problem(s, source, u, cases, s.controller ? *s.controller : *designed);
       out.checked.push_back("uncertainty: " + std::to_string(problem.parameter_names().size()) + " parameter(s)");

@@ -101,3 +101,22 @@ TEST_F(ValidateAgreement, ValidateFailsExactlyWhereEveryCommandFailsBeforeRunnin
 
 }  // namespace
 }  // namespace sptune::test
+
+namespace sptune::test {
+namespace {
+
+TEST(ValidateDesignOnly, ADesignWhoseParamsLeaveASearchedGainOutValidatesWithoutAController) {
+  // No controller: verify's check uses the design's parameters, searched gains filled in.
+  json s = good_scenario();
+  s.erase("controller");
+  s["design"]["params"].erase("kp");
+  const auto dir = make_temp_dir("validate-design-only");
+  write_file(dir / "s.json", s.dump());
+  const CommandResult r = run_sptune("validate " + (dir / "s.json").string());
+  EXPECT_EQ(r.exit_status, 0) << r.err;
+  EXPECT_NE(r.out.find("uncertainty: 2 parameter(s)"), std::string::npos) << r.out;
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace sptune::test
