@@ -21,10 +21,17 @@ namespace {
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
-// Population 8, 12 generations of two 0.8 s cases: long enough to be killed
-// in the middle of one, short enough to run under AddressSanitizer.
+// Population 8, 12 generations of two short cases: long enough to be killed
+// in the middle of one. Under the sanitizers the cases are 0.3 s instead of
+// 0.8 s: the same code and the same kill points, at a third of the cost
+// (0.8 s took three minutes a test there).
+#ifdef SPTUNE_SANITIZED
+constexpr double kCaseHorizon = 0.3;
+#else
+constexpr double kCaseHorizon = 0.8;
+#endif
 json design_scenario(int generations) {
-  json s = small_design(0.8, generations);
+  json s = small_design(kCaseHorizon, generations);
   s["name"] = "crash";
   s["design"].erase("refine");
   return s;
