@@ -4,18 +4,25 @@
 #include <iterator>
 
 #include "lib/scenario/scenario_file.hpp"
-#include "optim/scenario_check.hpp"
 
 namespace sptune::cli {
 
 ScenarioInput load_scenario_input(const std::string& path, std::string_view embedded, bool quiet) {
   ScenarioInput in = path.empty() ? ScenarioInput{embedded_scenario(embedded), embedded_scenario_source(embedded)}
                                   : ScenarioInput{load_scenario_file(path), path};
-  // What `validate` checks, before anything runs.
-  const ScenarioCheck check = check_scenario(in.spec, in.source);
-  if (!quiet)
-    for (const std::string& w : check.warnings) std::cerr << "sptune: warning: " << w << "\n";
+  (void)check_scenario_input(in.spec, in.source, quiet);
   return in;
+}
+
+ScenarioCheck check_scenario_input(const ScenarioSpec& spec, const std::string& source, bool quiet) {
+  ScenarioCheck check = check_scenario(spec, source);
+  print_warnings(check.warnings, quiet);
+  return check;
+}
+
+void print_warnings(const std::vector<std::string>& warnings, bool quiet) {
+  if (quiet) return;
+  for (const std::string& w : warnings) std::cerr << "sptune: warning: " << w << "\n";
 }
 
 nlohmann::json read_json_input(const std::string& path, std::string& source) {

@@ -3,8 +3,10 @@
 // embedded default) and JSON requests read from a file or stdin.
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "lib/scenario/scenario_spec.hpp"
+#include "optim/scenario_check.hpp"
 
 namespace sptune::cli {
 
@@ -19,6 +21,13 @@ struct ScenarioInput {
 // (InputError before anything simulates); its warnings go to stderr unless
 // `quiet`.
 ScenarioInput load_scenario_input(const std::string& path, std::string_view embedded, bool quiet = false);
+
+// The check of load_scenario_input, for a scenario read otherwise: every
+// check `validate` runs (optim/scenario_check.hpp), its warnings printed.
+ScenarioCheck check_scenario_input(const ScenarioSpec& spec, const std::string& source, bool quiet);
+
+// "sptune: warning: ..." on stderr for each, unless `quiet`.
+void print_warnings(const std::vector<std::string>& warnings, bool quiet);
 
 // Reads a JSON document from `path`, or from stdin when `path` is empty or "-".
 // Returns the document and sets `source` to the name used in error messages.

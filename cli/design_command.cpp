@@ -208,8 +208,8 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
     const auto& c = prepared.cases[k];
     traces.emplace_back(plot_trace_options(c.options.horizon, c.options.sample_period));
   }
-  const CandidateResult final_again = problem.samples() ? problem.evaluate_candidate(r.final_x, sim)
-                                                        : problem.evaluate_candidate(r.final_x, sim, &traces);
+  // Without design samples the re-simulation is of the cases themselves and records them.
+  const CandidateResult final_again = problem.evaluate_candidate(r.final_x, sim, problem.samples() ? nullptr : &traces);
   if (problem.samples()) (void)problem.evaluate_cases(r.final_x, sim, traces);
   for (std::size_t k = 0; k < cases.size(); ++k) {
     const std::string name = prepared.cases[cases[k]].name;
@@ -245,10 +245,13 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
   if (problem.samples()) {
     const DesignSamples& s = *problem.samples();
     run["design_samples"] = {{"parameters", s.names}, {"values", s.values}};
-    if (!interrupted) proofs = prove_design(problem, spec, source, r, {.seed = a.seed, .threads = a.threads});
-    run["out_of_sample"] = nlohmann::json::array();
-    for (const DesignProof& p : proofs) run["out_of_sample"].push_back(proof_json(p));
-    if (interrupted) run["out_of_sample"] = {{"skipped", "interrupted: resume the run to prove its result"}};
+    if (interrupted) {
+      run["out_of_sample"] = {{"skipped", "interrupted: resume the run to prove its result"}};
+    } else {
+      proofs = prove_design(problem, spec, source, r, {.seed = a.seed, .threads = a.threads});
+      run["out_of_sample"] = nlohmann::json::array();
+      for (const DesignProof& p : proofs) run["out_of_sample"].push_back(proof_json(p));
+    }
   }
   write_file_atomically(dir / "run.json", run.dump(2) + "\n");
   plot_design(dir, problem, !r.reference_point.empty(), global.quiet);
@@ -266,8 +269,7 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
   std::cout << "gains: " << shown.dump() << "\n";
   for (const DesignProof& p : proofs) {
     std::cout << proof_summary(p) << "\n";
-    if (!global.quiet)
-      for (const std::string& w : p.warnings) std::cerr << "sptune: warning: " << w << "\n";
+    print_warnings(p.warnings, global.quiet);
   }
   if (!global.quiet)
     std::cerr << "sptune: wrote " << dir.string() << " (gains.json, pareto.csv, history.csv, run.json)\n";

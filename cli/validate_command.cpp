@@ -3,9 +3,9 @@
 // (file, JSON path, allowed range) when it is not valid.
 #include <iostream>
 
+#include "cli/cli_input.hpp"
 #include "cli/commands.hpp"
 #include "lib/scenario/scenario_file.hpp"
-#include "optim/scenario_check.hpp"
 
 namespace sptune::cli {
 
@@ -15,9 +15,8 @@ void add_validate_command(CLI::App& app, GlobalOptions& global) {
   cmd->add_option("file", *path, "scenario JSON")->required();
   cmd->callback([path, &global] {
     const ScenarioSpec s = load_scenario_file(*path);
-    const ScenarioCheck check = check_scenario(s, *path);
+    const ScenarioCheck check = check_scenario_input(s, *path, global.quiet);
     if (global.quiet) return;
-    for (const std::string& w : check.warnings) std::cerr << "sptune: warning: " << w << "\n";
     std::cout << *path << ": valid scenario \"" << s.name << "\" (";
     for (std::size_t i = 0; i < check.checked.size(); ++i) std::cout << (i ? "; " : "") << check.checked[i];
     std::cout << ")\n";

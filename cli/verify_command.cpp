@@ -25,7 +25,6 @@
 #include "optim/integrator_choice.hpp"
 #include "optim/design_report.hpp"
 #include "optim/objective_catalogue.hpp"
-#include "optim/scenario_check.hpp"
 #include "optim/verify/verification_report.hpp"
 
 namespace sptune::cli {
@@ -91,9 +90,7 @@ VerifyInput load_input(const VerifyArgs& a, bool quiet) {
     } else {
       in.spec = load_scenario(doc, a.input);
       in.source = a.input;
-      const ScenarioCheck check = check_scenario(in.spec, in.source);  // what `validate` checks
-      if (!quiet)
-        for (const std::string& w : check.warnings) std::cerr << "sptune: warning: " << w << "\n";
+      (void)check_scenario_input(in.spec, in.source, quiet);  // what `validate` checks
     }
     in.controller = choose_controller(in.spec, in.source, a.controller, controller_at);
     in.controller_source = a.controller.empty() ? in.source + " (controller)" : a.controller;

@@ -46,20 +46,18 @@ DesignProblem::DesignProblem(const DesignSpec& spec, const PreparedScenario& sce
     throw std::invalid_argument("DesignProblem: design.uncertainty and the drawn samples go together");
   // Fail on bad parameter names or values before any simulation: build the
   // controller at both corners of the search box.
-  std::vector<double> lo, hi;
-  for (const auto& g : layout_.genes()) {
-    lo.push_back(g.lower);
-    hi.push_back(g.upper);
-  }
   // The layout has read the parameters at the lower corner already.
   (void)layout_.typed_parameters()->make_controller(scenario_.nominal);
-  (void)make_controller({spec_.controller, layout_.parameters(hi)}, scenario_.nominal, JsonPath{source, "/design"});
+  (void)make_controller({spec_.controller, layout_.parameters(layout_.upper_corner())}, scenario_.nominal,
+                        JsonPath{source, "/design"});
   // min_gain acts on a parameter the design gives or searches (not on a default).
-  const nlohmann::json given = layout_.parameters(lo);
+  const nlohmann::json given = layout_.parameters(layout_.lower_corner());
   for (const ConstraintSpec& c : spec_.constraints)
     if (c.type == "min_gain" && !given.contains(*c.param))
       throw InputError(JsonPath{source, "/design/constraints"}.where(), "min_gain: no parameter \"" + *c.param + "\"");
   constraint_cases_ = constraint_cases(source);
+  rate_limited_ = samples_ && std::any_of(spec_.constraints.begin(), spec_.constraints.end(),
+                                          [](const ConstraintSpec& c) { return c.type == "max_failure_rate"; });
 }
 
 std::vector<std::vector<bool>> DesignProblem::constraint_cases(const std::string& source) const {
@@ -106,11 +104,15 @@ CandidateResult DesignProblem::evaluate_candidate(std::span<const double> x, Clo
   return r;
 }
 
+std::unique_ptr<ControllerParameters> DesignProblem::typed_at(std::span<const double> x) const {
+  auto params = layout_.typed_parameters();
+  layout_.apply(x, *params);
+  return params;
+}
+
 CandidateResult DesignProblem::score_candidate(std::span<const double> x, ClosedLoopSimulator& sim,
                                                std::vector<TraceRecorder>* traces) const {
-  const auto params = layout_.typed_parameters();
-  layout_.apply(x, *params);
-  return simulate(*params, sim, traces);
+  return simulate(*typed_at(x), sim, traces);
 }
 
 CandidateResult DesignProblem::evaluate_params(const nlohmann::json& params, ClosedLoopSimulator& sim,
@@ -123,9 +125,7 @@ CandidateResult DesignProblem::evaluate_params(const nlohmann::json& params, Clo
 
 CandidateResult DesignProblem::evaluate_cases(std::span<const double> x, ClosedLoopSimulator& sim,
                                               std::vector<TraceRecorder>& traces) const {
-  const auto params = layout_.typed_parameters();
-  layout_.apply(x, *params);
-  CandidateResult r = simulate(*params, sim, &traces, true);
+  CandidateResult r = simulate(*typed_at(x), sim, &traces, true);
   r.params = layout_.parameters(x);
   return r;
 }
@@ -206,11 +206,8 @@ CandidateResult DesignProblem::simulate(const ControllerParameters& params, Clos
   // Objectives over the samples that finished (a diverged run's metrics stop
   // where it did); over everything when none did, which is infeasible anyway.
   r.objectives = aggregate_rows(spec_.objectives, finished_rows.empty() || !sampled ? r.per_case : finished_rows);
-  const bool rate_limited = sampled && std::any_of(spec_.constraints.begin(), spec_.constraints.end(), [](const auto& c) {
-                              return c.type == "max_failure_rate";
-                            });
   // With a failure-rate limit, a sample that did not finish is one of the failures it counts.
-  r.constraints.push_back(rate_limited ? 0.0 : unfinished);
+  r.constraints.push_back(sampled && rate_limited_ ? 0.0 : unfinished);
   for (std::size_t ci = 0; ci < spec_.constraints.size(); ++ci) {
     const ConstraintSpec& c = spec_.constraints[ci];
     if (c.type == "min_gain") {

@@ -95,6 +95,8 @@ class DesignProblem final : public ga::Problem {
   // For each constraint, the design cases it acts on; throws InputError
   // (naming `source`) for a step limit on a case without step analysis.
   std::vector<std::vector<bool>> constraint_cases(const std::string& source) const;
+  // The typed parameters of the candidate x.
+  std::unique_ptr<ControllerParameters> typed_at(std::span<const double> x) const;
 
   DesignSpec spec_;
   const PreparedScenario& scenario_;
@@ -104,6 +106,7 @@ class DesignProblem final : public ga::Problem {
   GainLayout layout_;
   std::optional<DesignSamples> samples_;
   std::vector<std::vector<bool>> constraint_cases_;  // step limits: which design cases they act on
+  bool rate_limited_ = false;  // a max_failure_rate constraint judges the samples that did not finish
 };
 
 }  // namespace sptune

@@ -127,10 +127,8 @@ GainLayout::GainLayout(const DesignSpec& spec, const std::string& source) : base
   // The typed start of every candidate: the parameters at the lower corner
   // (every searched value is written by apply()), with each searched fuzzy
   // system as read and compiled once.
-  std::vector<double> lower;
-  for (const ga::Gene& g : genes_) lower.push_back(g.lower);
   std::unique_ptr<ControllerParameters> typed =
-      load_controller_parameters({spec.controller, parameters(lower)}, JsonPath{source, "/design"});
+      load_controller_parameters({spec.controller, parameters(lower_corner())}, JsonPath{source, "/design"});
   for (const auto& [param, system] : fuzzy_base_) {
     FuzzySystemSpec* f = typed->fuzzy_system(param);
     if (!f) throw InputError(search_at.where(), "\"" + param + "\" is no fuzzy system parameter of " + spec.controller);
@@ -197,6 +195,18 @@ std::vector<double> GainLayout::values(std::span<const double> x, const std::str
     if (e.kind == Kind::gain && e.param == param)
       return {x.begin() + static_cast<std::ptrdiff_t>(e.first), x.begin() + static_cast<std::ptrdiff_t>(e.first + e.count)};
   return {};
+}
+
+std::vector<double> GainLayout::lower_corner() const {
+  std::vector<double> x;
+  for (const ga::Gene& g : genes_) x.push_back(g.lower);
+  return x;
+}
+
+std::vector<double> GainLayout::upper_corner() const {
+  std::vector<double> x;
+  for (const ga::Gene& g : genes_) x.push_back(g.upper);
+  return x;
 }
 
 std::vector<double> GainLayout::from_base(std::string* why) const {

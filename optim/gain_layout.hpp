@@ -32,6 +32,9 @@ class GainLayout {
   explicit GainLayout(const DesignSpec& spec, const std::string& source = "");
 
   const std::vector<ga::Gene>& genes() const { return genes_; }
+  // The corners of the search box: every gene at its lower, or upper, bound.
+  std::vector<double> lower_corner() const;
+  std::vector<double> upper_corner() const;
   const std::vector<std::string>& gene_names() const { return names_; }  // "k", "g1[3]", "switching.rules[2]", ...
 
   // Controller parameters for a gene vector (base parameters + genes), as

@@ -37,9 +37,7 @@ ScenarioCheck check_scenario(const ScenarioSpec& s, const std::string& source) {
                           std::to_string(problem.num_objectives()) + " objective(s), " +
                           std::to_string(problem.num_constraints() - 1) + " constraint(s)");
     // The design's parameters in full (design.params may leave a searched gain out).
-    std::vector<double> lower;
-    for (const ga::Gene& g : problem.genes()) lower.push_back(g.lower);
-    designed = ControllerSpec{design.controller, problem.layout().parameters(lower)};
+    designed = ControllerSpec{design.controller, problem.layout().parameters(problem.layout().lower_corner())};
   }
   if (s.uncertainty) {
     const JsonPath at{source, "/uncertainty"};

@@ -20,25 +20,40 @@ std::string dof_text(int i, double v) {
   return std::string(kDofNames[i]) + " = " + sig(v, 4) + (i < 3 ? " m" : " rad");
 }
 
-// The first sample of the case's reference outside [lo, hi], or -1.
+// Where a reference first leaves a box: t = -1 when it never does.
 struct Exit {
   double t = -1.0;
   int dof = 0;
   double value = 0.0, limit = 0.0;
 };
 
-Exit first_exit(const PreparedCase& c, const Vec6& lo, const Vec6& hi) {
+// `at` set to the first exit of pose x from [lo, hi] at time t, if not set yet.
+void note_exit(Exit& at, double t, const Vec6& x, const Vec6& lo, const Vec6& hi) {
+  if (at.t >= 0.0) return;
+  for (int i = 0; i < 6; ++i) {
+    if (x(i) < lo(i)) at = {t, i, x(i), lo(i)};
+    if (x(i) > hi(i)) at = {t, i, x(i), hi(i)};
+    if (at.t >= 0.0) return;
+  }
+}
+
+// The first exits of the case's reference from the workspace and from the
+// safety box (the workspace widened by the case's safety margin), in one sweep.
+std::pair<Exit, Exit> first_exits(const PreparedCase& c, const WorkspaceSpec& w) {
+  const Vec6 span = w.upper - w.lower;
+  const double margin = c.options.safety_margin;
+  const Vec6 box_lo = w.lower - margin * span, box_hi = w.upper + margin * span;
   const double horizon = c.options.horizon;
   const double step = std::max(c.options.sample_period, horizon / 20000.0);
-  for (long k = 0;; ++k) {
+  Exit workspace, box;
+  for (long k = 0; box.t < 0.0; ++k) {
     const double t = std::min(horizon, static_cast<double>(k) * step);
     const Vec6 x = c.trajectory->at(t).pose;
-    for (int i = 0; i < 6; ++i) {
-      if (x(i) < lo(i)) return {t, i, x(i), lo(i)};
-      if (x(i) > hi(i)) return {t, i, x(i), hi(i)};
-    }
-    if (t >= horizon) return {};
+    note_exit(workspace, t, x, w.lower, w.upper);
+    note_exit(box, t, x, box_lo, box_hi);
+    if (t >= horizon) break;
   }
+  return {workspace, box};
 }
 
 }  // namespace
@@ -49,8 +64,11 @@ std::vector<PlausibilityNote> check_plausibility(const PreparedScenario& prepare
   const JsonPath platform_at{source, "/platform"};
 
   // Millimetres: the joints and the home height in metres are a few metres at most.
-  double largest = std::abs(p.home_pose()(kZ));
-  for (int i = 0; i < 6; ++i) largest = std::max({largest, p.base_joints().col(i).norm(), p.platform_joints().col(i).norm()});
+  double reach = 0.0, largest = std::abs(p.home_pose()(kZ));  // reach: the platform joints' radius
+  for (int i = 0; i < 6; ++i) {
+    reach = std::max(reach, p.platform_joints().col(i).norm());
+    largest = std::max({largest, reach, p.base_joints().col(i).norm()});
+  }
   if (largest > kLargestPlatform)
     throw InputError(platform_at.where(), "the platform spans " + sig(largest, 4) + " m: it looks written in millimetres "
                                           "(sptune works in metres, kilograms and seconds)");
@@ -77,8 +95,6 @@ std::vector<PlausibilityNote> check_plausibility(const PreparedScenario& prepare
       throw InputError(platform_at.key("legs").key(part).key("com_distance").where(),
                        "the " + std::string(part) + " leg part's centre of mass lies " + sig(distance, 4) +
                            " m along a leg " + sig(shortest, 4) + " m long at home");
-  double reach = 0.0;
-  for (int i = 0; i < 6; ++i) reach = std::max(reach, p.platform_joints().col(i).norm());
   auto far_from_platform = [&](const Vec3& com, const JsonPath& at, const std::string& what) {
     if (com.norm() > 2.0 * reach)
       notes.push_back({at.key("com").where(), what + "'s centre of mass lies " + sig(com.norm(), 4) +
@@ -105,17 +121,13 @@ std::vector<PlausibilityNote> check_plausibility(const PreparedScenario& prepare
       }
     }
     // The reference inside the safety box (else the run stops), and the workspace.
-    const WorkspaceSpec& w = p.workspace();
-    const Vec6 span = w.upper - w.lower;
-    const double margin = c.options.safety_margin;
-    const Exit box = first_exit(c, w.lower - margin * span, w.upper + margin * span);
+    const auto [ws, box] = first_exits(c, p.workspace());
     if (box.t >= 0.0)
       throw InputError(case_at.key("trajectory").where(),
                        "case \"" + c.name + "\": the reference leaves the safety box at t = " + sig(box.t, 4) +
                            " s (" + dof_text(box.dof, box.value) + ", limit " + sig(box.limit, 4) +
                            "): every run would stop there; the box is the workspace widened by safety_margin " +
-                           sig(margin, 3) + " of its span");
-    const Exit ws = first_exit(c, w.lower, w.upper);
+                           sig(c.options.safety_margin, 3) + " of its span");
     if (ws.t >= 0.0)
       notes.push_back({case_at.key("trajectory").where(),
                        "case \"" + c.name + "\": the reference leaves the workspace at t = " + sig(ws.t, 4) + " s (" +
