@@ -55,9 +55,11 @@ std::string objectives_text(const std::vector<std::string>& labels, const std::v
   return s;
 }
 
-// The front (chosen point marked) and, when there is a reference point, the
+// The front (the design gains.json holds marked, and the GA's choice when a
+// refinement replaced it) and, when there is a reference point, the
 // hypervolume history.
-void plot_design(const std::filesystem::path& dir, const DesignProblem& problem, bool with_hypervolume, bool quiet) {
+void plot_design(const std::filesystem::path& dir, const DesignProblem& problem, bool refined, bool with_hypervolume,
+                 bool quiet) {
   if (!gnuplot_available()) return;  // plot_trace already said so
   auto labels = problem.objective_labels();
   for (std::size_t i = 0; i < labels.size(); ++i) labels[i] += " (" + metric_unit(problem.spec().objectives[i]) + ")";
@@ -66,19 +68,53 @@ void plot_design(const std::filesystem::path& dir, const DesignProblem& problem,
   const std::size_t n = problem.layout().gene_names().size();
   std::string error;
   if (labels.size() >= 2) {
-    const std::string csv = (dir / "pareto.csv").string();
-    const std::string c1 = std::to_string(n + 1), c2 = std::to_string(n + 2), chosen = std::to_string(n + labels.size() + 2);
-    const std::string script = head + "set title 'Pareto front (final population, first front)'\nset xlabel '" +
-                               labels[0] + "'\nset ylabel '" + labels[1] + "'\nset logscale xy\nplot '" + csv +
-                               "' every ::1 using " + c1 + ":" + c2 + " with points pt 7 title 'front', '" + csv +
-                               "' every ::1 using ($" + chosen + "==1?$" + c1 + ":1/0):" + c2 +
-                               " with points pt 9 ps 2.5 lc rgb 'red' title 'chosen'\n";
-    if (!render_svg(script, dir / "pareto.svg", error) && !quiet) std::cerr << "sptune: warning: pareto plot: " << error << "\n";
+    const std::string csv = "'" + (dir / "pareto.csv").string() + "' every ::1 using ";
+    const std::string c1 = std::to_string(n + 1), c2 = std::to_string(n + 2),
+                      chosen = std::to_string(n + labels.size() + 2), role = std::to_string(n + labels.size() + 3);
+    std::string script = head + "set title 'Pareto front (final population, first front)'\nset xlabel '" + labels[0] +
+                         "'\nset ylabel '" + labels[1] + "'\nset logscale xy\nplot " + csv + "(strcol(" + role +
+                         ") eq 'refined'?1/0:$" + c1 + "):" + c2 + " with points pt 7 title 'front', " + csv + "($" +
+                         chosen + "==1?$" + c1 + ":1/0):" + c2 + " with points pt 9 ps 2.5 lc rgb 'red' title 'chosen (gains.json)'";
+    if (refined)
+      script += ", " + csv + "(strcol(" + role + ") eq 'ga_choice'?$" + c1 + ":1/0):" + c2 +
+                " with points pt 6 ps 2.5 lc rgb 'black' title 'GA choice before refinement'";
+    if (!render_svg(script + "\n", dir / "pareto.svg", error) && !quiet)
+      std::cerr << "sptune: warning: pareto plot: " << error << "\n";
   }
   if (!with_hypervolume) return;  // said above, with the reason
   const std::string hv = head + "set title 'hypervolume per generation'\nset xlabel 'generation'\nset ylabel 'HV'\n"
                                 "plot '" + (dir / "history.csv").string() + "' every ::1 using 1:3 with linespoints pt 7 notitle\n";
   if (!render_svg(hv, dir / "hypervolume.svg", error) && !quiet) std::cerr << "sptune: warning: HV plot: " << error << "\n";
+}
+
+// How the design was picked off the front: the rule and each objective's
+// normalisation (log10 where the front spans more than two decades).
+nlohmann::json choice_json(const DesignProblem& problem, const DesignResult& r) {
+  const auto labels = problem.objective_labels();
+  nlohmann::json scales = nlohmann::json::array();
+  for (std::size_t i = 0; i < labels.size(); ++i)
+    scales.push_back({{"objective", labels[i]},
+                      {"scale", r.scale.log[i] ? "log10" : "linear"},
+                      {"ideal", r.scale.ideal[i]},
+                      {"nadir", r.scale.nadir[i]}});
+  const bool preference = problem.spec().prefer.has_value();
+  return {{"rule", preference ? "preference: smallest weighted sum of normalised objectives"
+                              : "knee: closest to the ideal point in normalised objectives"},
+          {"weights", r.weights},
+          {"log_scale_above_span", kLogScaleSpan},
+          {"normalisation", scales},
+          {"refinement_rule", kRefinementRule}};
+}
+
+// "knee of 12 front points; rms_error in log10"
+std::string choice_text(const DesignProblem& problem, const DesignResult& r) {
+  std::string s = std::string(problem.spec().prefer ? "preference" : "knee") + " of " + std::to_string(r.front.size()) +
+                  " front points";
+  const auto labels = problem.objective_labels();
+  std::string logs;
+  for (std::size_t i = 0; i < labels.size(); ++i)
+    if (r.scale.log[i]) logs += (logs.empty() ? "" : ", ") + labels[i];
+  return logs.empty() ? s : s + "; normalised in log10: " + logs;
 }
 
 void run_design_command(const DesignArgs& a, GlobalOptions& global) {
@@ -199,6 +235,7 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
   // Stopped by the user (Ctrl-C): the outputs of the last whole generation,
   // marked so, without refinement, certificate or proof (a resume finishes them).
   const bool interrupted = r.ga.summary.reason == ga::TerminationReason::stopped_by_user;
+  run["choice"] = choice_json(problem, r);
   run["interrupted"] = interrupted;
   const GainsContext ctx{spec.name, fnv1a_hex(save_value(spec).dump()), kVersion, a.seed, interrupted};
   write_file_atomically(dir / "gains.json", gains_json(problem, r, prepared, ctx).dump(2) + "\n");
@@ -254,13 +291,12 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
     }
   }
   write_file_atomically(dir / "run.json", run.dump(2) + "\n");
-  plot_design(dir, problem, !r.reference_point.empty(), global.quiet);
-  std::cout << "chosen design (" << (design.prefer ? "preference" : "knee") << " of " << r.front.size()
-            << " front points): " << objectives_text(labels, r.chosen_result.objectives) << "\n";
+  plot_design(dir, problem, r.refined && r.refined->improved, !r.reference_point.empty(), global.quiet);
+  std::cout << "chosen design (" << choice_text(problem, r) << "): " << objectives_text(labels, r.chosen_result.objectives) << "\n";
   if (r.refined)
     std::cout << "after " << design.refine.algorithm << " refinement (" << r.refined->evaluations
               << " evaluations): " << objectives_text(labels, r.final_result.objectives)
-              << (r.refined->improved ? "" : "  [no improvement, kept the GA's]") << "\n";
+              << (r.refined->improved ? "" : "  [not kept: " + std::string(kRefinementRule) + "]") << "\n";
   // A fuzzy system is pages of FLL: the console names it, gains.json holds it.
   nlohmann::json shown = r.final_result.params;
   for (auto it = shown.begin(); it != shown.end(); ++it)

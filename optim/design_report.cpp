@@ -34,17 +34,35 @@ std::string fnv1a_hex(std::string_view text) {
   return buf;
 }
 
+namespace {
+
+bool refinement_kept(const DesignResult& r) { return r.refined && r.refined->improved; }
+
+}  // namespace
+
 void write_pareto_csv(const std::filesystem::path& path, const DesignProblem& problem, const DesignResult& r) {
   std::vector<std::string> header = problem.layout().gene_names();
   for (const auto& o : problem.objective_labels()) header.push_back(o);  // e.g. "worst rms_error[x,y,z]"
-  header.insert(header.end(), {"violation", "chosen"});
+  header.insert(header.end(), {"violation", "chosen", "role"});
   std::string s = csv_line(header);
   const auto& pop = r.ga.population;
+  const bool refined = refinement_kept(r);
+  // `chosen` marks the design gains.json holds: the GA's choice, or the row
+  // after the front that its refinement found.
   for (std::size_t i : r.front) {
     std::vector<std::string> row;
     for (double x : pop.x(i)) row.push_back(exact_number(x));
     for (double f : pop.f(i)) row.push_back(exact_number(f));
-    row.insert(row.end(), {exact_number(pop.violation[i]), i == r.chosen ? "1" : "0"});
+    const bool ga_choice = i == r.chosen;
+    row.insert(row.end(), {exact_number(pop.violation[i]), ga_choice && !refined ? "1" : "0",
+                           ga_choice ? "ga_choice" : "front"});
+    s += csv_line(row);
+  }
+  if (refined) {
+    std::vector<std::string> row;
+    for (double x : r.final_x) row.push_back(exact_number(x));
+    for (double f : r.final_result.objectives) row.push_back(exact_number(f));
+    row.insert(row.end(), {exact_number(r.final_result.violation()), "1", "refined"});
     s += csv_line(row);
   }
   write_file_atomically(path, s);
@@ -53,6 +71,7 @@ void write_pareto_csv(const std::filesystem::path& path, const DesignProblem& pr
 nlohmann::json pareto_json(const DesignProblem& problem, const DesignResult& r) {
   nlohmann::json rows = nlohmann::json::array();
   const auto& pop = r.ga.population;
+  const bool refined = refinement_kept(r);
   for (std::size_t i = 0; i < pop.size(); ++i) {
     const auto x = pop.x(i), f = pop.f(i), g = pop.g(i);
     rows.push_back({{"genes", std::vector<double>(x.begin(), x.end())},
@@ -60,13 +79,17 @@ nlohmann::json pareto_json(const DesignProblem& problem, const DesignResult& r) 
                     {"constraints", std::vector<double>(g.begin(), g.end())},
                     {"violation", std::isfinite(pop.violation[i]) ? nlohmann::json(pop.violation[i]) : nlohmann::json("inf")},
                     {"rank", pop.rank[i]},
-                    {"chosen", i == r.chosen && !r.front.empty()}});
+                    {"ga_choice", i == r.chosen && !r.front.empty()},
+                    {"chosen", i == r.chosen && !r.front.empty() && !refined}});
   }
-  return {{"gene_names", problem.layout().gene_names()},
-          {"objective_names", problem.objective_labels()},
-          {"constraint_names", problem.constraint_labels()},
-          {"reference_point", r.reference_point},
-          {"population", rows}};
+  nlohmann::json out = {{"gene_names", problem.layout().gene_names()},
+                        {"objective_names", problem.objective_labels()},
+                        {"constraint_names", problem.constraint_labels()},
+                        {"reference_point", r.reference_point},
+                        {"population", rows}};
+  // The refinement's point is not in the population: it is the chosen design.
+  if (refined) out["refined"] = {{"genes", r.final_x}, {"objectives", r.final_result.objectives}, {"chosen", true}};
+  return out;
 }
 
 nlohmann::json gains_json(const DesignProblem& problem, const DesignResult& r, const PreparedScenario& scenario,
@@ -110,7 +133,8 @@ nlohmann::json gains_json(const DesignProblem& problem, const DesignResult& r, c
                          {"status", r.refined->status},
                          {"scalarisation_before", r.refined->scalar_before},
                          {"scalarisation_after", r.refined->scalar_after},
-                         {"improved", r.refined->improved}};
+                         {"improved", r.refined->improved},
+                         {"rule", kRefinementRule}};
   }
   return out;
 }

@@ -86,6 +86,7 @@ DesignResult run_design(const DesignProblem& problem, const DesignRunOptions& o)
     const auto f = out.ga.population.f(i);
     fronts.emplace_back(f.begin(), f.end());
   }
+  out.scale = front_scale(fronts);
   out.chosen = out.front[choose_point(fronts, spec.prefer)];
   const auto x = out.ga.population.x(out.chosen);
   out.final_x.assign(x.begin(), x.end());
@@ -98,7 +99,7 @@ DesignResult run_design(const DesignProblem& problem, const DesignRunOptions& o)
     out.refined = refine_design(problem,
                                 {.start = out.final_x,
                                  .start_result = out.chosen_result,
-                                 .scale = front_scale(fronts),
+                                 .scale = out.scale,
                                  .weights = out.weights},
                                 sim);
     if (out.refined->improved) {

@@ -9,6 +9,7 @@
 
 #include "ga/nsga2.hpp"
 #include "optim/design_problem.hpp"
+#include "optim/front_choice.hpp"
 #include "optim/refinement.hpp"
 
 namespace sptune {
@@ -28,6 +29,7 @@ struct DesignResult {
   std::vector<double> reference_point;  // empty: no hypervolume
   std::string reference_source;         // where it came from, or why there is none
   std::vector<std::size_t> front;       // feasible first-front rows of ga.population
+  FrontScale scale;                     // the front's normalisation (choice and refinement)
   std::size_t chosen = 0;               // row of the chosen point
   CandidateResult chosen_result;        // its full record (re-simulated)
   std::optional<RefineResult> refined;

@@ -9,6 +9,11 @@
 #include "optim/local_search.hpp"
 
 namespace sptune {
+namespace {
+
+constexpr double kWorseningPenalty = 1e3;  // per unit of normalised objective, as the violation's
+
+}  // namespace
 
 double achievement(const FrontScale& scale, const std::vector<double>& w, const std::vector<double>& objectives,
                    double violation) {
@@ -50,16 +55,29 @@ RefineResult refine_design(const DesignProblem& problem, const RefineOptions& op
   const std::vector<double>& start = options.start;
   RefineResult out{start, std::move(start_result), false, 0, "", 0.0, 0.0};
   out.scalar_before = out.scalar_after = achievement(scale, weights, out.result);
+  // The rule that keeps a refined point: feasible, no weighted objective
+  // worse than at the start, and a lower scalarisation. Worsening one is
+  // also penalised in the score, so that the search stays in the cone of
+  // points that dominate the start instead of trading along the front.
+  const std::vector<double> start_f = out.result.objectives;
+  const auto worsening = [&](const std::vector<double>& f) {
+    double w = 0.0;
+    for (std::size_t i = 0; i < f.size(); ++i)
+      if (weights[i] > 0.0 && !(f[i] <= start_f[i]))
+        w += std::isfinite(f[i]) ? scale.normalised(i, f[i]) - scale.normalised(i, start_f[i]) : 1.0;
+    return w;
+  };
   const LocalScore score = [&](const std::vector<double>& x, bool& keep) {
     CandidateResult r = problem.score_candidate(x, sim);  // parameters written for the kept one only
+    const double worse = worsening(r.objectives);
     const double s = achievement(scale, weights, r);
-    keep = r.violation() == 0.0;
+    keep = r.violation() == 0.0 && worse == 0.0;
     if (keep && s < out.scalar_after) {
       out.scalar_after = s;
       r.params = problem.layout().parameters(x);
       out.result = std::move(r);
     }
-    return s;
+    return s + kWorseningPenalty * worse;
   };
   const RefineSpec& rs = problem.spec().refine;
   const LocalSearchResult ls = local_search(problem.genes(), start, out.scalar_before, score, rs.algorithm,

@@ -2,9 +2,11 @@
 // Local refinement of the chosen design with NLopt (BOBYQA or COBYLA, bounds
 // kept): minimise the achievement scalarisation
 //   s(f) = max_i w_i u_i + 1e-3 sum_i w_i u_i,  u_i = (f_i - ideal_i)/(nadir_i - ideal_i),
-// around the chosen point, plus a penalty for constraint violation. The
-// refined design replaces the GA's only when its s is lower and it is
-// feasible; both are reported.
+// around the chosen point, plus penalties for constraint violation and for
+// any weighted objective worse than at the start. The refined design
+// replaces the GA's only when it is feasible, no objective of positive
+// weight is worse than the GA's point, and its s is lower (kRefinementRule);
+// both are reported.
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,6 +15,10 @@
 #include "optim/front_choice.hpp"
 
 namespace sptune {
+
+// The rule above in words, for gains.json and the console.
+inline constexpr const char* kRefinementRule =
+    "kept only when feasible, no objective of positive weight worse than the GA's point, and the scalarisation lower";
 
 struct RefineResult {
   std::vector<double> x;  // best gene vector found (the start if nothing better)

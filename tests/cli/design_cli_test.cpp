@@ -4,6 +4,7 @@
 // before any simulation.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -266,6 +267,101 @@ TEST(DesignHypervolume, WithoutAReferencePointTheRunSaysWhyAndWhereItCameFromOth
   const json run = json::parse(read_file(dir / "none/run.json"));
   EXPECT_EQ(run["reference_point"], json::array());
   EXPECT_EQ(run["reference_point_source"].get<std::string>().rfind("none: ", 0), 0u);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace sptune::test
+
+namespace sptune::test {
+namespace {
+
+std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> row;
+    std::string cell;
+    bool quoted = false;
+    for (char c : line) {
+      if (c == '"') quoted = !quoted;
+      else if (c == ',' && !quoted) row.push_back(cell), cell.clear();
+      else cell += c;
+    }
+    row.push_back(cell);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+TEST(DesignOutputs, TheKneeRespectsDecadesAndTheRefinedDesignIsTheOneMarked) {
+  // One generation and 20 refinement steps: the GA's knee is far from the
+  // front's best, so the refinement finds a point that dominates it.
+  const auto dir = make_temp_dir("design-outputs");
+  json s = small_design(0.2, 1);
+  s["design"]["refine"]["max_evaluations"] = 20;
+  write_file(dir / "d.json", s.dump());
+  const CommandResult r = run_sptune("design " + (dir / "d.json").string() + " --no-certificate --out " + (dir / "o").string());
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const json run = json::parse(read_file(dir / "o/run.json"));
+  const json gains = json::parse(read_file(dir / "o/gains.json"));
+  const auto rows = csv_rows(read_file(dir / "o/pareto.csv"));
+  ASSERT_GE(rows.size(), 3u);
+  const std::size_t genes = 3, role = genes + 4, chosen = genes + 3;
+  ASSERT_EQ(rows[0][role], "role");
+
+  // The knee, recomputed from the front rows: each objective in log10 when
+  // the front spans more than two decades (the chattering objective does).
+  std::vector<std::vector<double>> f;
+  std::size_t ga_choice = 0;
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    if (rows[k][role] == "refined") continue;
+    if (rows[k][role] == "ga_choice") ga_choice = f.size();
+    f.push_back({std::stod(rows[k][genes]), std::stod(rows[k][genes + 1])});
+  }
+  std::vector<bool> log(2);
+  std::vector<double> lo(2, 1e300), hi(2, -1e300);
+  for (const auto& p : f)
+    for (int i = 0; i < 2; ++i) lo[i] = std::min(lo[i], p[i]), hi[i] = std::max(hi[i], p[i]);
+  for (int i = 0; i < 2; ++i) {
+    log[i] = lo[i] > 0 && hi[i] > 100 * lo[i];
+    EXPECT_EQ(run["choice"]["normalisation"][i]["scale"], log[i] ? "log10" : "linear") << i;
+  }
+  EXPECT_TRUE(log[1]) << "the chattering front spans less than two decades: the test no longer contrasts the scales";
+  std::size_t knee = 0;
+  double best = 1e300;
+  for (std::size_t k = 0; k < f.size(); ++k) {
+    double d = 0;
+    for (int i = 0; i < 2; ++i) {
+      const double u = log[i] ? (std::log10(f[k][i]) - std::log10(lo[i])) / (std::log10(hi[i]) - std::log10(lo[i]))
+                              : (f[k][i] - lo[i]) / (hi[i] - lo[i]);
+      d += u * u;
+    }
+    if (d < best) best = d, knee = k;
+  }
+  EXPECT_EQ(ga_choice, knee);
+
+  // The refined design: kept, the row marked chosen, the GA's choice not;
+  // it is what gains.json holds and no objective is worse than the GA's.
+  ASSERT_TRUE(gains["refined"].get<bool>()) << r.out;
+  EXPECT_EQ(gains["refinement"]["rule"].get<std::string>().rfind("kept only when feasible", 0), 0u);
+  const auto& last = rows.back();
+  EXPECT_EQ(last[role], "refined");
+  EXPECT_EQ(last[chosen], "1");
+  int marked = 0;
+  for (std::size_t k = 1; k < rows.size(); ++k) marked += rows[k][chosen] == "1";
+  EXPECT_EQ(marked, 1);
+  const auto labels = run["objective_names"];
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_EQ(std::stod(last[genes + i]), gains["objectives"][labels[i].get<std::string>()].get<double>());
+    EXPECT_LE(std::stod(last[genes + i]), f[ga_choice][i]) << i;
+  }
+  EXPECT_EQ(std::stod(last[0]), gains["controller"]["params"]["k"][0].get<double>());  // the gene k, on every axis
+  const json pareto = json::parse(read_file(dir / "o/pareto.json"));
+  EXPECT_TRUE(pareto["refined"]["chosen"].get<bool>());
+  for (const auto& p : pareto["population"]) EXPECT_FALSE(p["chosen"].get<bool>());
+  if (std::filesystem::exists(dir / "o/pareto.svg"))
+    EXPECT_NE(read_file(dir / "o/pareto.svg").find("GA choice before refinement"), std::string::npos);
   std::filesystem::remove_all(dir);
 }
 
