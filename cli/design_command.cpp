@@ -25,6 +25,7 @@
 #include "lib/version.hpp"
 #include "lib/config/number_text.hpp"
 #include "optim/bound_contact.hpp"
+#include "optim/chattering_check.hpp"
 #include "optim/design_certificate.hpp"
 #include "optim/design_proof.hpp"
 #include "optim/objective_catalogue.hpp"
@@ -85,6 +86,22 @@ void plot_design(const std::filesystem::path& dir, const DesignProblem& problem,
   const std::string hv = head + "set title 'hypervolume per generation'\nset xlabel 'generation'\nset ylabel 'HV'\n"
                                 "plot '" + (dir / "history.csv").string() + "' every ::1 using 1:3 with linespoints pt 7 notitle\n";
   if (!render_svg(hv, dir / "hypervolume.svg", error) && !quiet) std::cerr << "sptune: warning: HV plot: " << error << "\n";
+}
+
+nlohmann::json chattering_json(const ChatteringCheck& c) {
+  nlohmann::json j = {{"force_reversal_rate", c.reversal_rate},
+                      {"force_reversal_rate_on", c.reversal_where},
+                      {"force_reversal_rate_limit", kChatterReversalRate},
+                      {"warnings", c.warnings}};
+  if (c.margin)
+    j["switching_margin"] = {{"on", c.margin_where},
+                             {"space", c.margin->leg_space ? "leg" : "task"},
+                             {"axis", c.margin->leg_space ? "leg " + std::to_string(c.margin->axis + 1)
+                                                          : std::string(kDofNames[c.margin->axis])},
+                             {"loop_gain", c.margin->loop_gain},
+                             {"limit", c.margin->limit},
+                             {"stable", c.margin->stable()}};
+  return j;
 }
 
 // How the design was picked off the front: the rule and each objective's
@@ -254,6 +271,8 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
     plot_trace(dir / ("trace-" + name + ".csv"), dir, name, global.quiet);
   }
   run["final_objectives_resimulated"] = final_again.objectives;
+  const ChatteringCheck chatter = check_chattering(problem, final_again);
+  run["chattering_check"] = chattering_json(chatter);
   // The evidence that the fixed step was accurate enough for these designs.
   if (interrupted) {
     run["fixed_step_certificate"] = {{"skipped", "interrupted: resume the run to certify its result"}};
@@ -303,6 +322,7 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
     if (it->is_object() && (it->contains("fll") || it->contains("fis")))
       *it = "<fuzzy system: gains.json; sptune export --fuzzy-dir DIR>";
   std::cout << "gains: " << shown.dump() << "\n";
+  print_warnings(chatter.warnings, global.quiet);
   for (const DesignProof& p : proofs) {
     std::cout << proof_summary(p) << "\n";
     print_warnings(p.warnings, global.quiet);

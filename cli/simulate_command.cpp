@@ -75,8 +75,12 @@ void run_simulate(const SimulateArgs& a, GlobalOptions& global) {
     nlohmann::json entry = summary_json(c->name, r);
     entry["trace"] = trace_name;
     entry["case_seed"] = case_seed(a.seed, index);
-    record["cases"].push_back(entry);
     print_summary_line(c->name, r);
+    if (const auto hint = stability_hint(controller, *c, r, controller_at)) {
+      std::cout << "                 " << *hint << "\n";
+      entry["stability_hint"] = *hint;
+    }
+    record["cases"].push_back(entry);
     plot_trace(dir / trace_name, dir, c->name, global.quiet);
   }
   if (auto_choice)

@@ -8,6 +8,8 @@
 #include "lib/config/input_error.hpp"
 #include "lib/config/json_loader.hpp"
 #include "lib/config/json_saver.hpp"
+#include "lib/control/controller_registry.hpp"
+#include "lib/control/switching_margin.hpp"
 #include "lib/scenario/scenario_file.hpp"
 #include "optim/gains_file.hpp"
 
@@ -67,6 +69,16 @@ void print_summary_line(const std::string& case_name, const SimSummary& r) {
                 e[3] * 1e3, e[4] * 1e3, e[5] * 1e3, r.metrics.effort.peak_force, r.metrics.effort.chattering);
   std::cout << buf << "\n";
   if (!r.ok()) std::cout << "                 stopped at t = " << r.stop_time << " s: " << r.reason << "\n";
+}
+
+std::optional<std::string> stability_hint(const ControllerSpec& controller, const PreparedCase& c, const SimSummary& r,
+                                          const JsonPath& at) {
+  if (r.ok()) return std::nullopt;
+  const auto params = load_controller_parameters(controller, at);
+  const auto m = switching_margin(*params, c.plant, c.options.sample_period, c.options.computation_delay);
+  if (!m) return std::nullopt;
+  return switching_margin_text(*m) + (m->stable() ? ": the sampled switching loop is stable, not the cause"
+                                                  : ": the sampled switching loop is unstable (docs/simulation.md)");
 }
 
 }  // namespace sptune::cli

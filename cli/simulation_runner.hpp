@@ -27,6 +27,12 @@ std::vector<const PreparedCase*> choose_cases(const PreparedScenario& p, const s
 // One case's summary as JSON: status, reason, stop_time, counts, metrics.
 nlohmann::json summary_json(const std::string& case_name, const SimSummary& r);
 
+// After a run that did not finish: the discrete stability margin of the
+// controller's switching law on that case, when it has one (a thin boundary
+// layer or a long sample period is a common cause).
+std::optional<std::string> stability_hint(const ControllerSpec& controller, const PreparedCase& c, const SimSummary& r,
+                                          const JsonPath& at);
+
 // Human summary line per case on stdout: status and max errors (mm, mrad).
 void print_summary_line(const std::string& case_name, const SimSummary& r);
 

@@ -68,6 +68,10 @@ void run_step(const StepArgs& a, GlobalOptions& global) {
       std::cerr << "sptune: note: the leg forces reached the actuator limit of " << *prepared.force_limit
                 << " N: the actuators saturated, and the step response is that of the saturated loop\n";
   }
+  if (const auto hint = stability_hint(controller, prepared, r, controller_at)) {
+    out["stability_hint"] = *hint;
+    if (!global.quiet) std::cerr << "sptune: note: " << *hint << "\n";
+  }
   print_json(out);
   if (!r.ok()) global.exit_status = 1;
 }

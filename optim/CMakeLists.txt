@@ -9,6 +9,7 @@ add_library(sptune_optim
   design_problem.cpp
   scenario_check.cpp
   bound_contact.cpp
+  chattering_check.cpp
   design_proof.cpp
   front_choice.cpp
   local_search.cpp

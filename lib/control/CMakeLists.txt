@@ -15,5 +15,6 @@ sptune_lib_folder(control
   task_fsmc_pi.cpp
   fuzzy_pid.cpp
   task_nfsmc.cpp
+  switching_margin.cpp
 )
 target_link_libraries(sptune_control PUBLIC sptune_model sptune_fuzzy sptune_nn)

@@ -33,6 +33,8 @@ void MetricsAccumulator::reset(const Vec6& home_pose, double sample_period) {
   f_sum_sq_.setZero();
   f_variation_.setZero();
   f_prev_.setZero();
+  df_prev_.setZero();
+  f_reversals_.setZero();
   n_sliding_ = 0;
   has_prev_sliding_ = false;
   s_abs_.setZero();
@@ -66,7 +68,18 @@ void MetricsAccumulator::add_sample(double t, const Reference& ref, const Vec6& 
 
   f_peak_ = f_peak_.cwiseMax(leg_forces.cwiseAbs());
   f_sum_sq_ += leg_forces.cwiseAbs2();
-  if (n_ > 1) f_variation_ += (leg_forces - f_prev_).cwiseAbs();
+  if (n_ > 1) {
+    const Vec6 df = leg_forces - f_prev_;
+    f_variation_ += df.cwiseAbs();
+    // A turn of the force by more than kReversalStep both ways: a period-2
+    // chatter turns at every sample, a tracking force rarely.
+    if (n_ > 2)
+      f_reversals_ += ((df.array() * df_prev_.array() < 0.0) && (df.array().abs() > kReversalStep) &&
+                       (df_prev_.array().abs() > kReversalStep))
+                          .cast<double>()
+                          .matrix();
+    df_prev_ = df;
+  }
   f_prev_ = leg_forces;
 
   if (sliding) {
@@ -159,6 +172,7 @@ SimMetrics MetricsAccumulator::result() const {
   ef.peak_force = f_peak_.maxCoeff();
   ef.rms_force = std::sqrt(f_sum_sq_.sum() / (6.0 * n));
   ef.chattering = f_variation_.sum() / duration;
+  ef.force_reversal_rate = n > 2 ? f_reversals_.maxCoeff() / static_cast<double>(n - 2) : 0.0;
   for (int i = 0; i < 6; ++i) {
     const auto k = static_cast<std::size_t>(i);
     ef.peak_force_leg[k] = f_peak_(i);

@@ -50,6 +50,7 @@ class MetricsAccumulator {
   Vec6 ref_range_ = Vec6::Zero();
   // Leg forces, per leg.
   Vec6 f_peak_ = Vec6::Zero(), f_sum_sq_ = Vec6::Zero(), f_variation_ = Vec6::Zero(), f_prev_ = Vec6::Zero();
+  Vec6 df_prev_ = Vec6::Zero(), f_reversals_ = Vec6::Zero();  // last increment; turns of the force
   // Sliding variable, per axis.
   long n_sliding_ = 0;
   bool has_prev_sliding_ = false;

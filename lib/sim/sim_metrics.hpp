@@ -39,11 +39,17 @@ struct StepMetrics {
   }
 };
 
+// A force step below this is not a turn of the force (N).
+inline constexpr double kReversalStep = 1.0;
+
 struct EffortMetrics {
   double peak_force = 0.0;    // max |f_i| over legs and samples, N
   double rms_force = 0.0;     // over legs and samples, N
   double chattering = 0.0;    // total variation of f per second, summed over legs, N/s
   std::array<double, 6> peak_force_leg{}, rms_force_leg{}, chattering_leg{};
+  // Fraction of samples at which a leg's force turned around by more than
+  // kReversalStep both ways (the leg with most): ~1 for a period-2 chatter.
+  double force_reversal_rate = 0.0;
 
   template <class V>
   void visit_fields(V& v) {
@@ -53,6 +59,7 @@ struct EffortMetrics {
     v.field("peak_force_leg", peak_force_leg, {.unit = "N"});
     v.field("rms_force_leg", rms_force_leg, {.unit = "N"});
     v.field("chattering_leg", chattering_leg, {.unit = "N/s"});
+    v.field("force_reversal_rate", force_reversal_rate, {.unit = "1"});
   }
 };
 

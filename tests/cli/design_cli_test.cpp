@@ -367,3 +367,55 @@ TEST(DesignOutputs, TheKneeRespectsDecadesAndTheRefinedDesignIsTheOneMarked) {
 
 }  // namespace
 }  // namespace sptune::test
+
+namespace sptune::test {
+namespace {
+
+TEST(DesignOutputs, AChosenDesignThatChattersIsWarnedAboutAndASmoothOneIsNot) {
+  // The boundary layer searched only where its sampled loop is unstable
+  // (Ts K/(phi m) >> 2 on the rotational axes), then only where it is stable.
+  const auto dir = make_temp_dir("design-chatter");
+  const auto run_with_phi = [&](double lower, double upper, const std::string& out) {
+    json s = small_design(0.2, 1);
+    s["design"]["search"]["phi"] = {{"lower", lower}, {"upper", upper}, {"log", true}};
+    s["design"]["refine"]["enabled"] = false;
+    write_file(dir / (out + ".json"), s.dump());
+    const CommandResult r =
+        run_sptune("design " + (dir / (out + ".json")).string() + " --no-certificate --out " + (dir / out).string());
+    EXPECT_EQ(r.exit_status, 0) << r.err;
+    return std::make_pair(r, json::parse(read_file(dir / out / "run.json")).at("chattering_check"));
+  };
+  const auto [thin, thin_check] = run_with_phi(0.001, 0.003, "thin");
+  EXPECT_FALSE(thin_check["switching_margin"]["stable"].get<bool>()) << thin_check.dump();
+  EXPECT_GT(thin_check["switching_margin"]["loop_gain"].get<double>(), 2.0);
+  EXPECT_GT(thin_check["force_reversal_rate"].get<double>(), 0.2);
+  EXPECT_NE(thin.err.find("warning: the chosen design's sampled switching loop is unstable"), std::string::npos) << thin.err;
+  EXPECT_NE(thin.err.find("warning: the chosen design chatters"), std::string::npos) << thin.err;
+  const auto [wide, wide_check] = run_with_phi(0.5, 2.0, "wide");
+  EXPECT_TRUE(wide_check["switching_margin"]["stable"].get<bool>()) << wide_check.dump();
+  EXPECT_LT(wide_check["force_reversal_rate"].get<double>(), 0.2);
+  EXPECT_EQ(wide_check["warnings"], json::array());
+  EXPECT_EQ(wide.err.find("warning: the chosen design"), std::string::npos) << wide.err;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SimulateCli, ARunThatLeavesTheBoxPrintsTheSwitchingMargin) {
+  // The thesis gains at Ts = 10 ms: the switching loop gain is hundreds of times its limit.
+  const auto dir = make_temp_dir("simulate-margin");
+  json s = small_design(0.3, 1);
+  s.erase("design");
+  s["simulation"]["sample_period"] = 0.01;
+  s["cases"] = json::array({s["cases"][0]});
+  write_file(dir / "s.json", s.dump());
+  const CommandResult r = run_sptune("simulate " + (dir / "s.json").string() + " -q --out " + (dir / "o").string());
+  EXPECT_EQ(r.exit_status, 1) << r.out;
+  EXPECT_NE(r.out.find("switching loop gain Ts*K/(phi*m) = "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(": the sampled switching loop is unstable"), std::string::npos) << r.out;
+  const json c = json::parse(read_file(dir / "o/metrics.json"))["cases"][0];
+  EXPECT_NE(c["status"], "completed");
+  EXPECT_NE(c["stability_hint"].get<std::string>().find("stable below 2"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace sptune::test

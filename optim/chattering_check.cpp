@@ -1,0 +1,46 @@
+#include "optim/chattering_check.hpp"
+
+#include "lib/config/number_text.hpp"
+#include "lib/control/controller_registry.hpp"
+
+namespace sptune {
+namespace {
+
+// "case loaded" or "case loaded, design sample 17"
+std::string simulation_name(const DesignProblem& problem, std::size_t i) {
+  const std::size_t nc = problem.cases().size();
+  std::string s = "case " + problem.scenario().cases[problem.cases()[i % nc]].name;
+  return problem.samples() ? s + ", design sample " + std::to_string(i / nc) : s;
+}
+
+}  // namespace
+
+ChatteringCheck check_chattering(const DesignProblem& problem, const CandidateResult& result) {
+  ChatteringCheck out;
+  const auto params = load_controller_parameters(ControllerSpec{problem.spec().controller, result.params},
+                                                 JsonPath{"", "/design/params"});
+  for (std::size_t i = 0; i < result.summaries.size(); ++i) {
+    const PreparedCase& c = problem.simulated_case(i);
+    const auto m = switching_margin(*params, c.plant, c.options.sample_period, c.options.computation_delay);
+    if (m && (!out.margin || m->loop_gain / m->limit > out.margin->loop_gain / out.margin->limit)) {
+      out.margin = m;
+      out.margin_where = simulation_name(problem, i);
+    }
+    const double rate = result.summaries[i].metrics.effort.force_reversal_rate;
+    if (rate > out.reversal_rate) {
+      out.reversal_rate = rate;
+      out.reversal_where = simulation_name(problem, i);
+    }
+  }
+  if (out.margin && !out.margin->stable())
+    out.warnings.push_back("the chosen design's sampled switching loop is unstable on " + out.margin_where + ": " +
+                           switching_margin_text(*out.margin) + "; it chatters (docs/simulation.md)");
+  if (out.reversal_rate > kChatterReversalRate)
+    out.warnings.push_back("the chosen design chatters: on " + out.reversal_where + " a leg force turns at " +
+                           sig(100 * out.reversal_rate, 3) + " % of the samples (more than " +
+                           sig(100 * kChatterReversalRate, 3) + " %); bound it with a max_chattering "
+                           "constraint or search wider boundary layers (docs/design.md)");
+  return out;
+}
+
+}  // namespace sptune
