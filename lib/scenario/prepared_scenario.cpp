@@ -47,7 +47,7 @@ PreparedCase prepare_case(const ScenarioSpec& spec, const CaseSpec& c, const Jso
   PreparedCase p{c.name, Platform::from_spec(true_platform(spec.platform, c.plant_mass_scale), c.payload), nullptr,
                  {}, 0.0, 0.0, {}, {}};
   try {
-    p.trajectory = make_trajectory(c.trajectory, spec.platform.home_pose);
+    p.trajectory = make_trajectory(c.trajectory, spec.platform.home_pose, at.key("trajectory"));
   } catch (const InputError& e) {
     throw InputError(at.key("trajectory").where(), e.what());
   }

@@ -14,6 +14,8 @@ sptune_lib_folder(sim
   helix_trajectory.cpp
   step_trajectory.cpp
   custom_trajectory.cpp
+  circle_trajectory.cpp
+  pose_table.cpp
   trajectory_spec.cpp
   dof_name.cpp
   metrics_options.cpp

@@ -34,9 +34,14 @@ void CustomParams::validate() const { check(FieldChecker(JsonPath{})); }
 // d_i = (y_{i+1} − y_i)/h_i, with ends 2h_0 M_0 + h_0 M_1 = 6 d_0 and
 // h_{n-1} M_{n-1} + 2h_{n-1} M_n = −6 d_{n-1} (zero end slopes). Strictly
 // diagonally dominant, so the Thomas algorithm needs no pivoting.
-CustomTrajectory::CustomTrajectory(const CustomParams& params) : times_(params.times), poses_(params.poses) {
+CustomTrajectory::CustomTrajectory(const CustomParams& params)
+    : times_(params.times), poses_(params.poses), linear_(params.linear) {
   params.validate();
   const std::size_t n = times_.size() - 1;
+  if (linear_) {
+    second_derivatives_.assign(n + 1, Vec6::Zero());
+    return;
+  }
   std::vector<double> diag(n + 1), upper(n + 1, 0.0);
   std::vector<Vec6> rhs(n + 1);
   auto h = [&](std::size_t i) { return times_[i + 1] - times_[i]; };
@@ -78,6 +83,11 @@ Reference CustomTrajectory::at(double t) const {
   const double h = times_[i + 1] - times_[i];
   const double b = (t - times_[i]) / h;
   const double a = 1.0 - b;
+  if (linear_) {
+    ref.pose = a * poses_[i] + b * poses_[i + 1];
+    ref.rate = (poses_[i + 1] - poses_[i]) / h;
+    return ref;
+  }
   const Vec6& m0 = second_derivatives_[i];
   const Vec6& m1 = second_derivatives_[i + 1];
   ref.pose = a * poses_[i] + b * poses_[i + 1] + ((a * a * a - a) * m0 + (b * b * b - b) * m1) * (h * h / 6.0);

@@ -6,6 +6,9 @@
 // platform starts and ends at rest — where natural ends would put a velocity
 // jump there; the acceleration jumps at the two end points only. Inside it is
 // C². It reproduces exactly any cubic whose slope is zero at both ends.
+// With `linear`, straight segments instead: the rate is each segment's slope
+// and the acceleration zero (the rate jumps at every knot) -- for recorded
+// trajectories sampled densely enough that the jumps are small.
 #include <vector>
 
 #include "lib/sim/trajectory.hpp"
@@ -17,6 +20,7 @@ class FieldChecker;
 struct CustomParams {
   std::vector<double> times;  // s, strictly increasing, at least 2
   std::vector<Vec6> poses;    // absolute poses [x y z alpha beta gamma], one per time
+  bool linear = false;        // straight segments instead of the spline
 
   void check(const FieldChecker& c) const;  // names keys as the trajectory JSON does
   void validate() const;
@@ -30,7 +34,8 @@ class CustomTrajectory final : public Trajectory {
  private:
   std::vector<double> times_;
   std::vector<Vec6> poses_;
-  std::vector<Vec6> second_derivatives_;  // spline's pose'' at each knot
+  std::vector<Vec6> second_derivatives_;  // spline's pose'' at each knot (zero when linear)
+  bool linear_ = false;
 };
 
 }  // namespace sptune

@@ -1,16 +1,19 @@
 #include "lib/sim/trajectory_spec.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 #include "lib/config/name_choice.hpp"
 #include "lib/config/json_loader.hpp"
+#include "lib/config/referenced_file.hpp"
+#include "lib/sim/pose_table.hpp"
 #include "lib/sim/dof_name.hpp"
 
 namespace sptune {
 namespace {
 
-enum class Kind { ch5_fast, ch5_circle, helix, step, custom };
-constexpr int kKindCount = 5;
+enum class Kind { ch5_fast, ch5_circle, helix, step, custom, circle, csv };
+constexpr int kKindCount = 7;
 
 std::optional<Kind> find_kind(std::string_view type) {
   for (int i = 0; i < kKindCount; ++i)
@@ -27,6 +30,8 @@ void visit_kind_fields(TrajectorySpec& s, Kind kind, V& v) {
     case Kind::helix: return s.visit_helix_fields(v);
     case Kind::step: return s.visit_step_fields(v);
     case Kind::custom: return s.visit_custom_fields(v);
+    case Kind::circle: return s.visit_circle_fields(v);
+    case Kind::csv: return s.visit_csv_fields(v);
   }
 }
 
@@ -103,6 +108,8 @@ void TrajectorySpec::check(const FieldChecker& c) const {
     if (static_cast<Kind>(k) == *kind) continue;
     KeyCollector given{.given_only = true};
     visit_kind_fields(self, static_cast<Kind>(k), given);
+    // A key this type shares with the other (radius, interpolation) is its own.
+    std::erase_if(given.keys, [&](const std::string& k) { return std::find(own.keys.begin(), own.keys.end(), k) != own.keys.end(); });
     if (given.keys.empty()) continue;
     const std::string& key = given.keys.front();
     c.fail(key, "\"" + key + "\" is a parameter of trajectory type \"" + types[k] + "\", not of \"" + type +
@@ -123,7 +130,23 @@ void TrajectorySpec::check(const FieldChecker& c) const {
       if (!poses) c.fail("", "trajectory type \"custom\" needs \"poses\"");
       custom_params().check(c);
       break;
+    case Kind::circle: circle_params().check(c); break;
+    case Kind::csv:
+      if (!file) c.fail("", "trajectory type \"csv\" needs \"file\"");
+      break;
   }
+  if (interpolation && *interpolation != "spline" && *interpolation != "linear")
+    c.fail("interpolation", "unknown interpolation \"" + *interpolation + "\"; allowed: spline, linear");
+}
+
+bool TrajectorySpec::linear() const { return interpolation && *interpolation == "linear"; }
+
+CircleParams TrajectorySpec::circle_params() const {
+  const CircleParams d;
+  return {.radius = radius.value_or(d.radius),
+          .frequency = frequency.value_or(d.frequency),
+          .plane = plane.value_or(d.plane),
+          .ramp_duration = ramp_duration.value_or(d.ramp_duration)};
 }
 
 Ch5CircleParams TrajectorySpec::ch5_circle_params() const {
@@ -155,13 +178,14 @@ StepParams TrajectorySpec::step_params() const {
 }
 
 CustomParams TrajectorySpec::custom_params() const {
-  CustomParams p{.times = times.value_or(std::vector<double>{})};
+  CustomParams p{.times = times.value_or(std::vector<double>{}), .poses = {}, .linear = linear()};
   if (poses)
     for (const auto& a : *poses) p.poses.push_back(Eigen::Map<const Vec6>(a.data()));
   return p;
 }
 
-std::unique_ptr<const Trajectory> make_trajectory(const TrajectorySpec& spec, const Vec6& home_pose) {
+std::unique_ptr<const Trajectory> make_trajectory(const TrajectorySpec& spec, const Vec6& home_pose,
+                                                  const JsonPath& at) {
   spec.check(FieldChecker(JsonPath{}));
   if (!home_pose.allFinite()) throw InputError("", "home pose has a non-finite number");
   switch (*find_kind(spec.type)) {
@@ -170,6 +194,13 @@ std::unique_ptr<const Trajectory> make_trajectory(const TrajectorySpec& spec, co
     case Kind::helix: return std::make_unique<HelixTrajectory>(spec.helix_params(), home_pose);
     case Kind::step: return std::make_unique<StepTrajectory>(spec.step_params(), home_pose);
     case Kind::custom: return std::make_unique<CustomTrajectory>(spec.custom_params());
+    case Kind::circle: return std::make_unique<CircleTrajectory>(spec.circle_params(), home_pose);
+    case Kind::csv: {
+      const ReferencedFile f = read_referenced_file(FieldChecker(at), "file", *spec.file, "trajectory CSV file");
+      CustomParams p = read_pose_table(f.text, f.origin);
+      p.linear = spec.linear();
+      return std::make_unique<CustomTrajectory>(p);
+    }
   }
   return nullptr;  // unreachable: check() accepted the type
 }

@@ -12,8 +12,10 @@
 #include <vector>
 
 #include "lib/config/field_doc.hpp"
+#include "lib/config/json_path.hpp"
 #include "lib/model/types.hpp"
 #include "lib/sim/ch5_trajectory.hpp"
+#include "lib/sim/circle_trajectory.hpp"
 #include "lib/sim/custom_trajectory.hpp"
 #include "lib/sim/helix_trajectory.hpp"
 #include "lib/sim/step_trajectory.hpp"
@@ -24,14 +26,19 @@ namespace sptune {
 class FieldChecker;
 
 // The allowed values of `type`.
-inline constexpr const char* kTrajectoryTypes[] = {"ch5_fast", "ch5_circle", "helix", "step", "custom"};
+inline constexpr const char* kTrajectoryTypes[] = {"ch5_fast", "ch5_circle", "helix", "step", "custom", "circle", "csv"};
 
 struct TrajectorySpec {
   std::string type;
   // ch5_circle
   std::optional<double> beta0, gamma0;
-  // helix
+  // helix (radius and ramp_duration also circle)
   std::optional<double> heave_height, heave_duration, radius, omega, ramp_duration;
+  // circle
+  std::optional<double> frequency;
+  std::optional<std::string> plane;
+  // csv (interpolation also custom)
+  std::optional<std::string> file, interpolation;
   // step
   std::optional<std::string> dof;
   std::optional<double> size, start, filter_time_constant;
@@ -42,11 +49,13 @@ struct TrajectorySpec {
 
   template <class V>
   void visit_fields(V& v) {
-    v.field("type", type, {.description = "ch5_fast, ch5_circle, helix, step or custom"});
+    v.field("type", type, {.description = "ch5_fast, ch5_circle, helix, step, custom, circle or csv"});
     visit_ch5_circle_fields(v);
     visit_helix_fields(v);
     visit_step_fields(v);
-    visit_custom_fields(v);
+    visit_custom_fields(v);  // with interpolation
+    visit_circle_own_fields(v);
+    visit_csv_own_fields(v);
   }
   // One list per type, so check() can tell which type a given key belongs to.
   template <class V>
@@ -62,12 +71,47 @@ struct TrajectorySpec {
     v.field("heave_duration", heave_duration,
             {.description = "helix: duration of the quintic heave blend", .unit = "s",
              .bounds = Bounds::positive()});
-    v.field("radius", radius,
-            {.description = "helix: circle radius", .unit = "m", .bounds = Bounds::closed(0.0, 1.0)});
+    visit_radius_field(v);
     v.field("omega", omega, {.description = "helix: circle angular rate", .unit = "rad/s"});
+    visit_ramp_field(v);
+  }
+  template <class V>
+  void visit_radius_field(V& v) {
+    v.field("radius", radius,
+            {.description = "helix, circle: circle radius", .unit = "m", .bounds = Bounds::closed(0.0, 1.0)});
+  }
+  template <class V>
+  void visit_ramp_field(V& v) {
     v.field("ramp_duration", ramp_duration,
-            {.description = "helix: duration of the quintic radius ramp 0 -> radius", .unit = "s",
+            {.description = "helix, circle: duration of the quintic radius ramp 0 -> radius", .unit = "s",
              .bounds = Bounds::positive()});
+  }
+  template <class V>
+  void visit_interpolation_field(V& v) {
+    v.field("interpolation", interpolation,
+            {.description = "custom, csv: spline (clamped cubic, default) or linear"});
+  }
+  template <class V>
+  void visit_circle_own_fields(V& v) {
+    v.field("frequency", frequency, {.description = "circle: revolutions per second", .unit = "Hz"});
+    v.field("plane", plane, {.description = "circle: xy (default), xz or yz"});
+  }
+  template <class V>
+  void visit_csv_own_fields(V& v) {
+    v.field("file", file,
+            {.description = "csv: CSV file of t, x, y, z, alpha, beta, gamma rows (absolute poses), relative to the "
+                            "scenario"});
+  }
+  template <class V>
+  void visit_circle_fields(V& v) {
+    visit_radius_field(v);
+    visit_ramp_field(v);
+    visit_circle_own_fields(v);
+  }
+  template <class V>
+  void visit_csv_fields(V& v) {
+    visit_csv_own_fields(v);
+    visit_interpolation_field(v);
   }
   template <class V>
   void visit_step_fields(V& v) {
@@ -85,6 +129,7 @@ struct TrajectorySpec {
     v.field("times", times, {.description = "custom: strictly increasing sample times", .unit = "s"});
     v.field("poses", poses, {.description = "custom: one absolute pose [x y z alpha beta gamma] per time",
                              .unit = "m, rad"});
+    visit_interpolation_field(v);
   }
 
   // Unknown type (with a suggestion), parameters of another type, values out
@@ -96,10 +141,14 @@ struct TrajectorySpec {
   HelixParams helix_params() const;
   StepParams step_params() const;  // throws InputError on an unknown dof name
   CustomParams custom_params() const;
+  CircleParams circle_params() const;
+  bool linear() const;  // interpolation "linear"
 };
 
-// Builds the trajectory; offsets are taken from `home_pose` (custom poses are
-// absolute). Throws InputError on a bad spec.
-std::unique_ptr<const Trajectory> make_trajectory(const TrajectorySpec& spec, const Vec6& home_pose);
+// Builds the trajectory; offsets are taken from `home_pose` (custom and csv
+// poses are absolute). `at` is where the spec was read: a csv file is found
+// relative to its document. Throws InputError on a bad spec or file.
+std::unique_ptr<const Trajectory> make_trajectory(const TrajectorySpec& spec, const Vec6& home_pose,
+                                                  const JsonPath& at = {});
 
 }  // namespace sptune

@@ -67,6 +67,11 @@ TEST_F(ValidateAgreement, ValidateFailsExactlyWhereEveryCommandFailsBeforeRunnin
        "/uncertainty/limits/0/metric"},
       {"negative payload mass", [](json& s) { s["cases"][0]["payload"] = {{"mass", -5}}; }, "/cases/0/payload/mass"},
       {"unknown trajectory", [](json& s) { s["cases"][0]["trajectory"]["type"] = "spiral"; }, "/cases/0/trajectory"},
+      {"circle in an unknown plane", [](json& s) { s["cases"][0]["trajectory"] = {{"type", "circle"}, {"plane", "xw"}}; },
+       "/cases/0/trajectory/plane: unknown plane \"xw\""},
+      {"recorded trajectory file missing",
+       [](json& s) { s["cases"][0]["trajectory"] = {{"type", "csv"}, {"file", "recorded/none.csv"}}; },
+       "/cases/0/trajectory"},
   };
   const std::vector<std::string> commands = {"validate {file}", "simulate {file} --out {out}",
                                              "step {file} --dof x --size 0.001",

@@ -73,12 +73,12 @@ TEST(TrajectorySpec, ParametersReachTheTrajectory) {
 TEST(TrajectorySpec, UnknownTypeSuggestsTheClosest) {
   EXPECT_EQ(load_error(R"({"type":"helx"})"),
             "t.json: /trajectory/type: unknown trajectory type \"helx\" (did you mean \"helix\"?); allowed: "
-            "ch5_fast, ch5_circle, helix, step, custom");
+            "ch5_fast, ch5_circle, helix, step, custom, circle, csv");
   EXPECT_EQ(load_error(R"({"type":"spiral"})"),
             "t.json: /trajectory/type: unknown trajectory type \"spiral\"; allowed: ch5_fast, ch5_circle, helix, step, "
-            "custom");
+            "custom, circle, csv");
   EXPECT_EQ(load_error(R"({"radius":1})"), "t.json: /trajectory: missing required key \"type\" (ch5_fast, ch5_circle, "
-                                            "helix, step or custom)");
+                                            "helix, step, custom, circle or csv)");
 }
 
 TEST(TrajectorySpec, RejectsParametersOfAnotherType) {
