@@ -47,6 +47,11 @@ FkAnswer solve_fk_request(const Platform& platform, const nlohmann::json& doc, c
   FkOptions opt;
   opt.max_iterations = req.max_iterations;
   opt.tolerance = req.tolerance;
+  // Lengths the actuators cannot take have no pose to find.
+  if (const auto& stroke = platform.legs().stroke)
+    if (const int leg = stroke->first_outside(req.lengths); leg >= 0)
+      throw InputError(source + ": /lengths/" + std::to_string(leg),
+                       "outside the platform's stroke: " + stroke->describe_outside(leg, req.lengths(leg)));
   LegKinematics scratch;
   nlohmann::json out;
   out["method"] = std::string(method_name);

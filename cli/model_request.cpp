@@ -64,6 +64,11 @@ nlohmann::json evaluate_model_request(const ScenarioSpec& s, const nlohmann::jso
   out["leg_rates"] = save_value(d.leg_rates);
   out["jacobian_condition"] = cond;
   out["in_workspace"] = platform.workspace().contains(req.pose);
+  if (const auto& stroke = platform.legs().stroke) {  // IK: the legs this pose needs, against their travel
+    const int leg = stroke->first_outside(d.kin.lengths);
+    out["in_stroke"] = leg < 0;
+    if (leg >= 0) out["stroke_violation"] = stroke->describe_outside(leg, d.kin.lengths(leg));
+  }
   out["M"] = matrix_json(d.mass);
   out["Cv"] = save_value(d.coriolis);
   out["G"] = save_value(d.gravity);

@@ -52,6 +52,19 @@ void WorkspaceSpec::check(const FieldChecker& c) const {
       c.fail("lower", "workspace lower limit of " + std::string(kDofNames[i]) + " must be below its upper limit");
 }
 
+void StrokeSpec::check(const FieldChecker& c) const {
+  if (!(min_length < max_length)) c.fail("min_length", "the stroke's min_length must be below its max_length");
+}
+
+std::string StrokeSpec::describe_outside(int leg, double length) const {
+  std::ostringstream s;
+  s.precision(6);
+  s << "leg " << leg + 1 << " length " << length << " m "
+    << (length < min_length ? "below min_length " : "above max_length ")
+    << (length < min_length ? min_length : max_length) << " m";
+  return s.str();
+}
+
 void PlatformSpec::check(const FieldChecker& c) const {
   if (!workspace.contains(home_pose)) c.fail("home_pose", "home pose lies outside the workspace limits");
   if (home_pose(kZ) <= 0.0) c.fail("home_pose", "platform must be above the base (z > 0)");

@@ -71,14 +71,42 @@ struct LegPartSpec {
   }
 };
 
+// The actuators' travel: a leg (joint to joint) can be no shorter than
+// min_length and no longer than max_length. Optional: without it the legs
+// are limited only by the workspace box.
+struct StrokeSpec {
+  double min_length = 0.0;
+  double max_length = 0.0;
+
+  template <class V>
+  void visit_fields(V& v) {
+    v.field("min_length", min_length, {.description = "shortest leg, joint to joint", .unit = "m",
+                                       .bounds = Bounds::positive()});
+    v.field("max_length", max_length, {.description = "longest leg, joint to joint", .unit = "m",
+                                       .bounds = Bounds::positive()});
+  }
+  void check(const FieldChecker& c) const;
+  // The first leg (0-based) whose length lies outside, or -1.
+  int first_outside(const Vec6& lengths) const {
+    for (int i = 0; i < 6; ++i)
+      if (!(lengths(i) >= min_length && lengths(i) <= max_length)) return i;
+    return -1;
+  }
+  // "leg 3 length 1.95 m above max_length 1.9 m"
+  std::string describe_outside(int leg, double length) const;
+};
+
 struct LegSpec {
   LegPartSpec lower;  // cylinder, on the universal joint at the base
   LegPartSpec upper;  // piston, on the spherical joint at the platform
+  std::optional<StrokeSpec> stroke;
 
   template <class V>
   void visit_fields(V& v) {
     v.field("lower", lower, {.description = "cylinder on the base U-joint; com_distance from b_i"});
     v.field("upper", upper, {.description = "piston on the platform joint; com_distance from P_i"});
+    v.field("stroke", stroke,
+            {.description = "actuator travel: leg lengths IK, FK and the safety box allow (optional)"});
   }
 };
 

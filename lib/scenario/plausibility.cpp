@@ -37,23 +37,34 @@ void note_exit(Exit& at, double t, const Vec6& x, const Vec6& lo, const Vec6& hi
   }
 }
 
-// The first exits of the case's reference from the workspace and from the
-// safety box (the workspace widened by the case's safety margin), in one sweep.
-std::pair<Exit, Exit> first_exits(const PreparedCase& c, const WorkspaceSpec& w) {
+// The first exits of the case's reference from the workspace, from the
+// safety box (the workspace widened by the case's safety margin) and, with
+// stroke limits, of a leg from its stroke (dof = the leg), in one sweep.
+struct Exits {
+  Exit workspace, box, stroke;
+};
+
+Exits first_exits(const PreparedCase& c, const Platform& p) {
+  const WorkspaceSpec& w = p.workspace();
+  const std::optional<StrokeSpec>& stroke = p.legs().stroke;
   const Vec6 span = w.upper - w.lower;
   const double margin = c.options.safety_margin;
   const Vec6 box_lo = w.lower - margin * span, box_hi = w.upper + margin * span;
   const double horizon = c.options.horizon;
   const double step = std::max(c.options.sample_period, horizon / 20000.0);
-  Exit workspace, box;
-  for (long k = 0; box.t < 0.0; ++k) {
+  Exits e;
+  for (long k = 0; e.box.t < 0.0 && e.stroke.t < 0.0; ++k) {
     const double t = std::min(horizon, static_cast<double>(k) * step);
     const Vec6 x = c.trajectory->at(t).pose;
-    note_exit(workspace, t, x, w.lower, w.upper);
-    note_exit(box, t, x, box_lo, box_hi);
+    note_exit(e.workspace, t, x, w.lower, w.upper);
+    note_exit(e.box, t, x, box_lo, box_hi);
+    if (stroke) {
+      const Vec6 q = leg_lengths(p, x);
+      if (const int leg = stroke->first_outside(q); leg >= 0) e.stroke = {t, leg, q(leg), 0.0};
+    }
     if (t >= horizon) break;
   }
-  return {workspace, box};
+  return e;
 }
 
 }  // namespace
@@ -85,6 +96,12 @@ std::vector<PlausibilityNote> check_plausibility(const PreparedScenario& prepare
     notes.push_back({platform_at.key("home_pose").where(),
                      "the home pose is ill-conditioned (condition number of J " + sig(condition, 3) + ", above " +
                          sig(kIllConditioned, 3) + "): small leg-force errors move the platform far"});
+
+  // The home pose inside the stroke.
+  if (const auto& stroke = p.legs().stroke)
+    if (const int leg = stroke->first_outside(home.lengths); leg >= 0)
+      throw InputError(platform_at.key("legs").key("stroke").where(),
+                       "the home pose is outside the stroke: " + stroke->describe_outside(leg, home.lengths(leg)));
 
   // Centres of mass inside their bodies.
   const double shortest = home.lengths.minCoeff();
@@ -121,7 +138,12 @@ std::vector<PlausibilityNote> check_plausibility(const PreparedScenario& prepare
       }
     }
     // The reference inside the safety box (else the run stops), and the workspace.
-    const auto [ws, box] = first_exits(c, p.workspace());
+    const auto [ws, box, leg] = first_exits(c, p);
+    if (leg.t >= 0.0)
+      throw InputError(case_at.key("trajectory").where(),
+                       "case \"" + c.name + "\": the reference takes a leg out of its stroke at t = " + sig(leg.t, 4) +
+                           " s (" + p.legs().stroke->describe_outside(leg.dof, leg.value) +
+                           "): every run would stop there");
     if (box.t >= 0.0)
       throw InputError(case_at.key("trajectory").where(),
                        "case \"" + c.name + "\": the reference leaves the safety box at t = " + sig(box.t, 4) +

@@ -120,6 +120,7 @@ SimSummary ClosedLoopSimulator::run(const SimulationSetup& setup, Controller& co
     out.stop_time = t;
   };
 
+  const std::optional<StrokeSpec>& stroke = setup.geometry->legs().stroke;
   long k = 0;
   for (; k < n_samples; ++k) {
     const double t = k * ts;
@@ -132,6 +133,14 @@ SimSummary ClosedLoopSimulator::run(const SimulationSetup& setup, Controller& co
       stop(SimStatus::left_safety_box, "pose left the safety box (workspace widened by " +
                                            std::to_string(opt.safety_margin) + " of its span)", t);
       break;
+    }
+    // A leg at its end stop: the actuator cannot follow, the run ends there.
+    if (stroke) {
+      const Vec6 q = leg_lengths(*setup.geometry, pose);
+      if (const int leg = stroke->first_outside(q); leg >= 0) {
+        stop(SimStatus::left_safety_box, "a leg left its stroke: " + stroke->describe_outside(leg, q(leg)), t);
+        break;
+      }
     }
     in.t = t;
     in.ref = setup.trajectory->at(t);

@@ -142,3 +142,30 @@ TEST_F(FkCli, ScenarioWithABadNetworkIsRefusedBeforeSimulating) {
 
 }  // namespace
 }  // namespace sptune::test
+
+namespace sptune::test {
+namespace {
+
+TEST(StrokeCli, ModelSaysWhenAPoseNeedsLegsOutsideTheStrokeAndFkRefusesSuchLengths) {
+  const auto dir = make_temp_dir("stroke-cli");
+  nlohmann::json s = nlohmann::json::parse(read_file(std::string(SPTUNE_SOURCE_DIR) + "/scenarios/thesis/platform.json"));
+  s["platform"]["legs"]["stroke"] = {{"min_length", 1.5}, {"max_length", 1.7}};
+  write_file(dir / "p.json", s.dump());
+  const std::string scenario = " -s " + (dir / "p.json").string();
+  const auto high = run_sptune("model" + scenario, R"({"pose": [0, 0, 1.713, 0, 0, 0]})");  // legs 1.7469 m
+  ASSERT_EQ(high.exit_status, 0) << high.err;
+  const auto answer = nlohmann::json::parse(high.out);
+  EXPECT_FALSE(answer["in_stroke"].get<bool>());
+  EXPECT_EQ(answer["stroke_violation"], "leg 1 length 1.74689 m above max_length 1.7 m");
+  const auto home = run_sptune("model" + scenario, R"({"pose": [0, 0, 1.563, 0, 0, 0]})");
+  EXPECT_TRUE(nlohmann::json::parse(home.out)["in_stroke"].get<bool>());
+  const auto fk = run_sptune("fk" + scenario, R"({"lengths": [1.6, 1.6, 1.45, 1.6, 1.6, 1.6]})");
+  EXPECT_EQ(fk.exit_status, 2);
+  EXPECT_NE(fk.err.find("/lengths/2: outside the platform's stroke: leg 3 length 1.45 m below min_length 1.5 m"),
+            std::string::npos)
+      << fk.err;
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace sptune::test

@@ -9,6 +9,7 @@
 #include "lib/config/input_error.hpp"
 #include "lib/config/json_file.hpp"
 #include "lib/scenario/plausibility.hpp"
+#include "lib/control/controller_registry.hpp"
 #include "lib/scenario/scenario_file.hpp"
 
 namespace sptune {
@@ -109,6 +110,42 @@ TEST(Plausibility, AReferenceLeavingTheSafetyBoxIsRefusedAtTheTimeAndDofItLeaves
   EXPECT_EQ(notes[0].where, "s.json: /cases/0/trajectory");
   EXPECT_NE(notes[0].message.find("the reference leaves the workspace at t = "), std::string::npos) << notes[0].message;
   EXPECT_NE(notes[0].message.find("(x = -0.1501 m, limit -0.15)"), std::string::npos) << notes[0].message;
+}
+
+TEST(Plausibility, StrokeLimitsBoundTheHomePoseAndTheReferenceAndStopARun) {
+  // Every leg is 1.6001 m at home; ch5_fast heaves 0.15 m and tilts 0.15 rad.
+  json s = loaded();
+  s["platform"]["legs"]["stroke"] = {{"min_length", 1.2}, {"max_length", 1.59}};
+  std::string e = error_of(s);
+  EXPECT_NE(e.find("s.json: /platform/legs/stroke: the home pose is outside the stroke: leg 1 length 1.60007 m above "
+                   "max_length 1.59 m"),
+            std::string::npos)
+      << e;
+  s["platform"]["legs"]["stroke"] = {{"min_length", 1.7}, {"max_length", 1.2}};
+  EXPECT_NE(error_of(s).find("min_length must be below its max_length"), std::string::npos) << error_of(s);
+  // Room at home, not for the whole reference: refused at the time and leg it leaves.
+  s["platform"]["legs"]["stroke"] = {{"min_length", 1.5}, {"max_length", 1.65}};
+  e = error_of(s);
+  EXPECT_NE(e.find("/cases/0/trajectory: case \"loaded_200kg\": the reference takes a leg out of its stroke at t = "),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("above max_length 1.65 m): every run would stop there"), std::string::npos) << e;
+  // The run itself stops there, by the same limit (prepared without the check).
+  const ScenarioSpec spec = load_scenario(s, "s.json");
+  const PreparedScenario p = prepare_scenario(spec, "s.json");
+  ClosedLoopSimulator sim;
+  auto controller = make_controller(
+      ControllerSpec{"computed_torque_pd", {{"kp", 400}, {"kd", 40}}}, p.nominal, {});
+  const SimSummary r = sim.run(p.cases[0].setup(p.nominal), *controller, 1);
+  EXPECT_EQ(r.status, SimStatus::left_safety_box);
+  EXPECT_EQ(r.reason.rfind("a leg left its stroke: leg ", 0), 0u) << r.reason;
+  EXPECT_TRUE(r.reason.find("above max_length 1.65 m") != std::string::npos ||
+              r.reason.find("below min_length 1.5 m") != std::string::npos)
+      << r.reason;
+  EXPECT_LT(r.stop_time, 3.0);
+  // A stroke wide enough for the reference: no error, no note.
+  s["platform"]["legs"]["stroke"] = {{"min_length", 1.3}, {"max_length", 1.9}};
+  EXPECT_TRUE(notes_of(s).empty());
 }
 
 TEST(Plausibility, ThesisPresetsPassWithoutANote) {
