@@ -46,12 +46,16 @@ struct DesignArgs {
   std::vector<double> prefer;
 };
 
-std::string objectives_text(const std::vector<std::string>& labels, const std::vector<double>& f) {
+// "worst rms_error[x,y,z] = 0.000473 m, worst chattering = 7.6e+07 N/s"
+std::string objectives_text(const DesignProblem& problem, const std::vector<double>& f) {
+  const auto labels = problem.objective_labels();
   std::string s;
   char buf[64];
   for (std::size_t i = 0; i < f.size(); ++i) {
     std::snprintf(buf, sizeof buf, "%s%s = %.4g", i ? ", " : "", labels[i].c_str(), f[i]);
     s += buf;
+    const std::string unit = metric_unit(problem.spec().objectives[i]);
+    if (!unit.empty() && unit != "-") s += " " + unit;
   }
   return s;
 }
@@ -83,7 +87,12 @@ void plot_design(const std::filesystem::path& dir, const DesignProblem& problem,
       std::cerr << "sptune: warning: pareto plot: " << error << "\n";
   }
   if (!with_hypervolume) return;  // said above, with the reason
-  const std::string hv = head + "set title 'hypervolume per generation'\nset xlabel 'generation'\nset ylabel 'HV'\n"
+  std::string hv_unit;  // the product of the objectives' units
+  for (const auto& o : problem.spec().objectives) {
+    const std::string u = metric_unit(o);
+    hv_unit += (hv_unit.empty() ? "" : " x ") + (u.empty() ? std::string("1") : u);
+  }
+  const std::string hv = head + "set title 'hypervolume per generation'\nset xlabel 'generation'\nset ylabel 'HV (" + hv_unit + ")'\n"
                                 "plot '" + (dir / "history.csv").string() + "' every ::1 using 1:3 with linespoints pt 7 notitle\n";
   if (!render_svg(hv, dir / "hypervolume.svg", error) && !quiet) std::cerr << "sptune: warning: HV plot: " << error << "\n";
 }
@@ -217,7 +226,7 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
   ClosedLoopSimulator sim;
   const CandidateResult b = problem.evaluate_params(design.params, sim);
   const nlohmann::json base = {{"params", b.params}, {"objectives", b.objectives}, {"violation", b.violation()}};
-  std::cout << "base design (design.params): " << objectives_text(labels, b.objectives)
+  std::cout << "base design (design.params): " << objectives_text(problem, b.objectives)
             << (b.violation() > 0 ? "  [infeasible: a case did not finish or a constraint is violated]" : "") << "\n";
   std::string why_not_seeded;
   if (design.ga.seed_with_base && problem.layout().from_base(&why_not_seeded).empty() && !global.quiet)
@@ -311,10 +320,10 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
   }
   write_file_atomically(dir / "run.json", run.dump(2) + "\n");
   plot_design(dir, problem, r.refined && r.refined->improved, !r.reference_point.empty(), global.quiet);
-  std::cout << "chosen design (" << choice_text(problem, r) << "): " << objectives_text(labels, r.chosen_result.objectives) << "\n";
+  std::cout << "chosen design (" << choice_text(problem, r) << "): " << objectives_text(problem, r.chosen_result.objectives) << "\n";
   if (r.refined)
     std::cout << "after " << design.refine.algorithm << " refinement (" << r.refined->evaluations
-              << " evaluations): " << objectives_text(labels, r.final_result.objectives)
+              << " evaluations): " << objectives_text(problem, r.final_result.objectives)
               << (r.refined->improved ? "" : "  [not kept: " + std::string(kRefinementRule) + "]") << "\n";
   // A fuzzy system is pages of FLL: the console names it, gains.json holds it.
   nlohmann::json shown = r.final_result.params;

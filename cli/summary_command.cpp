@@ -26,7 +26,9 @@ void print_summary(const ScenarioSpec& s) {
     o << "payload   " << p.payload()->mass << " kg\n";
   else
     o << "payload   none\n";
-  o << "home pose [x y z alpha beta gamma] = [" << p.home_pose().transpose() << "]\n\n";
+  if (legs.stroke)
+    o << "stroke    " << legs.stroke->min_length << " m to " << legs.stroke->max_length << " m\n";
+  o << "home pose [x y z alpha beta gamma] = [" << p.home_pose().transpose() << "] (m, rad)\n\n";
   o << "leg   b_i (base frame, m)            p_i (platform frame, m)       q_i at home (m)\n";
   for (int i = 0; i < 6; ++i) {
     o << "  " << i + 1 << "   " << std::setw(8) << p.base_joints()(0, i) << std::setw(8) << p.base_joints()(1, i)
@@ -34,15 +36,15 @@ void print_summary(const ScenarioSpec& s) {
       << std::setw(8) << p.platform_joints()(1, i) << std::setw(8) << p.platform_joints()(2, i) << "      "
       << std::setprecision(6) << k.lengths(i) << std::setprecision(4) << "\n";
   }
-  o << "\nJacobian J = dq/dX at home (rows: legs; columns: x y z alpha beta gamma)\n";
+  o << "\nJacobian J = dq/dX at home (rows: legs; columns: x y z in m/m, alpha beta gamma in m/rad)\n";
   for (int i = 0; i < 6; ++i) {
     o << "  ";
     for (int j = 0; j < 6; ++j) o << std::setw(9) << k.jacobian(i, j);
     o << "\n";
   }
   o << "\ncondition number of J: " << std::setprecision(3) << jacobian_condition(k.jacobian) << "\n";
-  o << "workspace lower: [" << std::setprecision(4) << p.workspace().lower.transpose() << "]\n";
-  o << "workspace upper: [" << p.workspace().upper.transpose() << "]\n";
+  o << "workspace lower: [" << std::setprecision(4) << p.workspace().lower.transpose() << "] (m, rad)\n";
+  o << "workspace upper: [" << p.workspace().upper.transpose() << "] (m, rad)\n";
 }
 
 }  // namespace

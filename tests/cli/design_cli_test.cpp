@@ -232,6 +232,27 @@ TEST(DesignResume, AResumeSaysHowFarItRanOrWhyItRanNothing) {
   const CommandResult longer = design(3, "three", "--resume " + checkpoint);
   ASSERT_EQ(longer.exit_status, 0) << longer.err;
   EXPECT_NE(longer.err.find("resumed at generation 2, ran to 3"), std::string::npos) << longer.err;
+  // The resumed run's history goes on from the checkpoint's: the same
+  // hypervolumes for generations 0-2, then generation 3's, none zero or nan.
+  const auto hv_column = [&](const std::string& out) {
+    std::vector<double> hv;
+    std::istringstream in(read_file(dir / out / "history.csv"));
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line)) {
+      std::istringstream cells(line);
+      std::string c;
+      for (int i = 0; i < 3; ++i) std::getline(cells, c, ',');
+      hv.push_back(std::stod(c));
+    }
+    return hv;
+  };
+  const std::vector<double> before = hv_column("two"), after = hv_column("three");
+  ASSERT_EQ(before.size(), 3u);
+  ASSERT_EQ(after.size(), 4u);
+  for (std::size_t g = 0; g < 3; ++g) EXPECT_EQ(after[g], before[g]) << g;
+  for (double h : after) EXPECT_TRUE(h > 0.0 && std::isfinite(h)) << h;
+  EXPECT_GE(after[3], 0.99 * after[2]);
   const CommandResult shorter = design(1, "one", "--resume " + checkpoint);
   ASSERT_EQ(shorter.exit_status, 0) << shorter.err;
   EXPECT_NE(shorter.err.find("the checkpoint is at generation 2, at or past the 1 generations this design asks for: "
