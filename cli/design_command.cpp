@@ -101,6 +101,8 @@ nlohmann::json chattering_json(const ChatteringCheck& c) {
   nlohmann::json j = {{"force_reversal_rate", c.reversal_rate},
                       {"force_reversal_rate_on", c.reversal_where},
                       {"force_reversal_rate_limit", kChatterReversalRate},
+                      {"force_swing", c.swing},
+                      {"force_swing_limit", kChatterSwing},
                       {"warnings", c.warnings}};
   if (c.margin)
     j["switching_margin"] = {{"on", c.margin_where},

@@ -1,5 +1,7 @@
 #include "optim/chattering_check.hpp"
 
+#include <algorithm>
+
 #include "lib/config/number_text.hpp"
 #include "lib/control/controller_registry.hpp"
 
@@ -26,19 +28,24 @@ ChatteringCheck check_chattering(const DesignProblem& problem, const CandidateRe
       out.margin = m;
       out.margin_where = simulation_name(problem, i);
     }
-    const double rate = result.summaries[i].metrics.effort.force_reversal_rate;
-    if (rate > out.reversal_rate) {
-      out.reversal_rate = rate;
+    const EffortMetrics& e = result.summaries[i].metrics.effort;
+    if (e.force_reversal_rate > out.reversal_rate) {
+      out.reversal_rate = e.force_reversal_rate;
       out.reversal_where = simulation_name(problem, i);
+      out.swing = 0.0;
+      for (std::size_t leg = 0; leg < 6; ++leg)
+        if (e.rms_force_leg[leg] > 0.0)
+          out.swing = std::max(out.swing, e.chattering_leg[leg] * c.options.sample_period / e.rms_force_leg[leg]);
     }
   }
   if (out.margin && !out.margin->stable())
     out.warnings.push_back("the chosen design's sampled switching loop is unstable on " + out.margin_where + ": " +
                            switching_margin_text(*out.margin) + "; it chatters (docs/simulation.md)");
-  if (out.reversal_rate > kChatterReversalRate)
+  if (out.reversal_rate > kChatterReversalRate && out.swing > kChatterSwing)
     out.warnings.push_back("the chosen design chatters: on " + out.reversal_where + " a leg force turns at " +
                            sig(100 * out.reversal_rate, 3) + " % of the samples (more than " +
-                           sig(100 * kChatterReversalRate, 3) + " %); bound it with a max_chattering "
+                           sig(100 * kChatterReversalRate, 3) + " %), changing by " + sig(100 * out.swing, 3) +
+                           " % of its RMS value per sample; bound it with a max_chattering "
                            "constraint or search wider boundary layers (docs/design.md)");
   return out;
 }
