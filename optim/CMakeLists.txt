@@ -53,6 +53,7 @@ install(TARGETS sptune_optim EXPORT sptuneTargets
 add_library(sptune_studies
   studies/study_context.cpp
   studies/study_record.cpp
+  studies/claim_rule.cpp
   studies/study_plot.cpp
   studies/thesis_presets.cpp
   studies/controller_comparison.cpp

@@ -120,22 +120,29 @@ StudyResult run(const StudyContext& ctx) {
   const auto& mfs = fsmc_s.run.metrics;
   const auto& mns = nfsmc_s.run.metrics;
 
-  // Fig. 7.6: "tracking goes on improving from classical SMC to FSMC and then to NFSMC".
-  const bool ordered = mf.max_abs_e_after < ms.max_abs_e_after && mn.max_abs_e_after < mf.max_abs_e_after;
-  const bool nf_beats_smc = mn.max_abs_e_after < ms.max_abs_e_after;
+  // The numbers the claims' declared comparisons read (pendulum: after 1 s, mrad; chattering TV(u)/s).
+  const auto measure = [&](const std::string& key, const PendulumCase& c) {
+    result.measured["max_e_" + key] = c.run.metrics.max_abs_e_after * 1e3;
+    result.measured["rms_e_" + key] = c.run.metrics.rms_e_after * 1e3;
+    result.measured["chattering_" + key] = c.run.metrics.chattering;
+    result.measured["settling_" + key] = c.settle;
+  };
+  measure("smc", smc);
+  measure("fsmc", fsmc);
+  measure("nfsmc", nfsmc);
+  measure("fsmc_steep", fsmc_s);
+  measure("nfsmc_steep", nfsmc_s);
   const auto mrad = [](double v) { return sig(v * 1e3); };
   result.verdicts["tracking_improves"] = {
-      ordered ? "holds" : (nf_beats_smc ? "partly" : "not reproduced"),
+      "",  // decided by the claim's comparisons
       "max |e| / RMS e after 1 s: SMC " + mrad(ms.max_abs_e_after) + " / " + mrad(ms.rms_e_after) + ", FSMC " +
           mrad(mf.max_abs_e_after) + " / " + mrad(mf.rms_e_after) + ", NFSMC " + mrad(mn.max_abs_e_after) + " / " +
           mrad(mn.rms_e_after) + " mrad (steep switching: FSMC " + mrad(mfs.max_abs_e_after) + " / " +
           mrad(mfs.rms_e_after) + ", NFSMC " + mrad(mns.max_abs_e_after) + " / " + mrad(mns.rms_e_after) + " mrad)"};
   // Fig. 7.7: the FSMC chatters at some points, the NFSMC does not.
   const bool preset_chatters = mf.chattering > 10.0 * ms.chattering;
-  const bool steep_chatters = mfs.chattering > 10.0 * ms.chattering;
-  const bool suppressed = steep_chatters && mns.chattering < 0.1 * mfs.chattering;
   result.verdicts["nfsmc_suppresses_chattering"] = {
-      preset_chatters && mn.chattering < 0.1 * mf.chattering ? "holds" : (suppressed ? "partly" : "not reproduced"),
+      "",  // decided by the claim's comparisons
       "chattering index over the last second (TV(u)/s): with the preset switching SMC " + sig(ms.chattering) +
           ", FSMC " + sig(mf.chattering) + ", NFSMC " + sig(mn.chattering) + " (the FSMC " +
           (preset_chatters ? "chatters" : "does not chatter") + "); with the steep switching FSMC " +
@@ -143,13 +150,8 @@ StudyResult run(const StudyContext& ctx) {
           sig(100.0 * (1.0 - mns.chattering / mfs.chattering)) + " % less)"};
   // Fig. 7.8: NFSMC better than SMC, same as FSMC, a slight delay in the error decay.
   const double t_s = smc.settle, t_f = fsmc.settle, t_n = nfsmc.settle;
-  const bool better_than_smc = nf_beats_smc && mn.rms_e_after <= ms.rms_e_after;
-  const bool same_as_fsmc = std::abs(mn.max_abs_e_after - mf.max_abs_e_after) < 0.25 * mf.max_abs_e_after &&
-                            std::abs(mn.rms_e_after - mf.rms_e_after) < 0.25 * mf.rms_e_after;
   result.verdicts["nfsmc_error_like_fsmc_later"] = {
-      better_than_smc && same_as_fsmc && t_n > t_f ? "holds"
-      : (nf_beats_smc || better_than_smc) && same_as_fsmc ? "partly"
-                                                          : "not reproduced",
+      "",  // decided by the claim's comparisons
       "max |e| / RMS e after 1 s: NFSMC " + mrad(mn.max_abs_e_after) + " / " + mrad(mn.rms_e_after) + ", FSMC " +
           mrad(mf.max_abs_e_after) + " / " + mrad(mf.rms_e_after) + ", SMC " + mrad(ms.max_abs_e_after) + " / " +
           mrad(ms.rms_e_after) + " mrad; |e| < 10 mrad from t = " + sig(t_n) + " s (NFSMC), " + sig(t_f) +
@@ -197,9 +199,14 @@ StudyResult run(const StudyContext& ctx) {
   const double ri = rot_mrad(ci), rn = rot_mrad(cn), rf = rot_mrad(cf);
   const double chat_i = ci.metrics.effort.chattering, chat_n = cn.metrics.effort.chattering,
                chat_f = cf.metrics.effort.chattering;
-  const bool smoother = chat_n < 0.5 * chat_f, tracks = en < 2.0 * ef && rn < 2.0 * rf;
+  result.measured["platform_chattering_nfsmc"] = chat_n;
+  result.measured["platform_chattering_fsmc"] = chat_f;
+  result.measured["platform_max_e_mm_nfsmc"] = en;
+  result.measured["platform_max_e_mm_fsmc"] = ef;
+  result.measured["platform_max_rot_mrad_nfsmc"] = rn;
+  result.measured["platform_max_rot_mrad_fsmc"] = rf;
   result.verdicts["platform_network_smooths"] = {
-      smoother && tracks ? "holds" : (smoother ? "partly" : "not reproduced"),
+      "",  // decided by the claim's comparisons
       "ch5_fast, 200 kg + friction + 50 N, Ts = 0.1 ms: max translational error / rotational error / chattering: "
       "NFSMC " + sig(en) + " mm / " + sig(rn) + " mrad / " + sig(chat_n, 2) +
           " N/s; the same with its networks frozen (FSMC) " + sig(ef) + " mm / " + sig(rf) + " mrad / " +
@@ -249,13 +256,21 @@ StudyDefinition ch7_nfsmc_study() {
                   "With the switching of docs/nfsmc.md the three track within a few mrad of each other: (7.31) and "
                   "the fuzzy laws have no equivalent-control term, so each holds s where its own gain balances the "
                   "equivalent control, and the network trained on s' (not on s) does not move that balance: it "
-                  "learns to stop s from changing, wherever s is."},
+                  "learns to stop s from changing, wherever s is.",
+                  {{.what = "NFSMC below SMC in RMS error", .lhs = "rms_e_nfsmc", .relation = Relation::less, .rhs = "rms_e_smc", .factor = 1.0, .main = true},
+                   {.what = "FSMC below SMC in max error", .lhs = "max_e_fsmc", .relation = Relation::less, .rhs = "max_e_smc", .factor = 1.0, .main = false},
+                   {.what = "FSMC below SMC in RMS error", .lhs = "rms_e_fsmc", .relation = Relation::less, .rhs = "rms_e_smc", .factor = 1.0, .main = false},
+                   {.what = "NFSMC below FSMC in max error", .lhs = "max_e_nfsmc", .relation = Relation::less, .rhs = "max_e_fsmc", .factor = 1.0, .main = false},
+                   {.what = "NFSMC below FSMC in RMS error", .lhs = "rms_e_nfsmc", .relation = Relation::less, .rhs = "rms_e_fsmc", .factor = 1.0, .main = false}}},
                  {"nfsmc_suppresses_chattering", "7.6 text, Fig. 7.7",
                   "The FSMC has appreciable chattering at some points; the NFSMC, with the same fuzzy system, "
                   "suppresses it.",
                   "Sampled at 1 ms, the preset fuzzy switching (ZERO spanning the boundary layer) does not chatter, "
                   "so there is nothing to suppress; made ten times steeper it chatters, and the network removes the "
-                  "chatter entirely: trained on s', it damps the changes of s that a chatter is made of."},
+                  "chatter entirely: trained on s', it damps the changes of s that a chatter is made of.",
+                  {{.what = "the NFSMC suppresses the FSMC's chattering: below a tenth of it (steep switching)", .lhs = "chattering_nfsmc_steep", .relation = Relation::less, .rhs = "chattering_fsmc_steep", .factor = 0.1, .main = true},
+                   {.what = "the FSMC has appreciable chattering (preset switching): above ten times the SMC's", .lhs = "chattering_fsmc", .relation = Relation::greater, .rhs = "chattering_smc", .factor = 10.0, .main = false},
+                   {.what = "the NFSMC suppresses it with the preset switching too", .lhs = "chattering_nfsmc", .relation = Relation::less, .rhs = "chattering_fsmc", .factor = 0.1, .main = false}}},
                  {"nfsmc_error_like_fsmc_later", "7.6 text, Fig. 7.8",
                   "The NFSMC tracks better than the classical SMC and like the FSMC, at the cost of a slight delay in "
                   "the error decay.",
@@ -263,14 +278,27 @@ StudyDefinition ch7_nfsmc_study() {
                   "RMS error: inside the boundary layer the SMC's gain K/Ψ = 800 is steeper than the fuzzy "
                   "surface's, so it holds s closer to zero on average. The NFSMC does track like the FSMC, and "
                   "reaches a few ms later: the network trained on s' resists the reaching phase too (its output "
-                  "grows with s − s(0)), which is the delay the thesis reports."},
+                  "grows with s − s(0)), which is the delay the thesis reports.",
+                  {{.what = "NFSMC like FSMC: max error at most 25 % above", .lhs = "max_e_nfsmc", .relation = Relation::less_equal, .rhs = "max_e_fsmc", .factor = 1.25, .main = true},
+                   {.what = "NFSMC like FSMC: max error at most 25 % below", .lhs = "max_e_nfsmc", .relation = Relation::greater_equal, .rhs = "max_e_fsmc", .factor = 0.75, .main = true},
+                   {.what = "NFSMC like FSMC: RMS error at most 25 % above", .lhs = "rms_e_nfsmc", .relation = Relation::less_equal, .rhs = "rms_e_fsmc", .factor = 1.25, .main = false},
+                   {.what = "NFSMC like FSMC: RMS error at most 25 % below", .lhs = "rms_e_nfsmc", .relation = Relation::greater_equal, .rhs = "rms_e_fsmc", .factor = 0.75, .main = false},
+                   {.what = "NFSMC better than SMC in max error", .lhs = "max_e_nfsmc", .relation = Relation::less, .rhs = "max_e_smc", .factor = 1.0, .main = false},
+                   {.what = "NFSMC better than SMC in RMS error", .lhs = "rms_e_nfsmc", .relation = Relation::less, .rhs = "rms_e_smc", .factor = 1.0, .main = false},
+                   {.what = "a slight delay: NFSMC within 10 mrad later than the FSMC", .lhs = "settling_nfsmc", .relation = Relation::greater, .rhs = "settling_fsmc", .factor = 1.0, .main = false}}},
                  {"platform_network_smooths", "conclusion 9 (proposed, not shown in the thesis)",
                   "On the platform the NFSMC's networks remove the chattering of the fuzzy SMC without losing its "
                   "tracking.",
-                  "Not a thesis result: the thesis names the NFSMC on the platform as future work. The networks' "
+                  "Not a thesis result: the thesis names the NFSMC on the platform as future work. The preset's "
+                  "networks reduce the chattering about fivefold but do not remove it (over 1e7 N/s remains), and the "
+                  "rotation error grows by more than 10 %. The networks' "
                   "output scale is a knob per axis: the preset's 3 N*m on the rotations keeps their error at the "
                   "FSMC's, 30 N*m makes it five times larger (docs/nfsmc.md); the robust design "
-                  "(examples/robust_nfsmc.json) tunes all six."}},
+                  "(examples/robust_nfsmc.json) tunes all six.",
+                  {{.what = "the networks remove the chattering: below 1 % of the fuzzy SMC's", .lhs = "platform_chattering_nfsmc", .relation = Relation::less, .rhs = "platform_chattering_fsmc", .factor = 0.01, .main = true},
+                   {.what = "they reduce it at all", .lhs = "platform_chattering_nfsmc", .relation = Relation::less, .rhs = "platform_chattering_fsmc", .factor = 1.0, .main = false},
+                   {.what = "without losing tracking: translation error within 10 % of the fuzzy SMC's", .lhs = "platform_max_e_mm_nfsmc", .relation = Relation::less_equal, .rhs = "platform_max_e_mm_fsmc", .factor = 1.1, .main = false},
+                   {.what = "without losing tracking: rotation error within 10 % of the fuzzy SMC's", .lhs = "platform_max_rot_mrad_nfsmc", .relation = Relation::less_equal, .rhs = "platform_max_rot_mrad_fsmc", .factor = 1.1, .main = false}}}},
       .run = run,
   };
 }

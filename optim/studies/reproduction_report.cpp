@@ -70,6 +70,15 @@ std::string verdict_of(const nlohmann::json& doc, const std::string& id, std::st
   return c->value("verdict", std::string("not measured"));
 }
 
+// The declared comparisons and their outcomes, when the claim has them.
+std::vector<std::string> rule_of(const nlohmann::json& doc, const std::string& id) {
+  std::vector<std::string> lines;
+  const nlohmann::json* c = find_by_id(doc["claims"], id);
+  if (c != nullptr && c->contains("rule"))
+    for (const auto& l : (*c)["rule"]) lines.push_back(l.get<std::string>());
+  return lines;
+}
+
 }  // namespace
 
 std::string reproduction_report(const std::vector<StudyDefinition>& studies, const std::filesystem::path& results) {
@@ -117,6 +126,7 @@ std::string reproduction_report(const std::vector<StudyDefinition>& studies, con
       for (const auto& c : s.claims) {
         std::string evidence;
         const std::string v = verdict_of(r.doc, c.id, &evidence);
+        for (const std::string& line : rule_of(r.doc, c.id)) evidence += (evidence.empty() ? "" : "; ") + std::string("rule — ") + line;
         o << row({c.claim, c.source, "**" + v + "**", evidence, v == "holds" ? "" : c.explanation});
       }
       o << "\n";

@@ -17,6 +17,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "optim/studies/claim_rule.hpp"
+
 namespace sptune {
 
 // A number printed in the thesis, next to which the study puts its own.
@@ -29,12 +31,15 @@ struct ThesisFigure {
   std::string explanation;  // why the two differ (required when they differ by > 2x)
 };
 
-// A qualitative statement of the thesis; the run decides whether it holds.
+// A qualitative statement of the thesis; the run decides whether it holds:
+// by the comparisons declared with it (claim_rule.hpp), or, for a claim
+// without them, by the study's own code.
 struct ThesisClaim {
   std::string id;
   std::string source;
   std::string claim;
   std::string explanation;  // why sptune's verdict is what it is, when it is not "holds"
+  std::vector<ClaimComparison> rules = {};
 };
 
 struct ClaimVerdict {

@@ -41,6 +41,11 @@ nlohmann::json study_record(const StudyDefinition& study, const StudyResult& res
     const auto it = result.verdicts.find(c.id);
     row["verdict"] = it != result.verdicts.end() ? it->second.verdict : "not measured";
     row["evidence"] = it != result.verdicts.end() ? it->second.evidence : "";
+    if (!c.rules.empty()) {  // the declared comparisons decide, whatever the study's code said
+      const RuledVerdict v = decide_claim(c.rules, result.measured);
+      row["verdict"] = v.verdict;
+      row["rule"] = v.outcomes;
+    }
     claims.push_back(row);
   }
   nlohmann::json tables = nlohmann::json::array();

@@ -3,6 +3,7 @@
 // refused before anything runs.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -52,6 +53,30 @@ TEST_F(ReproduceCli, QuickRunOfEveryStudyWritesItsRecordAndTheReport) {
   const std::string report = slurp(dir_ / "REPRODUCTION.md");
   EXPECT_EQ(report.find("Not run yet"), std::string::npos);
   EXPECT_NE(report.find("--quick"), std::string::npos);  // a quick run says so
+}
+
+// The committed records cannot drift from the code: the studies that take a
+// few seconds in full are rerun and their study.json must equal the bytes in
+// results/ (regenerate with `sptune reproduce <study>` and commit when a
+// change is meant).
+TEST_F(ReproduceCli, TheCheapFullStudiesReproduceTheirCommittedRecordsByteForByte) {
+#ifdef SPTUNE_SANITIZED
+  GTEST_SKIP() << "a Release check of the committed records; the sanitizers run every study in the quick run";
+#endif
+  // The records list the plots written, so they are the committed ones only with gnuplot.
+  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot is not installed";
+  const char* cheap[] = {"ch5-step", "ch5-controllers", "ch5-hybrid", "ch6-tables", "ch6-joint-vs-task", "ch7-nfsmc"};
+  std::string names;
+  for (const char* s : cheap) names += std::string(" ") + s;
+  const auto r = run_sptune("-q reproduce" + names + " --threads 2 --out " + dir_.string());
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  for (const char* s : cheap) {
+    const std::string fresh = slurp(dir_ / s / "study.json");
+    const std::string committed = slurp(std::filesystem::path(SPTUNE_SOURCE_DIR) / "results" / s / "study.json");
+    ASSERT_FALSE(fresh.empty()) << s;
+    EXPECT_TRUE(fresh == committed) << s << ": results/" << s << "/study.json differs from a fresh run; "
+                                     << "regenerate it with `sptune reproduce " << s << "`";
+  }
 }
 
 // Same seed => byte-identical study.json over two runs with 1 and 2 threads; a simulation study and two GA
