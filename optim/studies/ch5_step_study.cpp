@@ -167,8 +167,9 @@ StudyResult run(const StudyContext& ctx) {
       "Λ = 300, chattering of the last 0.1 s / first 0.1 s: no load " + sig(late_ratio[0][2], 2) + ", 200 kg " +
           sig(late_ratio[1][2], 2) + " (sustained when > 0.1)"};
   const auto& s200 = out[0].summary.metrics.step;
-  const bool fast = s200 && s200->rise_time && *s200->rise_time < 0.05 && s200->overshoot_percent < 1.0;
-  result.verdicts["rise_time"] = {fast ? "holds" : "not reproduced",
+  if (s200 && s200->rise_time) result.measured["rise_time.no_load.lambda200"] = *s200->rise_time;
+  result.measured["chatter_late_over_early.no_load.lambda200"] = late_ratio[0][0];
+  result.verdicts["rise_time"] = {"",  // decided by the claim's comparisons
                                   s200 && s200->rise_time ? "Λ = 200, no load: rise time " +
                                                                 sig(*s200->rise_time * 1e3) + " ms, overshoot " +
                                                                 sig(s200->overshoot_percent) + " %"
@@ -218,7 +219,17 @@ StudyDefinition ch5_step_study() {
                   "the discrete stability limit with and without the load (docs/simulation.md), so the chatter is "
                   "sustained in both cases; a larger s_scale would change that."},
                  {"rise_time", "Fig. 5.5 caption and text",
-                  "Λ = 200 gives a rise time below 50 ms with no overshoot.", ""}},
+                  "Λ = 200 gives a rise time below 50 ms with no overshoot.",
+                  "It rises fast without overshoot, but the unloaded loop chatters on (the sampled switching loop is "
+                  "unstable about s = 0, see above) and holds short of the step: not the clean response of Fig. 5.5.",
+                  {{.what = "rise time below 50 ms (Λ = 200, no load)", .lhs = "rise_time.no_load.lambda200",
+                    .relation = Relation::less, .factor = 0.05, .main = true},
+                   {.what = "no overshoot: below 1 %", .lhs = "overshoot.no_load.lambda200", .relation = Relation::less,
+                    .factor = 1.0},
+                   {.what = "it reaches the step: steady-state error below 1 % of it", .lhs = "ess.no_load.lambda200",
+                    .relation = Relation::less, .factor = 0.01},
+                   {.what = "the chattering dies out: last 0.1 s below a tenth of the first",
+                    .lhs = "chatter_late_over_early.no_load.lambda200", .relation = Relation::less, .factor = 0.1}}}},
       .run = run,
   };
 }

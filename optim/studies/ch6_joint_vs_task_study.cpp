@@ -2,6 +2,7 @@
 // the task-space ISMC of 6.5.2 under the same conditions, with ideal sensing
 // and with leg-length sensors (forward kinematics in the task-space loop).
 #include <algorithm>
+#include <limits>
 
 #include "optim/studies/controller_comparison.hpp"
 #include "optim/studies/figure_format.hpp"
@@ -26,13 +27,14 @@ StudyResult run(const StudyContext& ctx) {
 
   std::string ev_track, ev_force;
   int task_better = 0, joint_smaller = 0;
-  double worst_um = 0.0;
+  double worst_um = 0.0, smallest_um = std::numeric_limits<double>::infinity();
   for (const char* k : kCases) {
     const SimSummary& j = c.run("jismc", k).summary;
     const SimSummary& t = c.run("tismc", k).summary;
     const double ej = max_translation_error_mm(j), et = max_translation_error_mm(t);
     task_better += et < ej ? 1 : 0;
     worst_um = std::max({worst_um, ej * 1e3, et * 1e3});
+    smallest_um = std::min({smallest_um, ej * 1e3, et * 1e3});
     ev_track += std::string(ev_track.empty() ? "" : "; ") + k + ": task " + sig(et) + " mm, joint " + sig(ej) + " mm";
     const auto& fj = j.metrics.effort;
     const auto& ft = t.metrics.effort;
@@ -46,9 +48,11 @@ StudyResult run(const StudyContext& ctx) {
                                            std::to_string(task_better) + " of 4 cases. " + ev_track};
   result.verdicts["joint_forces_smaller"] = {verdict(joint_smaller, 4),
                                              std::to_string(joint_smaller) + " of 4 cases. " + ev_force};
-  result.verdicts["micro_errors"] = {worst_um < 100 ? "holds" : "not reproduced",
-                                     "largest translational error of both controllers, all four cases: " +
-                                         sig(worst_um) + " µm"};
+  result.measured["largest_translation_error_um"] = worst_um;
+  result.measured["smallest_translation_error_um"] = smallest_um;
+  result.verdicts["micro_errors"] = {"",  // decided by the claim's comparisons
+                                     "translational error of both controllers, all four cases: largest " +
+                                         sig(worst_um) + " µm, smallest " + sig(smallest_um) + " µm"};
   result.tables.push_back(max_error_table(c, "Max tracking error after 0.2 s, both ISMCs, ideal and leg sensing"));
   result.details["runs"] = comparison_details(c);
 
@@ -91,8 +95,13 @@ StudyDefinition ch6_joint_vs_task_study() {
                   "The peak forces of both are set by the same feed-forward of the fast trajectory; what differs is "
                   "the chattering of the switching term."},
                  {"micro_errors", "6.6 text", "The tracking errors are of the order of micrometres.",
-                  "With leg sensors, quantisation and filtered differentiation raise the errors above the ideal-"
-                  "sensing values."}},
+                  "With ideal sensing and no load the task ISMC's error at the samples is far below a micrometre "
+                  "(the sampled loop sits on its surface); with leg sensors, quantisation and filtered "
+                  "differentiation raise the errors to micrometres.",
+                  {{.what = "micrometres, not more: the largest error below 100 µm", .lhs = "largest_translation_error_um",
+                    .relation = Relation::less, .factor = 100.0, .main = true},
+                   {.what = "micrometres, not less: the smallest error above 0.1 µm", .lhs = "smallest_translation_error_um",
+                    .relation = Relation::greater, .factor = 0.1}}}},
       .run = run,
   };
 }

@@ -50,15 +50,16 @@ StudyResult run(const StudyContext& ctx) {
   const auto ex = [&](const char* label, const char* case_name) {
     return c.run(label, case_name).summary.metrics.thesis_error[0];
   };
+  // The numbers the claims' declared comparisons read.
   const double gain_pid = ex("pid", "no_load") / ex("jismc", "no_load");
-  result.verdicts["ismc_15x_pid"] = {gain_pid > 15 ? "holds" : "not reproduced",
-                                     "x error PID / joint ISMC, no load = " + sig(gain_pid)};
   const double pid_growth = ex("pid", "loaded_200kg") / ex("pid", "no_load");
   const double ismc_growth = ex("jismc", "loaded_200kg") / ex("jismc", "no_load");
-  const bool pid_ok = pid_growth > 4.5 && pid_growth < 18, ismc_ok = ismc_growth < 2.5;
-  result.verdicts["load_growth"] = {pid_ok && ismc_ok ? "holds" : (pid_ok || ismc_ok ? "partly" : "not reproduced"),
-                                    "x error loaded / no load: PID " + sig(pid_growth) + "x (thesis 9x), joint ISMC " +
-                                        sig(ismc_growth) + "x (thesis 1.24x)"};
+  result.measured["x_error_pid_over_ismc_no_load"] = gain_pid;
+  result.measured["x_error_growth_pid"] = pid_growth;
+  result.measured["x_error_growth_ismc"] = ismc_growth;
+  result.verdicts["ismc_15x_pid"] = {"", "x error PID / joint ISMC, no load = " + sig(gain_pid)};
+  result.verdicts["load_growth"] = {"", "x error loaded / no load: PID " + sig(pid_growth) + "x (thesis 9x), joint ISMC " +
+                                            sig(ismc_growth) + "x (thesis 1.24x)"};
   result.tables.push_back(max_error_table(c, "Max tracking error after 0.2 s, every preset, both cases"));
   result.details["runs"] = comparison_details(c);
   return result;
@@ -69,7 +70,7 @@ StudyResult run(const StudyContext& ctx) {
 StudyDefinition ch6_tables_study() {
   return {
       .name = "ch6-tables",
-      .section = "6.4 (joint-space ISMC), Tables 6.1 and 6.2",
+      .section = "6.5.1.2 (joint-space ISMC), Tables 6.1 and 6.2",
       .title = "Percent tracking errors of PID and the joint-space ISMC, no load and full load",
       .conditions =
           "Scenario `scenarios/thesis/ch6_tables.json`: trajectory `ch5_fast` ((5.16) as in 5.3.3), 5 s, Ts = 0.1 ms, "
@@ -80,13 +81,22 @@ StudyDefinition ch6_tables_study() {
           "give them; joint ISMC `joint_ismc` (Gs1 500) and `joint_ismc_loaded` (Gs1 1000). Pitch is not compared: "
           "ch5_fast has β ≡ 0.",
       .figures = percent_error_figures(kThesis),
-      .claims = {{"ismc_15x_pid", "6.4 text",
+      .claims = {{"ismc_15x_pid", "6.5.1.2 text",
                   "No-load tracking error improves by more than 15 times with the ISMC compared with PID.",
-                  "The ISMC is far better than 15x here for the reason given for its errors above."},
-                 {"load_growth", "6.4 text",
+                  "The ISMC is far better than 15x here for the reason given for its errors above.",
+                  {{.what = "x error of PID over the joint ISMC's, no load, above 15", .lhs = "x_error_pid_over_ismc_no_load",
+                    .relation = Relation::greater, .factor = 15.0, .main = true}}},
+                 {"load_growth", "6.5.1.2 text",
                   "With full load and friction the PID error grows about 9 times and the ISMC error only 1.24 times.",
-                  "The direction holds, but sptune's no-load ISMC error is tiny (ideal sensing, no friction), so the "
-                  "ratio of two very small errors is not comparable with the thesis' 1.24."}},
+                  "sptune's no-load ISMC error is tiny (ideal sensing, no friction), so under load it grows by "
+                  "thousands of times, not 1.24: the ISMC's robustness to the load that the claim is about is not "
+                  "reproduced, while the PID's growth is.",
+                  {{.what = "the ISMC error grows only slightly: at most 2.5x (thesis 1.24x)", .lhs = "x_error_growth_ismc",
+                    .relation = Relation::less_equal, .factor = 2.5, .main = true},
+                   {.what = "the PID error grows about 9x: at least 4.5x", .lhs = "x_error_growth_pid",
+                    .relation = Relation::greater_equal, .factor = 4.5},
+                   {.what = "the PID error grows about 9x: at most 18x", .lhs = "x_error_growth_pid",
+                    .relation = Relation::less_equal, .factor = 18.0}}}},
       .run = run,
   };
 }
