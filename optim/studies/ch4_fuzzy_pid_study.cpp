@@ -81,7 +81,11 @@ StudyResult run(const StudyContext& ctx) {
           sig(100.0 * (1.0 - jf / jp)) + " % less), task " + sig(tp) + " → " + sig(tf) + " µm (" +
           sig(100.0 * (1.0 - tf / tp)) + " % less)";
   }
-  result.verdicts["fuzzy_better"] = {better == total ? "holds" : (better > 0 ? "partly" : "not reproduced"),
+  result.measured["joint.pid.loaded"] = joint["pid.loaded_200kg"];
+  result.measured["joint.fuzzy.loaded"] = joint["fuzzy_pid.loaded_200kg"];
+  result.measured["task.pid.loaded"] = task["pid.loaded_200kg"];
+  result.measured["task.fuzzy.loaded"] = task["fuzzy_pid.loaded_200kg"];
+  result.verdicts["fuzzy_better"] = {"",  // decided by the claim's comparisons
                                      std::to_string(better) + " of " + std::to_string(total) +
                                          " errors smaller with the fuzzy-tuned PID. " + ev};
   // "a control signal similar to the simple PID's in smoothness and magnitude".
@@ -162,7 +166,21 @@ StudyDefinition ch4_fuzzy_pid_study() {
       .claims = {{"fuzzy_better", "4.3 text",
                   "The fuzzy-tuned PID tracks better than the PID with its nominal gains (joint error 10 → 5 µm, "
                   "task error ±150 → ±40 µm).",
-                  ""},
+                  "The fuzzy-tuned PID is better on every error, but by about a third, not by the half and the "
+                  "three quarters the thesis reports. The tuner's input and output scales are sptune's own "
+                  "(docs/fuzzy.md), the thesis does not give them: the size of the improvement depends on them.",
+                  {{.what = "smaller joint error with no load", .lhs = "joint.fuzzy", .relation = Relation::less,
+                    .rhs = "joint.pid", .main = true},
+                   {.what = "smaller task error with no load", .lhs = "task.fuzzy", .relation = Relation::less,
+                    .rhs = "task.pid", .main = true},
+                   {.what = "smaller joint error with 200 kg", .lhs = "joint.fuzzy.loaded", .relation = Relation::less,
+                    .rhs = "joint.pid.loaded"},
+                   {.what = "smaller task error with 200 kg", .lhs = "task.fuzzy.loaded", .relation = Relation::less,
+                    .rhs = "task.pid.loaded"},
+                   {.what = "about half the joint error (thesis 10 -> 5 µm): at most 0.6 of the PID's",
+                    .lhs = "joint.fuzzy", .relation = Relation::less_equal, .rhs = "joint.pid", .factor = 0.6},
+                   {.what = "about a quarter of the task error (thesis 150 -> 40 µm): at most 0.35 of the PID's",
+                    .lhs = "task.fuzzy", .relation = Relation::less_equal, .rhs = "task.pid", .factor = 0.35}}},
                  {"similar_forces", "4.3 text",
                   "The fuzzy-tuned PID's control signal is similar to the PID's in smoothness and magnitude.", ""},
                  {"ga_tuning", "Report B ('tuned manually'); issue of sptune",

@@ -118,11 +118,21 @@ StudyResult run(const StudyContext& ctx) {
   const double horizon = c.run("new_smc", "loaded_200kg").summary.stop_time;
   const double s_early = rms_between(es, 0.2, 1.0), s_late = rms_between(es, horizon - 1.0, horizon);
   const double n_early = rms_between(en, 0.2, 1.0), n_late = rms_between(en, horizon - 1.0, horizon);
-  const bool smaller = n_early < s_early && n_late < s_late, to_zero = n_late < 0.1 * n_early;
+  // The claim (5.45) is made without friction: the no-load case has none.
+  const auto ef = sync_errors(*c.run("new_smc", "no_load").trace, scenario.nominal);
+  const double f_horizon = c.run("new_smc", "no_load").summary.stop_time;
+  const double f_early = rms_between(ef, 0.2, 1.0), f_late = rms_between(ef, f_horizon - 1.0, f_horizon);
+  result.measured["sync_rms_um.new.no_friction.early"] = f_early * 1e6;
+  result.measured["sync_rms_um.new.no_friction.late"] = f_late * 1e6;
+  result.measured["sync_rms_um.new.loaded.early"] = n_early * 1e6;
+  result.measured["sync_rms_um.new.loaded.late"] = n_late * 1e6;
+  result.measured["sync_rms_um.simple.loaded.early"] = s_early * 1e6;
+  result.measured["sync_rms_um.simple.loaded.late"] = s_late * 1e6;
   result.verdicts["sync_to_zero"] = {
-      smaller && to_zero ? "holds" : (smaller ? "partly" : "not reproduced"),
-      "RMS synchronisation error, 200 kg: simple SMC " + sig(s_early * 1e6) + " µm (0.2-1 s) → " +
-          sig(s_late * 1e6) + " µm (last second); new SMC " + sig(n_early * 1e6) + " → " + sig(n_late * 1e6) + " µm"};
+      "",  // decided by the claim's comparisons
+      "RMS synchronisation error, no load and no friction: new SMC " + sig(f_early * 1e6) + " µm (0.2-1 s) → " +
+          sig(f_late * 1e6) + " µm (last second); 200 kg with friction: simple SMC " + sig(s_early * 1e6) + " → " +
+          sig(s_late * 1e6) + " µm, new SMC " + sig(n_early * 1e6) + " → " + sig(n_late * 1e6) + " µm"};
   result.details["sync_error_rms"] = {{"simple", {s_early, s_late}}, {"new", {n_early, n_late}}};
   result.tables.push_back(max_error_table(c, "Max tracking error after 0.2 s, the three controllers"));
   result.details["runs"] = comparison_details(c);
@@ -169,9 +179,22 @@ StudyDefinition ch5_hybrid_study() {
                   "True with 200 kg; with no load both errors are micrometres and the simple SMC's is the smaller."},
                  {"sync_to_zero", "5.3.1 text, (5.43)",
                   "The new sliding surface drives the synchronisation error to zero.",
-                  "The synchronisation error is smaller than with the simple SMC but does not go to zero: friction, "
-                  "the disturbance and the payload the feed-forward misses keep acting on the legs ((5.45) shows "
-                  "the friction term), and with c = 1, μ = 1 the surface is mostly a steeper Λ1 (docs/simulation.md)."}},
+                  "The claim is made without friction ((5.45) shows the friction term that would otherwise remain), "
+                  "so it is judged on the no-load case, which has none; with friction and 200 kg the new surface is "
+                  "only required to beat the simple SMC. With c = 1, μ = 1 the surface is mostly a steeper Λ1 "
+                  "(docs/simulation.md).",
+                  {{.what = "without friction the new SMC's synchronisation error is driven to zero: below 0.1 µm "
+                            "RMS in the last second",
+                    .lhs = "sync_rms_um.new.no_friction.late", .relation = Relation::less, .factor = 0.1, .main = true},
+                   {.what = "without friction it falls: the last second's RMS below that of 0.2-1 s",
+                    .lhs = "sync_rms_um.new.no_friction.late", .relation = Relation::less,
+                    .rhs = "sync_rms_um.new.no_friction.early"},
+                   {.what = "with friction and 200 kg, smaller than the simple SMC's early on",
+                    .lhs = "sync_rms_um.new.loaded.early", .relation = Relation::less,
+                    .rhs = "sync_rms_um.simple.loaded.early"},
+                   {.what = "with friction and 200 kg, smaller than the simple SMC's in the last second",
+                    .lhs = "sync_rms_um.new.loaded.late", .relation = Relation::less,
+                    .rhs = "sync_rms_um.simple.loaded.late"}}}},
       .run = run,
   };
 }

@@ -99,8 +99,19 @@ StudyResult run(const StudyContext& ctx) {
   const auto limited = runs.find("u-max-5");
   const int sptune_limit_wins =
       limited == runs.end() ? 0 : beats(limited->second.design("sptune_ga"), limited->second.design("lmi"));
+  // The claim is about the thesis' GA design: its four comparisons decide;
+  // sptune's own GA design is reported beside them, not judged with them.
+  const ComparedDesign& published = base.design("thesis_ga");
+  result.measured["ise_thesis_ga"] = published.metrics.ise;
+  result.measured["ise_lmi"] = lmi.metrics.ise;
+  result.measured["tv_u_thesis_ga"] = published.metrics.tv_u;
+  result.measured["tv_u_lmi"] = lmi.metrics.tv_u;
+  result.measured["u_m_thesis_ga"] = published.u_m;
+  result.measured["u_m_lmi"] = lmi.u_m;
+  result.measured["decay_thesis_ga"] = published.decay.alpha;
+  result.measured["decay_lmi"] = lmi.decay.alpha;
   result.verdicts["ga_beats_lmi"] = {
-      thesis_wins == 4 ? "holds" : (sptune_limit_wins == 4 ? "partly" : "not reproduced"),
+      "",  // decided by the claim's comparisons
       "the thesis' published GA design beats the LMI design on " + std::to_string(thesis_wins) +
           " of 4 metrics (ISE, TV(u), u_m, α*); sptune's GA design with |u| ≤ 5 " +
           (limited == runs.end() ? std::string("found no feasible design")
@@ -150,8 +161,16 @@ StudyDefinition ch6_siso_study() {
                    "6.3.5 text", std::sqrt(1.12 * 1.12 + 0.188 * 0.188 + 0.577 * 0.577), "", why_rerun}},
       .claims = {{"ga_beats_lmi", "6.3.5 and 6.7",
                   "The GA design gives better results than the LMI design.",
-                  "The published design loses to the LMI design; a GA design wins only with a well-posed formulation "
-                  "(sptune's, with an actuator limit)."},
+                  "The published GA design loses to the LMI design on every metric. A GA design can win, but only "
+                  "with a well-posed formulation: sptune's, with an actuator limit (its score is in the evidence; "
+                  "it is not the thesis' design).",
+                  {{.what = "lower ISE than the LMI design", .lhs = "ise_thesis_ga", .relation = Relation::less,
+                    .rhs = "ise_lmi"},
+                   {.what = "lower control variation TV(u)", .lhs = "tv_u_thesis_ga", .relation = Relation::less,
+                    .rhs = "tv_u_lmi"},
+                   {.what = "lower peak control u_m", .lhs = "u_m_thesis_ga", .relation = Relation::less, .rhs = "u_m_lmi"},
+                   {.what = "higher certified decay rate α*", .lhs = "decay_thesis_ga", .relation = Relation::greater,
+                    .rhs = "decay_lmi"}}},
                  {"chatter_free", "6.3.5, Fig. 6.7", "The control signal is smooth and chatter free.",
                   "Sampled at 1 ms, the sign law switches u by ±K1 at almost every sample; the thesis' figure needs a "
                   "continuous-time simulation or a boundary layer the text does not mention."},
