@@ -41,9 +41,23 @@ TEST_F(ReproduceCli, ListsEveryStudyWithItsThesisSection) {
 }
 
 TEST_F(ReproduceCli, QuickRunOfEveryStudyWritesItsRecordAndTheReport) {
-  const auto r = run_sptune("-q reproduce --quick --threads 2 --out " + dir_.string());
+#ifdef SPTUNE_SANITIZED
+  // ch4-fuzzy-pid samples at 10 µs: its quick run takes a minute under
+  // ASan (1.4 s in Release) and would push the sanitizer suite past its 10
+  // minutes. It is left out here under the sanitizers only; the fuzzy PID
+  // runs under them in ExampleDesigns (the ch4 design) and the fuzzy
+  // controller tests, and the Release suite runs this study here.
+  const std::string skipped = "ch4-fuzzy-pid";
+#else
+  const std::string skipped;
+#endif
+  std::string studies;
+  for (const char* s : kStudies)
+    if (s != skipped) studies += std::string(" ") + s;
+  const auto r = run_sptune("-q reproduce" + studies + " --quick --threads 2 --out " + dir_.string());
   ASSERT_EQ(r.exit_status, 0) << r.err;
   for (const char* s : kStudies) {
+    if (s == skipped) continue;
     const auto record = dir_ / s / "study.json";
     ASSERT_TRUE(std::filesystem::exists(record)) << s;
     const auto doc = nlohmann::json::parse(slurp(record));
@@ -51,7 +65,7 @@ TEST_F(ReproduceCli, QuickRunOfEveryStudyWritesItsRecordAndTheReport) {
     for (const auto& f : doc["files"]) EXPECT_TRUE(std::filesystem::exists(dir_ / s / f.get<std::string>())) << f;
   }
   const std::string report = slurp(dir_ / "REPRODUCTION.md");
-  EXPECT_EQ(report.find("Not run yet"), std::string::npos);
+  if (skipped.empty()) EXPECT_EQ(report.find("Not run yet"), std::string::npos);
   EXPECT_NE(report.find("--quick"), std::string::npos);  // a quick run says so
 }
 

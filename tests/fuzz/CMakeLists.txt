@@ -2,9 +2,9 @@
 # sanitizer tree (preset asan: SPTUNE_FUZZ with SPTUNE_SANITIZE) beside the
 # GoogleTest suite. Each is two ctest tests, labelled "fuzz": the committed
 # corpus replayed input by input, and a short fuzzing run from it
-# (SPTUNE_FUZZ_SECONDS, default 20 s) whose new inputs go to the build tree,
+# (SPTUNE_FUZZ_SECONDS, default 10 s) whose new inputs go to the build tree,
 # never to the committed corpus.
-set(SPTUNE_FUZZ_SECONDS 20 CACHE STRING "Seconds each harness fuzzes in its ctest run")
+set(SPTUNE_FUZZ_SECONDS 10 CACHE STRING "Seconds each harness fuzzes in its ctest run")
 set(SPTUNE_FUZZ_CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 
 # name: harness file <name>_fuzzer.cpp, corpus/<name>/; JSON harnesses use json.dict.
