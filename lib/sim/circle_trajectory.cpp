@@ -5,6 +5,7 @@
 
 #include "lib/config/json_loader.hpp"
 #include "lib/sim/quintic_blend.hpp"
+#include "lib/sim/spiral_point.hpp"
 
 namespace sptune {
 
@@ -27,10 +28,7 @@ Reference CircleTrajectory::at(double t) const {
   ref.pose = home_;
   if (t <= 0.0) return ref;
   const CurvePoint r = p_.radius * quintic_blend(t, 0.0, p_.ramp_duration);
-  const double w = 2.0 * std::numbers::pi * p_.frequency;
-  const double s = std::sin(w * t), c = std::cos(w * t);
-  const CurvePoint a = r * CurvePoint{s, w * c, -w * w * s};
-  const CurvePoint b = r * CurvePoint{c, -w * s, -w * w * c};
+  const auto [a, b] = spiral_point(r, 2.0 * std::numbers::pi * p_.frequency, t);
   ref.pose(a_) += a.v;
   ref.rate(a_) = a.d1;
   ref.acc(a_) = a.d2;

@@ -4,6 +4,7 @@
 
 #include "lib/config/json_loader.hpp"
 #include "lib/sim/quintic_blend.hpp"
+#include "lib/sim/spiral_point.hpp"
 
 namespace sptune {
 
@@ -30,10 +31,7 @@ Reference HelixTrajectory::at(double t) const {
   const double tc = t - p_.heave_duration;
   if (tc <= 0.0) return ref;  // the radius and its derivatives are zero before the circle starts
   const CurvePoint r = p_.radius * quintic_blend(tc, 0.0, p_.ramp_duration);
-  const double w = p_.omega;
-  const double s = std::sin(w * tc), c = std::cos(w * tc);
-  const CurvePoint x = r * CurvePoint{s, w * c, -w * w * s};
-  const CurvePoint y = r * CurvePoint{c, -w * s, -w * w * c};
+  const auto [x, y] = spiral_point(r, p_.omega, tc);
   ref.pose(kX) += x.v;
   ref.rate(kX) = x.d1;
   ref.acc(kX) = x.d2;
