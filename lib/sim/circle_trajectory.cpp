@@ -29,12 +29,8 @@ Reference CircleTrajectory::at(double t) const {
   if (t <= 0.0) return ref;
   const CurvePoint r = p_.radius * quintic_blend(t, 0.0, p_.ramp_duration);
   const auto [a, b] = spiral_point(r, 2.0 * std::numbers::pi * p_.frequency, t);
-  ref.pose(a_) += a.v;
-  ref.rate(a_) = a.d1;
-  ref.acc(a_) = a.d2;
-  ref.pose(b_) += b.v;
-  ref.rate(b_) = b.d1;
-  ref.acc(b_) = b.d2;
+  add_motion(ref, a_, a);
+  add_motion(ref, b_, b);
   return ref;
 }
 

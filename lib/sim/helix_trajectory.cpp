@@ -24,20 +24,14 @@ Reference HelixTrajectory::at(double t) const {
   Reference ref;
   ref.pose = home_;
   const CurvePoint heave = p_.heave_height * quintic_blend(t, 0.0, p_.heave_duration);
-  ref.pose(kZ) += heave.v;
-  ref.rate(kZ) = heave.d1;
-  ref.acc(kZ) = heave.d2;
+  add_motion(ref, kZ, heave);
 
   const double tc = t - p_.heave_duration;
   if (tc <= 0.0) return ref;  // the radius and its derivatives are zero before the circle starts
   const CurvePoint r = p_.radius * quintic_blend(tc, 0.0, p_.ramp_duration);
   const auto [x, y] = spiral_point(r, p_.omega, tc);
-  ref.pose(kX) += x.v;
-  ref.rate(kX) = x.d1;
-  ref.acc(kX) = x.d2;
-  ref.pose(kY) += y.v;
-  ref.rate(kY) = y.d1;
-  ref.acc(kY) = y.d2;
+  add_motion(ref, kX, x);
+  add_motion(ref, kY, y);
   return ref;
 }
 
