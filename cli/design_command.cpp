@@ -107,8 +107,7 @@ nlohmann::json chattering_json(const ChatteringCheck& c) {
   if (c.margin)
     j["switching_margin"] = {{"on", c.margin_where},
                              {"space", c.margin->leg_space ? "leg" : "task"},
-                             {"axis", c.margin->leg_space ? "leg " + std::to_string(c.margin->axis + 1)
-                                                          : std::string(kDofNames[c.margin->axis])},
+                             {"axis", switching_axis_name(*c.margin)},
                              {"loop_gain", c.margin->loop_gain},
                              {"limit", c.margin->limit},
                              {"stable", c.margin->stable()}};
@@ -282,7 +281,7 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
     plot_trace(dir / ("trace-" + name + ".csv"), dir, name, global.quiet);
   }
   run["final_objectives_resimulated"] = final_again.objectives;
-  const ChatteringCheck chatter = check_chattering(problem, final_again);
+  const ChatteringCheck chatter = check_chattering(problem, r.final_x, final_again);
   run["chattering_check"] = chattering_json(chatter);
   // The evidence that the fixed step was accurate enough for these designs.
   if (interrupted) {
@@ -321,7 +320,7 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
     }
   }
   write_file_atomically(dir / "run.json", run.dump(2) + "\n");
-  plot_design(dir, problem, r.refined && r.refined->improved, !r.reference_point.empty(), global.quiet);
+  plot_design(dir, problem, r.refinement_kept(), !r.reference_point.empty(), global.quiet);
   std::cout << "chosen design (" << choice_text(problem, r) << "): " << objectives_text(problem, r.chosen_result.objectives) << "\n";
   if (r.refined)
     std::cout << "after " << design.refine.algorithm << " refinement (" << r.refined->evaluations

@@ -3,7 +3,6 @@
 #include <algorithm>
 
 #include "lib/config/number_text.hpp"
-#include "lib/control/controller_registry.hpp"
 
 namespace sptune {
 namespace {
@@ -17,10 +16,9 @@ std::string simulation_name(const DesignProblem& problem, std::size_t i) {
 
 }  // namespace
 
-ChatteringCheck check_chattering(const DesignProblem& problem, const CandidateResult& result) {
+ChatteringCheck check_chattering(const DesignProblem& problem, std::span<const double> x, const CandidateResult& result) {
   ChatteringCheck out;
-  const auto params = load_controller_parameters(ControllerSpec{problem.spec().controller, result.params},
-                                                 JsonPath{"", "/design/params"});
+  const auto params = problem.typed_at(x);
   for (std::size_t i = 0; i < result.summaries.size(); ++i) {
     const PreparedCase& c = problem.simulated_case(i);
     const auto m = switching_margin(*params, c.plant, c.options.sample_period, c.options.computation_delay);

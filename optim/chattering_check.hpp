@@ -8,6 +8,7 @@
 // rank such a design best -- the RMS error at the samples looks perfect
 // while the forces swing by kilonewtons every sample (docs/design.md).
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -31,7 +32,7 @@ struct ChatteringCheck {
   std::vector<std::string> warnings;
 };
 
-// `result` is the design's evaluation (its summaries, its params).
-ChatteringCheck check_chattering(const DesignProblem& problem, const CandidateResult& result);
+// `result` is the evaluation of the design x (its summaries).
+ChatteringCheck check_chattering(const DesignProblem& problem, std::span<const double> x, const CandidateResult& result);
 
 }  // namespace sptune

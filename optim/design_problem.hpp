@@ -83,6 +83,8 @@ class DesignProblem final : public ga::Problem {
   // design sample (sample-major), with the case and seed each runs with.
   std::size_t simulation_count() const;
   const PreparedCase& simulated_case(std::size_t i) const;
+  // The typed parameters of the candidate x (the base with x's genes written).
+  std::unique_ptr<ControllerParameters> typed_at(std::span<const double> x) const;
   std::uint64_t simulation_seed(std::size_t i) const { return case_seed_of(i % cases_.size()); }
 
  private:
@@ -95,8 +97,6 @@ class DesignProblem final : public ga::Problem {
   // For each constraint, the design cases it acts on; throws InputError
   // (naming `source`) for a step limit on a case without step analysis.
   std::vector<std::vector<bool>> constraint_cases(const std::string& source) const;
-  // The typed parameters of the candidate x.
-  std::unique_ptr<ControllerParameters> typed_at(std::span<const double> x) const;
 
   DesignSpec spec_;
   const PreparedScenario& scenario_;

@@ -34,19 +34,13 @@ std::string fnv1a_hex(std::string_view text) {
   return buf;
 }
 
-namespace {
-
-bool refinement_kept(const DesignResult& r) { return r.refined && r.refined->improved; }
-
-}  // namespace
-
 void write_pareto_csv(const std::filesystem::path& path, const DesignProblem& problem, const DesignResult& r) {
   std::vector<std::string> header = problem.layout().gene_names();
   for (const auto& o : problem.objective_labels()) header.push_back(o);  // e.g. "worst rms_error[x,y,z]"
   header.insert(header.end(), {"violation", "chosen", "role"});
   std::string s = csv_line(header);
   const auto& pop = r.ga.population;
-  const bool refined = refinement_kept(r);
+  const bool refined = r.refinement_kept();
   // `chosen` marks the design gains.json holds: the GA's choice, or the row
   // after the front that its refinement found.
   for (std::size_t i : r.front) {
@@ -71,7 +65,7 @@ void write_pareto_csv(const std::filesystem::path& path, const DesignProblem& pr
 nlohmann::json pareto_json(const DesignProblem& problem, const DesignResult& r) {
   nlohmann::json rows = nlohmann::json::array();
   const auto& pop = r.ga.population;
-  const bool refined = refinement_kept(r);
+  const bool refined = r.refinement_kept();
   for (std::size_t i = 0; i < pop.size(); ++i) {
     const auto x = pop.x(i), f = pop.f(i), g = pop.g(i);
     rows.push_back({{"genes", std::vector<double>(x.begin(), x.end())},
@@ -115,7 +109,7 @@ nlohmann::json gains_json(const DesignProblem& problem, const DesignResult& r, c
                         {"scenario_hash", ctx.scenario_hash},
                         {"seed", ctx.seed},
                         {"cases", case_names},
-                        {"refined", r.refined && r.refined->improved}};
+                        {"refined", r.refinement_kept()}};
   if (ctx.interrupted) out["interrupted"] = true;
   out["objectives"] = objectives_json(problem, r.final_result.objectives);
   out["objectives_per_case"] = nlohmann::json::object();

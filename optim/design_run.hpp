@@ -36,6 +36,8 @@ struct DesignResult {
   std::vector<double> final_x;          // refined when that improved, else the chosen point
   CandidateResult final_result;
   std::vector<double> weights;          // of the choice and the scalarisation
+  // The refinement found a design that replaced the GA's (final_x is it).
+  bool refinement_kept() const { return refined && refined->improved; }
 };
 
 // Throws InputError / ga::ConfigError on bad settings, InputError naming the

@@ -50,9 +50,12 @@ std::optional<SwitchingMargin> switching_margin(const ControllerParameters& para
   return m;
 }
 
+std::string switching_axis_name(const SwitchingMargin& m) {
+  return m.leg_space ? "leg " + std::to_string(m.axis + 1) : std::string(kDofNames[m.axis]);
+}
+
 std::string switching_margin_text(const SwitchingMargin& m) {
-  const std::string where = m.leg_space ? "leg " + std::to_string(m.axis + 1) : std::string(kDofNames[m.axis]);
-  return "switching loop gain Ts*K/(" + m.width_name + "*m) = " + sig(m.loop_gain, 3) + " on " + where +
+  return "switching loop gain Ts*K/(" + m.width_name + "*m) = " + sig(m.loop_gain, 3) + " on " + switching_axis_name(m) +
          ", stable below " + sig(m.limit, 3) +
          (m.stable() ? "" : " (" + m.width_name + " > " + sig(m.width_at_limit(), 3) + " or a shorter sample period would be)");
 }

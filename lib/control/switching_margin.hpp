@@ -35,6 +35,9 @@ double switching_gain_limit(int delay);
 std::optional<SwitchingMargin> switching_margin(const ControllerParameters& params, const Platform& plant,
                                                 double sample_period, int delay);
 
+// "beta" or "leg 3": where the largest loop gain is.
+std::string switching_axis_name(const SwitchingMargin& m);
+
 // "switching loop gain Ts*K/(phi*m) = 5.3 on beta, stable below 2 (phi > 0.027 would be)"
 std::string switching_margin_text(const SwitchingMargin& m);
 

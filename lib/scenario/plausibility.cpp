@@ -14,7 +14,6 @@ namespace {
 constexpr double kLargestPlatform = 50.0;    // m: beyond this the numbers are millimetres
 constexpr double kSingularCondition = 1e6;   // cond(J): no usable force or motion in some direction
 constexpr double kIllConditioned = 1e3;      // cond(J): a small force error is a large pose error
-constexpr const char* kDofNames[6] = {"x", "y", "z", "alpha", "beta", "gamma"};
 
 std::string dof_text(int i, double v) {
   return std::string(kDofNames[i]) + " = " + sig(v, 4) + (i < 3 ? " m" : " rad");

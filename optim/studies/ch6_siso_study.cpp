@@ -95,20 +95,20 @@ StudyResult run(const StudyContext& ctx) {
     return n;
   };
   const ComparedDesign& lmi = base.design("lmi");
-  const int thesis_wins = beats(base.design("thesis_ga"), lmi);
+  const ComparedDesign& th = base.design("thesis_ga");  // the published GA design
+  const int thesis_wins = beats(th, lmi);
   const auto limited = runs.find("u-max-5");
   const int sptune_limit_wins =
       limited == runs.end() ? 0 : beats(limited->second.design("sptune_ga"), limited->second.design("lmi"));
   // The claim is about the thesis' GA design: its four comparisons decide;
   // sptune's own GA design is reported beside them, not judged with them.
-  const ComparedDesign& published = base.design("thesis_ga");
-  result.measured["ise_thesis_ga"] = published.metrics.ise;
+  result.measured["ise_thesis_ga"] = th.metrics.ise;
   result.measured["ise_lmi"] = lmi.metrics.ise;
-  result.measured["tv_u_thesis_ga"] = published.metrics.tv_u;
+  result.measured["tv_u_thesis_ga"] = th.metrics.tv_u;
   result.measured["tv_u_lmi"] = lmi.metrics.tv_u;
-  result.measured["u_m_thesis_ga"] = published.u_m;
+  result.measured["u_m_thesis_ga"] = th.u_m;
   result.measured["u_m_lmi"] = lmi.u_m;
-  result.measured["decay_thesis_ga"] = published.decay.alpha;
+  result.measured["decay_thesis_ga"] = th.decay.alpha;
   result.measured["decay_lmi"] = lmi.decay.alpha;
   result.verdicts["ga_beats_lmi"] = {
       "",  // decided by the claim's comparisons
@@ -116,7 +116,6 @@ StudyResult run(const StudyContext& ctx) {
           " of 4 metrics (ISE, TV(u), u_m, α*); sptune's GA design with |u| ≤ 5 " +
           (limited == runs.end() ? std::string("found no feasible design")
                                  : "on " + std::to_string(sptune_limit_wins) + " of 4")};
-  const ComparedDesign& th = base.design("thesis_ga");
   const double chatter_ratio = th.metrics.tv_u / std::max(lmi.metrics.tv_u, 1e-12);
   result.verdicts["chatter_free"] = {
       chatter_ratio < 1.0 ? "holds" : "not reproduced",
