@@ -25,11 +25,17 @@ void check_siso_switching(const FuzzySystemSpec& spec, const FieldChecker& c, st
 
 FuzzySwitching::FuzzySwitching(std::shared_ptr<const CompiledFuzzy> system, const Gains6& scale, const Gains6& gain)
     : f_(std::move(system)), ws_(f_->workspace()), inv_scale_(scale.value.cwiseInverse()), gain_(gain.value),
-      lo_(f_->input_range(0).min), hi_(f_->input_range(0).max) {}
+      lo_(f_->input_range(0).min), hi_(f_->input_range(0).max), f_lo_(f_->evaluate(lo_, ws_)),
+      f_hi_(f_->evaluate(hi_, ws_)) {}
 
 Vec6 FuzzySwitching::operator()(const Vec6& s) {
   Vec6 u;
-  for (int i = 0; i < 6; ++i) u(i) = gain_(i) * f_->evaluate(std::clamp(s(i) * inv_scale_(i), lo_, hi_), ws_);
+  for (int i = 0; i < 6; ++i) {
+    const double x = s(i) * inv_scale_(i);
+    // Compared as the clamp would: NaN falls through to evaluate() (NaN out).
+    const double f = x <= lo_ ? f_lo_ : x >= hi_ ? f_hi_ : f_->evaluate(x, ws_);
+    u(i) = gain_(i) * f;
+  }
   return u;
 }
 

@@ -33,6 +33,10 @@ class FuzzySwitching {
   CompiledFuzzy::Workspace ws_;
   Vec6 inv_scale_, gain_;
   double lo_, hi_;
+  // f at the ends of the input range, computed once: a sliding variable
+  // beyond the boundary layer is held there, and a poorly tuned candidate
+  // spends most of its samples at an end.
+  double f_lo_, f_hi_;
 };
 
 }  // namespace sptune

@@ -3,9 +3,14 @@
 // bounds when on, and tracks on a perfect model.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
 
 #include "lib/control/fuzzy_pid.hpp"
+#include "lib/control/fuzzy_switching.hpp"
 #include "lib/model/leg_kinematics.hpp"
 #include "tests/control/sim_rig.hpp"
 
@@ -101,6 +106,28 @@ TEST(TaskFsmcPi, WithoutTheIntegralIsTheFsmc) {
   const std::string a = traced(rig, "task_fsmc_pi", pi, preset_path("task_fsmc_pi"));
   const std::string b = traced(rig, "task_fsmc", fsmc, preset_path("task_fsmc_5_2"));
   EXPECT_EQ(a, b);
+}
+
+TEST(FuzzySwitching, HoldsALargeSlidingVariableAtTheEndsOfTheRangeExactly) {
+  // The end values are kept from construction: they must be the inference at
+  // the ends, bit for bit, inside the range the inference itself, NaN NaN.
+  const auto path = kPresets / "task_fsmc_switching.fis";
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  const auto system = std::make_shared<const CompiledFuzzy>(FuzzySystem::parse(text.str(), FuzzyFormat::fis, path.string()));
+  Gains6 scale, gain;
+  scale.value << 0.05, 0.05, 0.05, 0.1, 0.1, 0.1;
+  gain.value << 100, 200, 300, 400, 500, 600;
+  FuzzySwitching switching(system, scale, gain);
+  auto ws = system->workspace();
+  Vec6 s;
+  s << -1.0, 7.5, 0.05, -0.1, 0.013, std::nan("");  // beyond, beyond, at the end, at the end, inside, NaN
+  const Vec6 u = switching(s);
+  const double at[5] = {-1.0, 1.0, 1.0, -1.0, 0.13};
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(u(i), gain.value(i) * system->evaluate(at[i], ws)) << "axis " << i;
+  EXPECT_NE(u(0), 0.0);
+  EXPECT_TRUE(std::isnan(u(5)));
 }
 
 TEST(FuzzyControllers, ThesisPresetsTrackCh5FastWithLoadAndDisturbance) {
