@@ -26,6 +26,20 @@
 namespace sptune {
 namespace {
 
+// The network faster than Newton-Raphson on each of Table 3.4's seven paths,
+// warm-started (from the previous pose) and cold (from home, as the thesis).
+std::vector<ClaimComparison> nn_faster_rules() {
+  std::vector<ClaimComparison> rules;
+  for (int p = 1; p <= 7; ++p)
+    for (const char* start : {"warm", "cold"}) {
+      const std::string n = std::to_string(p), cold = std::string(start) == "cold" ? "cold_" : "";
+      rules.push_back({.what = "path " + n + ": faster than Newton-Raphson started " +
+                               (cold.empty() ? "from the previous pose" : "from home"),
+                       .lhs = "nn_ms_" + n, .relation = Relation::less, .rhs = "nr_" + cold + "ms_" + n});
+    }
+  return rules;
+}
+
 struct NetworkSize {
   std::vector<int> hidden;
   double thesis_mse, thesis_seconds;  // Table 3.3
@@ -198,7 +212,6 @@ StudyResult run(const StudyContext& ctx) {
     return sig(m.errors.max_position * 1e3) + " / " + sig(m.errors.max_angle * 1e3) + (m.failures ? " (" + std::to_string(m.failures) + " failed)" : "");
   };
   double nn_min = 1e300, nn_max = 0.0, nr_pitch = 0.0, nr_flat = 0.0;
-  int nn_faster = 0;
   nlohmann::json path_details = nlohmann::json::array();
   for (std::size_t p = 0; p < paths.paths.size(); ++p) {
     const FkTestPath& path = paths.paths[p];
@@ -240,6 +253,7 @@ StudyResult run(const StudyContext& ctx) {
     result.measured["nr_ang_" + n] = nr_warm.errors.max_angle * 1e3;
     result.measured["nr_ms_" + n] = nr_warm.micros * 1e-3;
     result.measured["nn_ms_" + n] = nn.micros * 1e-3;
+    result.measured["nr_cold_ms_" + n] = nr_cold.micros * 1e-3;
     t34.rows.push_back({path.name, cell(nr_warm), cell(nr_cold), cell(nn),
                         cell(hybrid) + " (" + std::to_string(hybrid.max_iterations) + ")", sig(nr_warm.micros),
                         sig(nr_cold.micros), sig(nn.micros), sig(hybrid.micros)});
@@ -247,7 +261,6 @@ StudyResult run(const StudyContext& ctx) {
     nn_max = std::max(nn_max, nn.errors.max_position);
     const double nr_err = nr_warm.failures ? 1e300 : nr_warm.errors.max_position;
     (path.pitches() ? nr_pitch : nr_flat) = std::max(path.pitches() ? nr_pitch : nr_flat, nr_err);
-    nn_faster += nn.micros < nr_warm.micros ? 1 : 0;
     path_details.push_back({{"path", path.name},
                             {"nr_warm", {nr_warm.errors.max_position, nr_warm.errors.max_angle, nr_warm.failures, nr_warm.max_iterations}},
                             {"nr_cold", {nr_cold.errors.max_position, nr_cold.errors.max_angle, nr_cold.failures, nr_cold.max_iterations}},
@@ -256,17 +269,18 @@ StudyResult run(const StudyContext& ctx) {
   }
   result.tables.push_back(t34);
   result.details["paths"] = path_details;
-  result.verdicts["nn_uniform"] = {nn_max < 3.0 * nn_min ? "holds" : "partly",
-                                   "network max position error over the seven paths " + sig(nn_min * 1e3) + " to " +
-                                       sig(nn_max * 1e3) + " mm"};
+  // Decided by the claims' comparisons.
+  result.measured["nn_max_position_mm"] = nn_max * 1e3;
+  result.measured["nn_min_position_mm"] = nn_min * 1e3;
+  result.measured["nr_max_position_mm.pitch"] = nr_pitch * 1e3;
+  result.measured["nr_max_position_mm.no_pitch"] = nr_flat * 1e3;
+  result.verdicts["nn_uniform"] = {"", "network max position error over the seven paths " + sig(nn_min * 1e3) +
+                                           " to " + sig(nn_max * 1e3) + " mm"};
   result.verdicts["nr_worse_with_pitch"] = {
-      nr_pitch > 10.0 * std::max(nr_flat, 1e-12) && nr_pitch > 1e-6 ? "holds" : "not reproduced",
-      "warm-started Newton-Raphson, max position error: paths with pitch " +
-          (nr_pitch >= 1e300 ? std::string("failed") : sig(nr_pitch * 1e3) + " mm") + ", without " +
-          (nr_flat >= 1e300 ? std::string("failed") : sig(nr_flat * 1e3) + " mm")};
-  result.verdicts["nn_faster"] = {nn_faster == 7 ? "holds" : (nn_faster ? "partly" : "not reproduced"),
-                                  "the network is faster than warm-started Newton-Raphson on " +
-                                      std::to_string(nn_faster) + " of 7 paths"};
+      "", "warm-started Newton-Raphson, max position error: paths with pitch " +
+              (nr_pitch >= 1e300 ? std::string("failed") : sig(nr_pitch * 1e3) + " mm") + ", without " +
+              (nr_flat >= 1e300 ? std::string("failed") : sig(nr_flat * 1e3) + " mm")};
+  result.verdicts["nn_faster"] = {"", "time per estimate on each path: see Table 3.4's columns"};
 
   // --- The hybrid from a cold start on random workspace poses ---
   const int n_random = ctx.quick ? 1000 : 100000;
@@ -314,10 +328,10 @@ StudyResult run(const StudyContext& ctx) {
                                                           sig(100.0 * home_ok / n_random, 6) + " % converged)",
          "", ""}}});
   result.verdicts["hybrid_cold"] = {
-      hybrid_ok == n_random ? "holds" : (hybrid_ok > 0.99 * n_random ? "partly" : "not reproduced"),
-      std::to_string(hybrid_ok) + " of " + std::to_string(n_random) +
-          " poses within 1e-9 in at most 2 Newton steps from the network (max error " + sig(hybrid_pos) + " m, " +
-          sig(hybrid_ang) + " rad); Newton-Raphson from home found the right pose for " + std::to_string(home_right)};
+      "", std::to_string(hybrid_ok) + " of " + std::to_string(n_random) +
+              " poses within 1e-9 in at most 2 Newton steps from the network (max error " + sig(hybrid_pos) + " m, " +
+              sig(hybrid_ang) + " rad); Newton-Raphson from home found the right pose for " +
+              std::to_string(home_right)};
 
   // --- Fig. 5.4: the closed loop with the pose from leg lengths ---
   ctx.say("closed loop ch5_fast: ideal, legs, legs_hybrid");
@@ -405,16 +419,19 @@ StudyResult run(const StudyContext& ctx) {
   const double vs_legs = std::max(max_difference(hyb, by_legs), max_difference(hyb_noisy, legs_noisy));
   const double vs_ideal = max_difference(hyb, ideal);
   const double noise_effect = max_difference(hyb_noisy, hyb);
-  const bool same_as_legs = vs_legs <= 1e-3 * max_error(by_legs) && hyb.sensing && hyb.sensing->fallbacks == 0 &&
-                            hyb_noisy.sensing && hyb_noisy.sensing->fallbacks == 0;
-  const bool near_ideal = vs_ideal <= 0.1 * noise_effect;
+  result.measured["legs_hybrid.difference_from_legs"] = vs_legs;
+  result.measured["legs.max_error"] = max_error(by_legs);
+  result.measured["legs_hybrid.difference_from_ideal"] = vs_ideal;
+  result.measured["legs_hybrid.effect_of_1um_noise"] = noise_effect;
+  result.measured["legs_hybrid.fallbacks"] =
+      hyb.sensing && hyb_noisy.sensing ? static_cast<double>(hyb.sensing->fallbacks + hyb_noisy.sensing->fallbacks)
+                                       : std::nan("");
   result.verdicts["legs_hybrid_like_ideal"] = {
-      same_as_legs && near_ideal ? "holds" : (same_as_legs ? "partly" : "not reproduced"),
-      "max |e| with legs_hybrid differs from legs (warm Newton-Raphson) by at most " + sig(vs_legs * 1e6) +
-          " µm/µrad, from ideal measurement by " + sig(vs_ideal * 1e6) + " µm/µrad (without noise), while 1 µm of "
-          "leg noise changes it by " + sig(noise_effect * 1e6) + " µm/µrad; fallbacks " +
-          (hyb.sensing ? std::to_string(hyb.sensing->fallbacks) : "-") + " and " +
-          (hyb_noisy.sensing ? std::to_string(hyb_noisy.sensing->fallbacks) : "-")};
+      "", "max |e| with legs_hybrid differs from legs (warm Newton-Raphson) by at most " + sig(vs_legs * 1e6) +
+              " µm/µrad, from ideal measurement by " + sig(vs_ideal * 1e6) + " µm/µrad (without noise), while 1 µm of "
+              "leg noise changes it by " + sig(noise_effect * 1e6) + " µm/µrad; fallbacks " +
+              (hyb.sensing ? std::to_string(hyb.sensing->fallbacks) : "-") + " and " +
+              (hyb_noisy.sensing ? std::to_string(hyb_noisy.sensing->fallbacks) : "-")};
 
   PlotSpec fig{"estimation error of the loop's pose, x (thesis Fig. 5.4 a, c)", "t (s)", "m", {}};
   fig.series = {{ctx.dir / "estimation-error.csv", "1", "(abs($2)+1e-18)", "legs (Newton-Raphson, warm)"},
@@ -470,22 +487,45 @@ StudyDefinition ch3_fk_study() {
       .figures = figures(),
       .claims = {{"nn_uniform", "3.5.2 text", "The trained network gives more or less a constant estimation error for all trajectories.",
                   "The network's error depends on where a path runs: paths reaching the corners of the workspace "
-                  "(large radius, low z, large angles) see larger errors."},
+                  "(large radius, low z, large angles) see larger errors.",
+                  {{.what = "more or less constant: the largest path error below 3 times the smallest",
+                    .lhs = "nn_max_position_mm", .relation = Relation::less, .rhs = "nn_min_position_mm", .factor = 3.0,
+                    .main = true}}},
                  {"nr_worse_with_pitch", "3.5.2 text, Table 3.4",
                   "Newton-Raphson has bigger errors on trajectories with pitching motion (2, 5, 7).",
                   "sptune's damped Newton-Raphson with the analytic Jacobian converges to a 1e-12 m residual on "
-                  "every path, with or without pitch; the thesis' errors look like an early fsolve stop."},
+                  "every path, with or without pitch; the thesis' errors look like an early fsolve stop.",
+                  {{.what = "bigger with pitch: more than 10 times the error of the paths without",
+                    .lhs = "nr_max_position_mm.pitch", .relation = Relation::greater,
+                    .rhs = "nr_max_position_mm.no_pitch", .factor = 10.0, .main = true},
+                   {.what = "bigger: an error that shows, above 1 µm", .lhs = "nr_max_position_mm.pitch",
+                    .relation = Relation::greater, .factor = 1e-3}}},
                  {"nn_faster", "3.5.2 text, Table 3.4", "The network takes less time per estimate than Newton-Raphson.",
                   "A warm-started Newton-Raphson needs one or two iterations on a smooth path; each is about as "
-                  "costly as the 25-35-6 network's ~1300 multiply-adds."},
+                  "costly as the 25-35-6 network's ~1300 multiply-adds. The thesis started every solve from the same "
+                  "guess (6.5.2.2), so the cold start from home is the comparison closest to its own.",
+                  nn_faster_rules()},
                  {"hybrid_cold", "Fig. 5.4 and 3.1 text (cascade of network and numerical method)",
                   "The network followed by Newton-Raphson gives the exact pose without a previous estimate.",
-                  "Poses where two Newton steps from the network's estimate do not reach 1e-9 are counted above."},
+                  "Poses where two Newton steps from the network's estimate do not reach 1e-9 are counted above.",
+                  {{.what = "nearly always: the right pose on at least 99 % of random workspace poses",
+                    .lhs = "hybrid_cold_success", .relation = Relation::greater_equal, .factor = 99.0},
+                   {.what = "the exact pose: on every random workspace pose (100 %)", .lhs = "hybrid_cold_success",
+                    .relation = Relation::greater_equal, .factor = 100.0}}},
                  {"legs_hybrid_like_ideal", "Fig. 5.4",
                   "With the network-assisted estimate the loop tracks as with the true pose.",
                   "The hybrid's estimate equals warm Newton-Raphson's to round-off, so the loop's metrics are those of "
                   "`legs`. What remains against ideal measurement comes from the rates, which are differenced from "
-                  "the estimated pose instead of measured."}},
+                  "the estimated pose instead of measured.",
+                  {{.what = "as with the true pose: the difference from ideal measurement below a tenth of what 1 µm "
+                            "of leg noise does",
+                    .lhs = "legs_hybrid.difference_from_ideal", .relation = Relation::less_equal,
+                    .rhs = "legs_hybrid.effect_of_1um_noise", .factor = 0.1, .main = true},
+                   {.what = "the estimate is warm Newton-Raphson's: loop errors within 1e-3 of legs' largest",
+                    .lhs = "legs_hybrid.difference_from_legs", .relation = Relation::less_equal,
+                    .rhs = "legs.max_error", .factor = 1e-3},
+                   {.what = "no fallback to Newton-Raphson from the last pose", .lhs = "legs_hybrid.fallbacks",
+                    .relation = Relation::less_equal, .factor = 0.0}}}},
       .run = run,
   };
 }

@@ -92,24 +92,21 @@ StudyResult run(const StudyContext& ctx) {
   const auto& ep = c.run("pid", "no_load").summary.metrics.effort;
   const auto& ef = c.run("fuzzy_pid", "no_load").summary.metrics.effort;
   const double peak_ratio = ef.peak_force / ep.peak_force, chat_ratio = ef.chattering / ep.chattering;
-  const bool similar = peak_ratio < 1.5 && peak_ratio > 1 / 1.5 && chat_ratio < 2.0 && chat_ratio > 0.5;
-  result.verdicts["similar_forces"] = {similar ? "holds" : "not reproduced",
+  result.measured["peak_force_ratio.fuzzy_over_pid"] = peak_ratio;
+  result.measured["chattering_ratio.fuzzy_over_pid"] = chat_ratio;
+  result.verdicts["similar_forces"] = {"",  // decided by the claim's comparisons
                                        "no load: peak |f| " + sig(ep.peak_force) + " → " + sig(ef.peak_force) +
                                            " N, chattering " + sig(ep.chattering, 2) + " → " + sig(ef.chattering, 2) +
                                            " N/s"};
   // The GA's fuzzy part against the thesis' on the design's own objectives.
-  if (tuned.found) {
-    const bool dominates = tuned.chosen_objectives[0] <= tuned.hand_objectives[0] &&
-                           tuned.chosen_objectives[1] <= tuned.hand_objectives[1];
-    result.verdicts["ga_tuning"] = {
-        dominates ? "holds" : "partly",
-        "on the design's cases (2.5 s): worst RMS error " + sig(tuned.hand_objectives[0] * 1e6) + " µm (hand) vs " +
-            sig(tuned.chosen_objectives[0] * 1e6) + " µm (GA), worst chattering " + sig(tuned.hand_objectives[1], 2) +
-            " vs " + sig(tuned.chosen_objectives[1], 2) + " N/s; " + std::to_string(tuned.evaluations) +
-            " evaluations, " + std::to_string(tuned.front_size) + " front points"};
-  } else {
-    result.verdicts["ga_tuning"] = {"not reproduced", "the GA found no feasible design"};
-  }
+  measure_design_objectives(tuned, "ga_tuning", result);
+  result.verdicts["ga_tuning"] = {
+      "", tuned.found ? "on the design's cases (2.5 s): worst RMS error " + sig(tuned.hand_objectives[0] * 1e6) +
+                            " µm (hand) vs " + sig(tuned.chosen_objectives[0] * 1e6) + " µm (GA), worst chattering " +
+                            sig(tuned.hand_objectives[1], 2) + " vs " + sig(tuned.chosen_objectives[1], 2) + " N/s; " +
+                            std::to_string(tuned.evaluations) + " evaluations, " + std::to_string(tuned.front_size) +
+                            " front points"
+                      : "the GA found no feasible design"};
   result.details["ga_design"] = study_design_json(tuned);
 
   StudyTable t{"Max errors after 0.2 s: joint space (largest leg, µm) and task space (largest of x, y, z, µm)",
@@ -182,12 +179,23 @@ StudyDefinition ch4_fuzzy_pid_study() {
                    {.what = "about a quarter of the task error (thesis 150 -> 40 µm): at most 0.35 of the PID's",
                     .lhs = "task.fuzzy", .relation = Relation::less_equal, .rhs = "task.pid", .factor = 0.35}}},
                  {"similar_forces", "4.3 text",
-                  "The fuzzy-tuned PID's control signal is similar to the PID's in smoothness and magnitude.", ""},
+                  "The fuzzy-tuned PID's control signal is similar to the PID's in smoothness and magnitude.", "",
+                  {{.what = "similar magnitude: peak force within a factor 1.5 of the PID's (no more)",
+                    .lhs = "peak_force_ratio.fuzzy_over_pid", .relation = Relation::less, .factor = 1.5, .main = true},
+                   {.what = "similar magnitude: peak force within a factor 1.5 of the PID's (no less)",
+                    .lhs = "peak_force_ratio.fuzzy_over_pid", .relation = Relation::greater, .factor = 1.0 / 1.5,
+                    .main = true},
+                   {.what = "similar smoothness: chattering within a factor 2 of the PID's (no more)",
+                    .lhs = "chattering_ratio.fuzzy_over_pid", .relation = Relation::less, .factor = 2.0, .main = true},
+                   {.what = "similar smoothness: chattering within a factor 2 of the PID's (no less)",
+                    .lhs = "chattering_ratio.fuzzy_over_pid", .relation = Relation::greater, .factor = 0.5,
+                    .main = true}}},
                  {"ga_tuning", "Report B ('tuned manually'); issue of sptune",
                   "A GA tuning of the fuzzy part (scales and membership functions) does at least as well as the "
                   "hand tuning on the same worst-case objectives.",
                   "Not a thesis claim: the thesis tuned its membership functions by hand. The GA here is small "
-                  "(60 evaluations) and its knee trades error against chattering."}},
+                  "(60 evaluations) and its knee trades error against chattering.",
+                  ga_at_least_hand_rules("ga_tuning", {"worst RMS error", "worst chattering"})}},
       .run = run,
   };
 }

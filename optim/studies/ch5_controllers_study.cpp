@@ -31,6 +31,17 @@ const char* kJsmc =
     "200 kg the feed-forward misses the payload and the error grows to centimetres: see the table).";
 const char* kPid = "";
 
+// TSMC < JSMC < PID in each case; the figures (5.6-5.7) are on the circle.
+std::vector<ClaimComparison> ordering_rules() {
+  std::vector<ClaimComparison> rules;
+  for (const char* k : kCases) {
+    const std::string c = k;
+    rules.push_back({.what = "TSMC below JSMC, " + c, .lhs = "tsmc." + c, .relation = Relation::less, .rhs = "jsmc." + c});
+    rules.push_back({.what = "JSMC below PID, " + c, .lhs = "jsmc." + c, .relation = Relation::less, .rhs = "pid." + c});
+  }
+  return rules;
+}
+
 StudyResult run(const StudyContext& ctx) {
   StudyResult result;
   const PreparedScenario scenario = prepared_thesis_scenario("thesis/ch5_controllers");
@@ -40,28 +51,29 @@ StudyResult run(const StudyContext& ctx) {
   result.measured["tsmc.no_load"] = max_translation_error_mm(c.run("tsmc", "circle_no_load").summary);
   result.measured["tsmc.loaded"] = max_translation_error_mm(c.run("tsmc", "circle_loaded_200kg").summary);
 
-  // The ordering TSMC < JSMC < PID, per case.
+  // The ordering TSMC < JSMC < PID, per case (decided by the claim's comparisons).
   std::string ev;
-  int ordered = 0;
   for (const char* k : kCases) {
     const double t = max_translation_error_mm(c.run("tsmc", k).summary), j = max_translation_error_mm(c.run("jsmc", k).summary),
                  p = max_translation_error_mm(c.run("pid_ga", k).summary);
-    ordered += (t < j && j < p) ? 1 : 0;
+    result.measured[std::string("tsmc.") + k] = t;
+    result.measured[std::string("jsmc.") + k] = j;
+    result.measured[std::string("pid.") + k] = p;
     ev += std::string(ev.empty() ? "" : "; ") + k + ": TSMC " + sig(t) + ", JSMC " + sig(j) + ", PID " + sig(p) + " mm";
   }
-  result.verdicts["ordering"] = {ordered == 4 ? "holds" : (ordered > 0 ? "partly" : "not reproduced"),
-                                 std::to_string(ordered) + " of 4 cases ordered TSMC < JSMC < PID. " + ev};
+  result.verdicts["ordering"] = {"", ev};
   // Fig. 5.8: smooth, not excessive leg forces of the TSMC. "Smooth" here: the
   // forces' total variation per second is below 100 times their peak (no
   // full-amplitude swing faster than about 16 Hz).
   const auto& f = c.run("tsmc", "circle_no_load").summary.metrics.effort;
   const auto& fp = c.run("pid_ga", "circle_no_load").summary.metrics.effort;
   const double ratio = f.chattering / std::max(f.peak_force, 1e-9);
+  result.measured["tsmc.chattering_per_peak"] = ratio;
+  result.measured["tsmc.peak_force_over_pid"] = f.peak_force / std::max(fp.peak_force, 1e-9);
   result.verdicts["smooth_forces"] = {
-      ratio < 100 ? "holds" : "not reproduced",
-      "TSMC, circle no load: peak |f| " + sig(f.peak_force) + " N, chattering " + sig(f.chattering, 2) +
-          " N/s (" + sig(ratio, 2) + " per second of the peak; PID: peak " + sig(fp.peak_force) + " N, chattering " +
-          sig(fp.chattering, 2) + " N/s)"};
+      "", "TSMC, circle no load: peak |f| " + sig(f.peak_force) + " N, chattering " + sig(f.chattering, 2) +
+              " N/s (" + sig(ratio, 2) + " per second of the peak; PID: peak " + sig(fp.peak_force) +
+              " N, chattering " + sig(fp.chattering, 2) + " N/s)"};
 
   result.tables.push_back(max_error_table(c, "Max tracking error after 0.2 s, all runs"));
   result.details["runs"] = comparison_details(c);
@@ -117,12 +129,17 @@ StudyDefinition ch5_controllers_study() {
                   "The TSMC tracks better than the joint-space SMC, which tracks better than PID.",
                   "With 200 kg the thesis' order holds. With no load sptune's joint-space SMC beats the TSMC: its "
                   "feed-forward is exact and its switching gain small, while the TSMC chatters in its boundary "
-                  "layer at this sample rate."},
+                  "layer at this sample rate.",
+                  ordering_rules()},
                  {"smooth_forces", "5.1.4.2 text, Fig. 5.8",
                   "The TSMC's leg forces are not excessive and are smooth, without chattering.",
                   "With K of (5.22) (3e5 on x and z) and Ψ = 0.05, the sampled switching loop has a loop gain "
                   "Ts·K/(Ψ·m) above the discrete stability limit, so the forces chatter at the sample rate "
-                  "(docs/simulation.md); the thesis' fuzzy switching in Simulink does not show it."}},
+                  "(docs/simulation.md); the thesis' fuzzy switching in Simulink does not show it.",
+                  {{.what = "smooth: the forces' variation per second below 100 times their peak (circle, no load)",
+                    .lhs = "tsmc.chattering_per_peak", .relation = Relation::less, .factor = 100.0, .main = true},
+                   {.what = "not excessive: peak force at most twice the PID's", .lhs = "tsmc.peak_force_over_pid",
+                    .relation = Relation::less_equal, .factor = 2.0}}}},
       .run = run,
   };
 }

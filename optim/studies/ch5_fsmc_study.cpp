@@ -15,6 +15,8 @@
 namespace sptune {
 namespace {
 
+const std::vector<std::string> kDesignObjectives = {"worst RMS error", "worst chattering"};
+
 std::string ga_verdict_evidence(const StudyDesign& d) {
   return "worst RMS error " + sig(d.hand_objectives[0] * 1e3) + " mm (hand) vs " + sig(d.chosen_objectives[0] * 1e3) +
          " mm (GA), worst chattering " + sig(d.hand_objectives[1], 2) + " vs " + sig(d.chosen_objectives[1], 2) +
@@ -34,30 +36,28 @@ StudyResult run(const StudyContext& ctx) {
 
   // Figs. 5.10-5.12: FSMCIP "slightly better" in tracking, fast trajectory.
   const auto err = [&](const char* label, const char* k) { return max_translation_error_mm(c.run(label, k).summary); };
+  // Decided by the claims' comparisons.
   const double ef = err("fsmc", "fast_no_load"), ep = err("fsmcip", "fast_no_load");
-  result.verdicts["fsmcip_tracks_better"] = {
-      ep < ef ? "holds" : "not reproduced",
-      "max translational error after 0.2 s, ch5_fast: FSMC " + sig(ef) + " mm, FSMCIP " + sig(ep) + " mm (" +
-          sig(100.0 * (1.0 - ep / ef)) + " % less)"};
+  result.measured["max_translation_error_mm.fsmc.fast_no_load"] = ef;
+  result.measured["max_translation_error_mm.fsmcip.fast_no_load"] = ep;
+  result.verdicts["fsmcip_tracks_better"] = {"", "max translational error after 0.2 s, ch5_fast: FSMC " + sig(ef) +
+                                                     " mm, FSMCIP " + sig(ep) + " mm (" +
+                                                     sig(100.0 * (1.0 - ep / ef)) + " % less)"};
   // Figs. 5.14-5.15: on the loaded helix, the FSMC has bigger, chattering forces.
   const auto& ff = c.run("fsmc", "helix_loaded_200kg").summary.metrics.effort;
   const auto& fp = c.run("fsmcip", "helix_loaded_200kg").summary.metrics.effort;
-  const bool less = fp.chattering < ff.chattering && fp.peak_force <= ff.peak_force;
-  const double chat_gain = 1.0 - fp.chattering / ff.chattering;
+  result.measured["peak_force.fsmc.helix_loaded_200kg"] = ff.peak_force;
+  result.measured["peak_force.fsmcip.helix_loaded_200kg"] = fp.peak_force;
+  result.measured["chattering.fsmc.helix_loaded_200kg"] = ff.chattering;
+  result.measured["chattering.fsmcip.helix_loaded_200kg"] = fp.chattering;
   result.verdicts["fsmcip_smoother"] = {
-      less && chat_gain > 0.1 ? "holds" : (less ? "partly" : "not reproduced"),
-      "helix, 200 kg: peak |f| FSMC " + sig(ff.peak_force) + " N vs FSMCIP " + sig(fp.peak_force) +
-          " N; chattering " + sig(ff.chattering, 2) + " vs " + sig(fp.chattering, 2) + " N/s (" +
-          sig(100.0 * chat_gain) + " % less)"};
+      "", "helix, 200 kg: peak |f| FSMC " + sig(ff.peak_force) + " N vs FSMCIP " + sig(fp.peak_force) +
+              " N; chattering " + sig(ff.chattering, 2) + " vs " + sig(fp.chattering, 2) + " N/s (" +
+              sig(100.0 * (1.0 - fp.chattering / ff.chattering)) + " % less)"};
   for (const auto* d : {&fsmc_ga, &pi_ga}) {
     const std::string key = d == &fsmc_ga ? "ga_fsmc" : "ga_fsmcip";
-    if (!d->found) {
-      result.verdicts[key] = {"not reproduced", "the GA found no feasible design"};
-      continue;
-    }
-    const bool dominates =
-        d->chosen_objectives[0] <= d->hand_objectives[0] && d->chosen_objectives[1] <= d->hand_objectives[1];
-    result.verdicts[key] = {dominates ? "holds" : "partly", ga_verdict_evidence(*d)};
+    measure_design_objectives(*d, key, result);
+    result.verdicts[key] = {"", d->found ? ga_verdict_evidence(*d) : "the GA found no feasible design"};
   }
   result.details["ga_fsmc"] = study_design_json(fsmc_ga);
   result.details["ga_fsmcip"] = study_design_json(pi_ga);
@@ -100,20 +100,31 @@ StudyDefinition ch5_fsmc_study() {
           "figures, only its reading of them: the claims below.",
       .figures = {},
       .claims = {{"fsmcip_tracks_better", "5.2.3 text, Figs. 5.10-5.12",
-                  "FSMCIP tracks the fast trajectory slightly better than the FSMC.", ""},
+                  "FSMCIP tracks the fast trajectory slightly better than the FSMC.", "",
+                  {{.what = "FSMCIP's max translational error below the FSMC's (ch5_fast, no load)",
+                    .lhs = "max_translation_error_mm.fsmcip.fast_no_load", .relation = Relation::less,
+                    .rhs = "max_translation_error_mm.fsmc.fast_no_load", .main = true}}},
                  {"fsmcip_smoother", "5.2.3 text, Figs. 5.14-5.15",
                   "On the helix with 200 kg the FSMC has bigger control signals with more chattering than FSMCIP.",
                   "sptune's FSMC does not chatter on the loaded helix: with 200 kg the platform's inertia keeps the "
                   "sampled switching loop below its stability limit (docs/fuzzy.md), and the forces vary only as the "
                   "trajectory asks. So there is no chatter for the integral loop to remove, and K_I = 5000 adds only "
                   "a slow correction of the payload's weight. The thesis itself notes that its numerically "
-                  "differentiated velocities were 'initially very big'; this study measures ideally."},
+                  "differentiated velocities were 'initially very big'; this study measures ideally.",
+                  {{.what = "bigger control signals: the FSMC's peak force above FSMCIP's",
+                    .lhs = "peak_force.fsmcip.helix_loaded_200kg", .relation = Relation::less,
+                    .rhs = "peak_force.fsmc.helix_loaded_200kg", .main = true},
+                   {.what = "more chattering: FSMCIP's chattering at most 0.9 of the FSMC's",
+                    .lhs = "chattering.fsmcip.helix_loaded_200kg", .relation = Relation::less_equal,
+                    .rhs = "chattering.fsmc.helix_loaded_200kg", .factor = 0.9, .main = true}}},
                  {"ga_fsmc", "issue of sptune",
                   "A GA tuning of the FSMC's switching (scale and membership functions) does at least as well as "
                   "the hand tuning on the same worst-case objectives.",
-                  "Not a thesis claim: the thesis tuned its switching by hand."},
+                  "Not a thesis claim: the thesis tuned its switching by hand.",
+                  ga_at_least_hand_rules("ga_fsmc", kDesignObjectives)},
                  {"ga_fsmcip", "issue of sptune",
-                  "The same for FSMCIP.", "Not a thesis claim: the thesis tuned its switching by hand."}},
+                  "The same for FSMCIP.", "Not a thesis claim: the thesis tuned its switching by hand.",
+                  ga_at_least_hand_rules("ga_fsmcip", kDesignObjectives)}},
       .run = run,
   };
 }

@@ -81,23 +81,22 @@ StudyResult run(const StudyContext& ctx) {
     const auto& e = c.run(label, case_name).summary.metrics.thesis_error;
     return std::max({e[0], e[1], e[2]});
   };
+  // Decided by the claims' comparisons.
   std::string ev;
-  int ordered = 0;
   double gain[2] = {};
   const char* cases[] = {"no_load", "loaded_200kg"};
   for (int k = 0; k < 2; ++k) {
     const double p = trans("pid", cases[k]), s = trans("simple_smc", cases[k]), n = trans("new_smc", cases[k]);
-    ordered += (p > s && s > n) ? 1 : 0;
+    result.measured[std::string("max_translation_percent.pid.") + cases[k]] = p;
+    result.measured[std::string("max_translation_percent.simple.") + cases[k]] = s;
+    result.measured[std::string("max_translation_percent.new.") + cases[k]] = n;
     gain[k] = 1.0 - n / s;
     ev += std::string(k ? "; " : "") + cases[k] + ": PID " + sig(p) + " %, simple SMC " + sig(s) + " %, new SMC " +
           sig(n) + " %";
   }
-  result.verdicts["ordering"] = {ordered == 2 ? "holds" : (ordered ? "partly" : "not reproduced"),
-                                 std::to_string(ordered) + " of 2 cases ordered PID > simple > new. " + ev};
-  result.verdicts["ten_percent"] = {
-      gain[0] > 0.1 && gain[1] > 0.1 ? "holds" : (gain[0] > 0.1 || gain[1] > 0.1 ? "partly" : "not reproduced"),
-      "new SMC's max translational error below the simple SMC's by " + sig(gain[0] * 100) + " % (no load) and " +
-          sig(gain[1] * 100) + " % (200 kg)"};
+  result.verdicts["ordering"] = {"", ev};
+  result.verdicts["ten_percent"] = {"", "new SMC's max translational error below the simple SMC's by " +
+                                            sig(gain[0] * 100) + " % (no load) and " + sig(gain[1] * 100) + " % (200 kg)"};
 
   // Synchronisation error over time, simple vs new SMC, loaded.
   std::ostringstream csv;
@@ -173,10 +172,24 @@ StudyDefinition ch5_hybrid_study() {
       .claims = {{"ordering", "5.3.3 text, Tables 5.2-5.3",
                   "The new SMC tracks better than the simple SMC, which tracks better than PID.",
                   "With 200 kg the thesis' order holds. With no load both SMCs track to micrometres (their shared "
-                  "feed-forward is exact), and the new SMC's extra Λ3 term makes it slightly worse."},
+                  "feed-forward is exact), and the new SMC's extra Λ3 term makes it slightly worse.",
+                  {{.what = "simple SMC below PID, no load", .lhs = "max_translation_percent.simple.no_load",
+                    .relation = Relation::less, .rhs = "max_translation_percent.pid.no_load"},
+                   {.what = "new SMC below simple SMC, no load", .lhs = "max_translation_percent.new.no_load",
+                    .relation = Relation::less, .rhs = "max_translation_percent.simple.no_load"},
+                   {.what = "simple SMC below PID, 200 kg", .lhs = "max_translation_percent.simple.loaded_200kg",
+                    .relation = Relation::less, .rhs = "max_translation_percent.pid.loaded_200kg"},
+                   {.what = "new SMC below simple SMC, 200 kg", .lhs = "max_translation_percent.new.loaded_200kg",
+                    .relation = Relation::less, .rhs = "max_translation_percent.simple.loaded_200kg"}}},
                  {"ten_percent", "5.3.3 text",
                   "In both cases the new sliding mode controller is more than 10 % better in tracking error.",
-                  "True with 200 kg; with no load both errors are micrometres and the simple SMC's is the smaller."},
+                  "True with 200 kg; with no load both errors are micrometres and the simple SMC's is the smaller.",
+                  {{.what = "more than 10 % better with no load: at most 0.9 of the simple SMC's error",
+                    .lhs = "max_translation_percent.new.no_load", .relation = Relation::less,
+                    .rhs = "max_translation_percent.simple.no_load", .factor = 0.9},
+                   {.what = "more than 10 % better with 200 kg: at most 0.9 of the simple SMC's error",
+                    .lhs = "max_translation_percent.new.loaded_200kg", .relation = Relation::less,
+                    .rhs = "max_translation_percent.simple.loaded_200kg", .factor = 0.9}}},
                  {"sync_to_zero", "5.3.1 text, (5.43)",
                   "The new sliding surface drives the synchronisation error to zero.",
                   "The claim is made without friction ((5.45) shows the friction term that would otherwise remain), "

@@ -30,6 +30,21 @@ std::string id(const char* what, int c, int l) {
   return std::string(what) + "." + kCases[c] + ".lambda" + std::to_string(static_cast<int>(kLambdas[l]));
 }
 
+// Overshoot and settling time do not grow from one Λ to the next, per case.
+// A settling time that was not measured fails its comparison.
+std::vector<ClaimComparison> lambda_trend_rules() {
+  std::vector<ClaimComparison> rules;
+  for (int c = 0; c < 2; ++c)
+    for (int l = 1; l < 3; ++l)
+      for (const char* what : {"overshoot", "settling"}) {
+        const std::string from = std::to_string(static_cast<int>(kLambdas[l - 1])),
+                          to = std::to_string(static_cast<int>(kLambdas[l]));
+        rules.push_back({.what = std::string(what) + " not larger at Λ = " + to + " than at " + from + ", " + kCases[c],
+                         .lhs = id(what, c, l), .relation = Relation::less_equal, .rhs = id(what, c, l - 1)});
+      }
+  return rules;
+}
+
 const char* kOvershoot =
     "The thesis ran the fuzzy SMC (5.9) in Simulink; sptune samples it at 0.1 ms with K of (5.22) and the input "
     "scale s_scale = 0.05 (not given by the thesis). With 200 kg the overshoot falls with Λ as in the thesis and is "
@@ -142,15 +157,10 @@ StudyResult run(const StudyContext& ctx) {
     const auto it = result.measured.find(id(what, c, l));
     return it == result.measured.end() ? std::nan("") : it->second;
   };
-  // Per case: both overshoot and settling time fall as Λ grows.
-  int trend_cases = 0;
+  // Per case: both overshoot and settling time fall as Λ grows (decided by
+  // the claim's comparisons).
   std::string ev;
   for (int c = 0; c < 2; ++c) {
-    bool falls = true;
-    for (int l = 1; l < 3; ++l)
-      falls = falls && get("overshoot", c, l) <= get("overshoot", c, l - 1) &&
-              get("settling", c, l) <= get("settling", c, l - 1);  // false when a settling time is missing
-    trend_cases += falls ? 1 : 0;
     const auto ms = [&](int l) {
       const double v = get("settling", c, l);
       return std::isfinite(v) ? sig(v * 1e3) : std::string("none");
@@ -159,13 +169,11 @@ StudyResult run(const StudyContext& ctx) {
           sig(get("overshoot", c, 1)) + " → " + sig(get("overshoot", c, 2)) + " %, settling " + ms(0) + " → " + ms(1) +
           " → " + ms(2) + " ms";
   }
-  result.verdicts["lambda_trend"] = {trend_cases == 2 ? "holds" : (trend_cases == 1 ? "partly" : "not reproduced"),
-                                     ev};
-  const bool sustained_no_load = late_ratio[0][2] > 0.1, sustained_loaded = late_ratio[1][2] > 0.1;
+  result.verdicts["lambda_trend"] = {"", ev};
+  for (int c = 0; c < 2; ++c) result.measured[std::string("chatter_late_over_early.") + kCases[c] + ".lambda300"] = late_ratio[c][2];
   result.verdicts["chatter_lambda3"] = {
-      sustained_no_load && !sustained_loaded ? "holds" : (sustained_no_load ? "partly" : "not reproduced"),
-      "Λ = 300, chattering of the last 0.1 s / first 0.1 s: no load " + sig(late_ratio[0][2], 2) + ", 200 kg " +
-          sig(late_ratio[1][2], 2) + " (sustained when > 0.1)"};
+      "", "Λ = 300, chattering of the last 0.1 s / first 0.1 s: no load " + sig(late_ratio[0][2], 2) + ", 200 kg " +
+              sig(late_ratio[1][2], 2) + " (sustained when > 0.1)"};
   const auto& s200 = out[0].summary.metrics.step;
   if (s200 && s200->rise_time) result.measured["rise_time.no_load.lambda200"] = *s200->rise_time;
   result.measured["chatter_late_over_early.no_load.lambda200"] = late_ratio[0][0];
@@ -210,14 +218,20 @@ StudyDefinition ch5_step_study() {
       .claims = {{"lambda_trend", "5.1.4.1 text",
                   "As Λ increases, overshoot and settling time decrease.",
                   "It holds where the loop settles on its surface (200 kg); with no load the chatter of the "
-                  "sampled switching loop, unstable about s = 0, dominates."},
+                  "sampled switching loop, unstable about s = 0, dominates.",
+                  lambda_trend_rules()},
                  {"chatter_lambda3", "5.1.4.1 text",
                   "For Λ3 = 300 the chattering in the control signal is sustained with no load but vanishes after "
                   "some time with 200 kg.",
                   "Sampled at 0.1 ms with K of (5.22) and s_scale = 0.05, the switching loop's gain "
                   "Ts·K·f'(0)/(s_scale·m) is above "
                   "the discrete stability limit with and without the load (docs/simulation.md), so the chatter is "
-                  "sustained in both cases; a larger s_scale would change that."},
+                  "sustained in both cases; a larger s_scale would change that.",
+                  {{.what = "sustained with no load: last 0.1 s above a tenth of the first",
+                    .lhs = "chatter_late_over_early.no_load.lambda300", .relation = Relation::greater, .factor = 0.1},
+                   {.what = "vanishes with 200 kg: last 0.1 s below a tenth of the first",
+                    .lhs = "chatter_late_over_early.loaded_200kg.lambda300", .relation = Relation::less,
+                    .factor = 0.1}}},
                  {"rise_time", "Fig. 5.5 caption and text",
                   "Λ = 200 gives a rise time below 50 ms with no overshoot.",
                   "It rises fast without overshoot, but the unloaded loop chatters on (the sampled switching loop is "

@@ -20,34 +20,56 @@ const std::vector<ComparedController> kControllers = {
 };
 const char* kCases[] = {"no_load", "loaded_200kg", "no_load_legs", "loaded_200kg_legs"};
 
+// "Generally": the task ISMC below the joint ISMC in each case, none main.
+std::vector<ClaimComparison> task_better_rules() {
+  std::vector<ClaimComparison> rules;
+  for (const char* k : kCases)
+    rules.push_back({.what = std::string("task error below joint error, ") + k,
+                     .lhs = std::string("max_translation_error_mm.task.") + k, .relation = Relation::less,
+                     .rhs = std::string("max_translation_error_mm.joint.") + k});
+  return rules;
+}
+
+// "Very small": the joint ISMC's peak force and chattering below half the
+// task ISMC's in each case.
+std::vector<ClaimComparison> joint_forces_rules() {
+  std::vector<ClaimComparison> rules;
+  for (const char* k : kCases)
+    for (const char* what : {"peak_force", "chattering"})
+      rules.push_back({.what = std::string("joint ") + what + " below half the task one, " + k,
+                       .lhs = std::string(what) + ".joint." + k, .relation = Relation::less,
+                       .rhs = std::string(what) + ".task." + k, .factor = 0.5});
+  return rules;
+}
+
 StudyResult run(const StudyContext& ctx) {
   StudyResult result;
   const PreparedScenario scenario = prepared_thesis_scenario("thesis/ch6_joint_vs_task");
   const ControllerComparison c = compare_controllers(ctx, result, scenario, kControllers, {.horizon = ctx.quick ? 1.0 : 0.0});
 
   std::string ev_track, ev_force;
-  int task_better = 0, joint_smaller = 0;
   double worst_um = 0.0, smallest_um = std::numeric_limits<double>::infinity();
   for (const char* k : kCases) {
     const SimSummary& j = c.run("jismc", k).summary;
     const SimSummary& t = c.run("tismc", k).summary;
     const double ej = max_translation_error_mm(j), et = max_translation_error_mm(t);
-    task_better += et < ej ? 1 : 0;
+    result.measured[std::string("max_translation_error_mm.task.") + k] = et;
+    result.measured[std::string("max_translation_error_mm.joint.") + k] = ej;
     worst_um = std::max({worst_um, ej * 1e3, et * 1e3});
     smallest_um = std::min({smallest_um, ej * 1e3, et * 1e3});
     ev_track += std::string(ev_track.empty() ? "" : "; ") + k + ": task " + sig(et) + " mm, joint " + sig(ej) + " mm";
     const auto& fj = j.metrics.effort;
     const auto& ft = t.metrics.effort;
-    joint_smaller += (fj.peak_force < ft.peak_force && fj.chattering < ft.chattering) ? 1 : 0;
+    result.measured[std::string("peak_force.joint.") + k] = fj.peak_force;
+    result.measured[std::string("peak_force.task.") + k] = ft.peak_force;
+    result.measured[std::string("chattering.joint.") + k] = fj.chattering;
+    result.measured[std::string("chattering.task.") + k] = ft.chattering;
     ev_force += std::string(ev_force.empty() ? "" : "; ") + k + ": peak |f| joint " + sig(fj.peak_force) +
                 " N vs task " + sig(ft.peak_force) + " N, chattering " + sig(fj.chattering, 2) + " vs " +
                 sig(ft.chattering, 2) + " N/s";
   }
-  const auto verdict = [](int n, int of) { return n == of ? "holds" : (n > 0 ? "partly" : "not reproduced"); };
-  result.verdicts["task_tracks_better"] = {verdict(task_better, 4),
-                                           std::to_string(task_better) + " of 4 cases. " + ev_track};
-  result.verdicts["joint_forces_smaller"] = {verdict(joint_smaller, 4),
-                                             std::to_string(joint_smaller) + " of 4 cases. " + ev_force};
+  result.verdicts["task_tracks_better"] = {"", ev_track};  // decided by the claims' comparisons
+  result.verdicts["joint_forces_smaller"] = {"", ev_force};
   result.measured["largest_translation_error_um"] = worst_um;
   result.measured["smallest_translation_error_um"] = smallest_um;
   result.verdicts["micro_errors"] = {"",  // decided by the claim's comparisons
@@ -89,11 +111,13 @@ StudyDefinition ch6_joint_vs_task_study() {
                   "The task-space ISMC generally tracks better than the joint-space ISMC.",
                   "Where the joint-space ISMC tracks better, its nominal-model feed-forward already cancels most of "
                   "the dynamics and its switching acts per leg; with leg sensors the task-space law also carries "
-                  "the FK and differentiation error."},
+                  "the FK and differentiation error.",
+                  task_better_rules()},
                  {"joint_forces_smaller", "6.6 text",
                   "The joint-space control forces are very small compared with the task-space ones.",
                   "The peak forces of both are set by the same feed-forward of the fast trajectory; what differs is "
-                  "the chattering of the switching term."},
+                  "the chattering of the switching term.",
+                  joint_forces_rules()},
                  {"micro_errors", "6.6 text", "The tracking errors are of the order of micrometres.",
                   "With ideal sensing and no load the task ISMC's error at the samples is far below a micrometre "
                   "(the sampled loop sits on its surface); with leg sensors, quantisation and filtered "

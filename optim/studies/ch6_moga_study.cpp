@@ -109,17 +109,18 @@ StudyResult run(const StudyContext& ctx) {
                            o->labels[0] + "; " + o->labels[1], std::to_string(o->front.size()), vec(o->thesis_point),
                            vec(o->chosen), std::to_string(o->dominating)});
   result.tables.push_back(fronts);
+  // Decided by the claims' comparisons.
+  result.measured["thesis_problem.front_points_dominating_thesis_design"] = thesis.dominating;
+  result.measured["reposed_problem.front_points_dominating_thesis_design"] = reposed.dominating;
   result.verdicts["thesis_point_optimal"] = {
-      thesis.dominating == 0 ? "holds" : "not reproduced",
-      std::to_string(thesis.dominating) + " of " + std::to_string(thesis.front.size()) +
-          " points of sptune's final front (same problem, same GA settings) dominate the thesis' design" +
-          (thesis.front.size() == 1 ? "; the two objectives do not conflict here, so the front is a single design"
-                                    : "")};
+      "", std::to_string(thesis.dominating) + " of " + std::to_string(thesis.front.size()) +
+              " points of sptune's final front (same problem, same GA settings) dominate the thesis' design" +
+              (thesis.front.size() == 1 ? "; the two objectives do not conflict here, so the front is a single design"
+                                        : "")};
   result.verdicts["reposed_dominates"] = {
-      reposed.dominating > 0 ? "holds" : "not reproduced",
-      std::to_string(reposed.dominating) + " of " + std::to_string(reposed.front.size()) +
-          " front points at Ts = 1 ms dominate the thesis' design (worst RMS error " + sig(reposed.thesis_point[0] * 1e3) +
-          " mm, chattering " + sig(reposed.thesis_point[1], 2) + " N/s)"};
+      "", std::to_string(reposed.dominating) + " of " + std::to_string(reposed.front.size()) +
+              " front points at Ts = 1 ms dominate the thesis' design (worst RMS error " +
+              sig(reposed.thesis_point[0] * 1e3) + " mm, chattering " + sig(reposed.thesis_point[1], 2) + " N/s)"};
 
   // The thesis' error bounds for its design, at its own Ts = 0.1 ms.
   const ScenarioSpec base = thesis_scenario("thesis/ch6_moga_reposed");
@@ -176,11 +177,12 @@ StudyResult run(const StudyContext& ctx) {
   }
   result.tables.push_back(g1);
   result.details["g1_sensitivity"] = sens;
-  const bool shrinks = spreads[1] <= spreads[0] && spreads[2] <= spreads[1];
+  result.measured["g1_spread.ts_1ms"] = spreads[0];
+  result.measured["g1_spread.ts_0.5ms"] = spreads[1];
+  result.measured["g1_spread.ts_0.25ms"] = spreads[2];
   result.verdicts["g1_discretisation"] = {
-      shrinks ? "holds" : "partly",
-      "spread of the worst RMS error over G1 = 100 ... 400: " + sig(spreads[0]) + " at 1 ms, " + sig(spreads[1]) +
-          " at 0.5 ms, " + sig(spreads[2]) + " at 0.25 ms"};
+      "", "spread of the worst RMS error over G1 = 100 ... 400: " + sig(spreads[0]) + " at 1 ms, " + sig(spreads[1]) +
+              " at 0.5 ms, " + sig(spreads[2]) + " at 0.25 ms"};
   return result;
 }
 
@@ -212,16 +214,26 @@ StudyDefinition ch6_moga_study() {
       .claims = {{"thesis_point_optimal", "6.5.2.1 text, (6.59)-(6.62)",
                   "(6.59)-(6.62) is one of the Pareto-optimal solutions of the multi-objective GA.",
                   "With G1 acting only through discretisation, Σ|s| and Σ|ṡ| are set mostly by K and the sampled "
-                  "switching; rerun with the same settings, the GA finds designs that dominate the published one."},
+                  "switching; rerun with the same settings, the GA finds designs that dominate the published one.",
+                  {{.what = "Pareto-optimal: no point of the rerun's final front dominates it",
+                    .lhs = "thesis_problem.front_points_dominating_thesis_design", .relation = Relation::less_equal,
+                    .factor = 0.0, .main = true}}},
                  {"reposed_dominates", "docs/simulation.md (sptune's re-posed problem)",
                   "Re-posed at Ts = 1 ms with practical objectives, the GA finds designs better than the thesis' on "
                   "both error and chattering.",
-                  "No front point dominates the thesis' design in this run."},
+                  "No front point dominates the thesis' design in this run.",
+                  {{.what = "at least one front point dominates the thesis' design",
+                    .lhs = "reposed_problem.front_points_dominating_thesis_design", .relation = Relation::greater,
+                    .factor = 0.0, .main = true}}},
                  {"g1_discretisation", "docs/simulation.md, (6.57)",
                   "G1 multiplies e − e(0) − ∫ė dt, which is zero in continuous time, so it acts only through "
                   "discretisation: its effect shrinks as Ts decreases.",
                   "The spread does not shrink monotonically over these three sample periods: at 1 ms the thesis' "
-                  "boundary layer makes the switching loop unstable and the limit cycle, not G1, sets the error."}},
+                  "boundary layer makes the switching loop unstable and the limit cycle, not G1, sets the error.",
+                  {{.what = "the spread over G1 not larger at 0.5 ms than at 1 ms", .lhs = "g1_spread.ts_0.5ms",
+                    .relation = Relation::less_equal, .rhs = "g1_spread.ts_1ms"},
+                   {.what = "the spread over G1 not larger at 0.25 ms than at 0.5 ms", .lhs = "g1_spread.ts_0.25ms",
+                    .relation = Relation::less_equal, .rhs = "g1_spread.ts_0.5ms"}}}},
       .run = run,
   };
 }

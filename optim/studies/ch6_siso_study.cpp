@@ -116,20 +116,17 @@ StudyResult run(const StudyContext& ctx) {
           " of 4 metrics (ISE, TV(u), u_m, α*); sptune's GA design with |u| ≤ 5 " +
           (limited == runs.end() ? std::string("found no feasible design")
                                  : "on " + std::to_string(sptune_limit_wins) + " of 4")};
+  // Decided by the claims' comparisons.
   const double chatter_ratio = th.metrics.tv_u / std::max(lmi.metrics.tv_u, 1e-12);
   result.verdicts["chatter_free"] = {
-      chatter_ratio < 1.0 ? "holds" : "not reproduced",
-      "published design: TV(u) = " + sig(th.metrics.tv_u, 2) + " over 5 s with K1 = " + sig(th.params.K1) + " (" +
-          sig(chatter_ratio, 2) + "x the LMI design's)"};
+      "", "published design: TV(u) = " + sig(th.metrics.tv_u, 2) + " over 5 s with K1 = " + sig(th.params.K1) + " (" +
+              sig(chatter_ratio, 2) + "x the LMI design's)"};
   const ComparedDesign& lqr = base.design("lqr");
-  const double ise_ratio = th.metrics.ise / lqr.metrics.ise;
+  result.measured["ise_lqr"] = lqr.metrics.ise;
   result.verdicts["decay_close"] = {
-      std::abs(ise_ratio - 1) < 0.05 && th.metrics.ise <= lmi.metrics.ise ? "holds"
-      : std::abs(ise_ratio - 1) < 0.05                                   ? "partly"
-                                                                         : "not reproduced",
-      "ISE: published design " + sig(th.metrics.ise) + ", nominal LQR loop " + sig(lqr.metrics.ise) + ", LMI design " +
-          sig(lmi.metrics.ise) + "; certified decay α*: published " + sig(th.decay.alpha) + ", LQR " +
-          sig(lqr.decay.alpha) + ", LMI " + sig(lmi.decay.alpha) + " 1/s"};
+      "", "ISE: published design " + sig(th.metrics.ise) + ", nominal LQR loop " + sig(lqr.metrics.ise) +
+              ", LMI design " + sig(lmi.metrics.ise) + "; certified decay α*: published " + sig(th.decay.alpha) +
+              ", LQR " + sig(lqr.decay.alpha) + ", LMI " + sig(lmi.decay.alpha) + " 1/s"};
   return result;
 }
 
@@ -172,11 +169,20 @@ StudyDefinition ch6_siso_study() {
                     .rhs = "decay_lmi"}}},
                  {"chatter_free", "6.3.5, Fig. 6.7", "The control signal is smooth and chatter free.",
                   "Sampled at 1 ms, the sign law switches u by ±K1 at almost every sample; the thesis' figure needs a "
-                  "continuous-time simulation or a boundary layer the text does not mention."},
+                  "continuous-time simulation or a boundary layer the text does not mention.",
+                  {{.what = "smoother than the LMI design: lower TV(u)", .lhs = "tv_u_thesis_ga",
+                    .relation = Relation::less, .rhs = "tv_u_lmi", .main = true}}},
                  {"decay_close", "6.3.5 text",
                   "The decay of the states is very close to the desired one, compared with the LMI design.",
                   "The published design follows the nominal LQR response it was built on, but the LMI design "
-                  "decays faster, and the published surface lowers the certified robust decay rate."}},
+                  "decays faster, and the published surface lowers the certified robust decay rate.",
+                  {{.what = "very close to the desired (nominal LQR) decay: ISE within 5 % of the LQR loop's",
+                    .lhs = "ise_thesis_ga", .relation = Relation::less_equal, .rhs = "ise_lqr", .factor = 1.05,
+                    .main = true},
+                   {.what = "and not faster than desired: ISE at least 0.95 of the LQR loop's", .lhs = "ise_thesis_ga",
+                    .relation = Relation::greater_equal, .rhs = "ise_lqr", .factor = 0.95},
+                   {.what = "compared with the LMI design: ISE no larger than the LMI design's", .lhs = "ise_thesis_ga",
+                    .relation = Relation::less_equal, .rhs = "ise_lmi"}}}},
       .run = run,
   };
 }

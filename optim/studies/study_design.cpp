@@ -81,4 +81,21 @@ nlohmann::json study_design_json(const StudyDesign& d) {
   return j;
 }
 
+void measure_design_objectives(const StudyDesign& d, const std::string& key, StudyResult& result) {
+  if (!d.found) return;
+  for (std::size_t i = 0; i < d.chosen_objectives.size(); ++i) {
+    result.measured[key + ".ga." + std::to_string(i)] = d.chosen_objectives[i];
+    result.measured[key + ".hand." + std::to_string(i)] = d.hand_objectives[i];
+  }
+}
+
+std::vector<ClaimComparison> ga_at_least_hand_rules(const std::string& key, const std::vector<std::string>& objectives) {
+  std::vector<ClaimComparison> rules;
+  for (std::size_t i = 0; i < objectives.size(); ++i)
+    rules.push_back({.what = "the GA's knee no worse than the hand tuning on " + objectives[i],
+                     .lhs = key + ".ga." + std::to_string(i), .relation = Relation::less_equal,
+                     .rhs = key + ".hand." + std::to_string(i)});
+  return rules;
+}
+
 }  // namespace sptune

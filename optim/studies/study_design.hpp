@@ -38,4 +38,11 @@ StudyDesign run_study_design(const StudyContext& ctx, StudyResult& result, const
 
 nlohmann::json study_design_json(const StudyDesign& d);
 
+// The design's knee and the hand tuning on its objectives, as measured values
+// "<key>.ga.<i>" and "<key>.hand.<i>" (nothing when the GA found no feasible
+// design, so the comparisons below fail), and the comparisons of the claim
+// "the GA does at least as well as the hand tuning": no objective worse.
+void measure_design_objectives(const StudyDesign& d, const std::string& key, StudyResult& result);
+std::vector<ClaimComparison> ga_at_least_hand_rules(const std::string& key, const std::vector<std::string>& objectives);
+
 }  // namespace sptune

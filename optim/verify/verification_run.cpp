@@ -13,10 +13,6 @@
 #include "optim/verify/clopper_pearson.hpp"
 
 namespace sptune {
-namespace {
-
-
-}  // namespace
 
 std::vector<std::string> sensitivity_gains(const ScenarioSpec& scenario, const ControllerSpec& controller) {
   std::vector<std::string> out;
