@@ -59,6 +59,7 @@ add_library(sptune_studies
   studies/controller_comparison.cpp
   studies/percent_error_table.cpp
   studies/reproduction_report.cpp
+  studies/thesis_conclusions.cpp
   studies/study_registry.cpp
   studies/ch5_step_study.cpp
   studies/ch5_controllers_study.cpp

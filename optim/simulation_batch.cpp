@@ -34,6 +34,8 @@ std::vector<SimulationOutcome> run_simulations(const std::vector<SimulationJob>&
         SimulationSetup setup = c.setup(j.scenario->nominal);
         if (j.initial_pose) setup.initial_pose = *j.initial_pose;
         if (j.horizon > 0) setup.options.horizon = std::min(j.horizon, setup.options.horizon);
+        if (j.intersample_points >= 0) setup.options.intersample_points = j.intersample_points;
+        if (j.force_spectrum) setup.options.metrics.force_spectrum = true;
         SimulationOutcome& o = out[static_cast<std::size_t>(i)];
         if (j.trace) o.trace.emplace(*j.trace);
         o.summary = sim.run(setup, *controllers[static_cast<std::size_t>(i)], j.seed, o.trace ? &*o.trace : nullptr);

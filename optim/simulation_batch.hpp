@@ -18,6 +18,8 @@ struct SimulationJob {
   std::optional<Vec6> initial_pose;  // default: the trajectory's start, at rest
   std::optional<TraceOptions> trace;  // record a trace with these options
   double horizon = 0.0;               // > 0: stop there instead of the case's horizon (quick runs)
+  int intersample_points = -1;        // >= 0: instead of the case's (the *_fine error maxima)
+  bool force_spectrum = false;        // also the leg forces' dominant frequency
 };
 
 struct SimulationOutcome {

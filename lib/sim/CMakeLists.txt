@@ -20,6 +20,7 @@ sptune_lib_folder(sim
   dof_name.cpp
   metrics_options.cpp
   metrics_accumulator.cpp
+  force_spectrum.cpp
   trace_recorder.cpp
 )
 target_link_libraries(sptune_sim PUBLIC sptune_control PRIVATE SUNDIALS::cvode_shared)

@@ -89,6 +89,7 @@ SimSummary ClosedLoopSimulator::run(const SimulationSetup& setup, Controller& co
   Backlash backlash(setup.backlash_width);
   MetricsAccumulator metrics(opt.metrics);
   metrics.reset(setup.geometry->home_pose(), ts);
+  metrics.reserve(static_cast<std::size_t>(n_samples));
   if (trace) trace->reset(static_cast<std::size_t>(n_samples));
   PlantOde plant(*setup.plant, setup.friction);
   PlantIntegrator& integrator = integrator_for(override_ ? *override_ : opt.integrator);

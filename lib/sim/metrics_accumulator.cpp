@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "lib/sim/dof_name.hpp"
+#include "lib/sim/force_spectrum.hpp"
 
 namespace sptune {
 
@@ -35,6 +36,7 @@ void MetricsAccumulator::reset(const Vec6& home_pose, double sample_period) {
   f_prev_.setZero();
   df_prev_.setZero();
   f_reversals_.setZero();
+  forces_.clear();
   n_sliding_ = 0;
   has_prev_sliding_ = false;
   s_abs_.setZero();
@@ -48,6 +50,10 @@ void MetricsAccumulator::reset(const Vec6& home_pose, double sample_period) {
     window.assign(static_cast<std::size_t>(n), 0.0);
   }
   step_.window = std::move(window);
+}
+
+void MetricsAccumulator::reserve(std::size_t samples) {
+  if (options_.force_spectrum) forces_.reserve(6 * samples);
 }
 
 void MetricsAccumulator::add_sample(double t, const Reference& ref, const Vec6& pose, const Vec6& leg_forces,
@@ -81,6 +87,7 @@ void MetricsAccumulator::add_sample(double t, const Reference& ref, const Vec6& 
     df_prev_ = df;
   }
   f_prev_ = leg_forces;
+  if (options_.force_spectrum) forces_.insert(forces_.end(), leg_forces.data(), leg_forces.data() + 6);
 
   if (sliding) {
     ++n_sliding_;
@@ -179,6 +186,7 @@ SimMetrics MetricsAccumulator::result() const {
     ef.rms_force_leg[k] = std::sqrt(f_sum_sq_(i) / n);
     ef.chattering_leg[k] = f_variation_(i) / duration;
   }
+  if (options_.force_spectrum) ef.dominant_frequency = dominant_force_frequency(forces_, forces_.size() / 6, ts_);
 
   if (n_sliding_ > 0) {
     SlidingMetrics sl;

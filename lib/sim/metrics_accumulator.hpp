@@ -19,6 +19,9 @@ class MetricsAccumulator {
   // Starts a simulation. Throws std::invalid_argument unless sample_period > 0
   // and home_pose is finite.
   void reset(const Vec6& home_pose, double sample_period);
+  // With metrics.force_spectrum: room for this many samples' forces, so that
+  // add_sample() does not allocate.
+  void reserve(std::size_t samples);
 
   // One control sample at time t (increasing): reference, actual pose, applied
   // leg forces (after the actuator chain), and the controller's sliding
@@ -51,6 +54,7 @@ class MetricsAccumulator {
   // Leg forces, per leg.
   Vec6 f_peak_ = Vec6::Zero(), f_sum_sq_ = Vec6::Zero(), f_variation_ = Vec6::Zero(), f_prev_ = Vec6::Zero();
   Vec6 df_prev_ = Vec6::Zero(), f_reversals_ = Vec6::Zero();  // last increment; turns of the force
+  std::vector<double> forces_;  // metrics.force_spectrum: six per sample
   // Sliding variable, per axis.
   long n_sliding_ = 0;
   bool has_prev_sliding_ = false;

@@ -41,6 +41,9 @@ struct MetricsOptions {
   // DOFs whose thesis-style error is absolute (the thesis tables give yaw so).
   std::vector<std::string> absolute_dofs = {"gamma"};
   std::optional<StepAnalysisOptions> step;
+  // Also the leg forces' dominant frequency (effort.dominant_frequency): the
+  // run's forces are kept for one FFT at the end.
+  bool force_spectrum = false;
 
   template <class V>
   void visit_fields(V& v) {
@@ -53,6 +56,8 @@ struct MetricsOptions {
     v.field("absolute_dofs", absolute_dofs,
             {.description = "DOFs whose thesis-style error is absolute, not percent", .required = false});
     v.field("step", step, {.description = "step-response analysis (absent = none)"});
+    v.field("force_spectrum", force_spectrum,
+            {.description = "also the dominant frequency of the leg forces (keeps the run's forces)", .required = false});
   }
   void check(const FieldChecker& c) const;
   void validate() const;  // check() with no file, for code-built options

@@ -50,6 +50,9 @@ struct EffortMetrics {
   // Fraction of samples at which a leg's force turned around by more than
   // kReversalStep both ways (the leg with most): ~1 for a period-2 chatter.
   double force_reversal_rate = 0.0;
+  // Where the spectrum of the forces peaks (lib/sim/force_spectrum.hpp); only
+  // when metrics.force_spectrum is set.
+  std::optional<double> dominant_frequency;
 
   template <class V>
   void visit_fields(V& v) {
@@ -60,6 +63,7 @@ struct EffortMetrics {
     v.field("rms_force_leg", rms_force_leg, {.unit = "N"});
     v.field("chattering_leg", chattering_leg, {.unit = "N/s"});
     v.field("force_reversal_rate", force_reversal_rate, {.unit = "1"});
+    v.field("dominant_frequency", dominant_frequency, {.unit = "Hz"});
   }
 };
 

@@ -194,7 +194,7 @@ StudyDefinition ch4_fuzzy_pid_study() {
                   "A GA tuning of the fuzzy part (scales and membership functions) does at least as well as the "
                   "hand tuning on the same worst-case objectives.",
                   "Not a thesis claim: the thesis tuned its membership functions by hand. The GA here is small "
-                  "(60 evaluations) and its knee trades error against chattering.",
+                  "(its evaluations are counted in the evidence) and its knee trades error against chattering.",
                   ga_at_least_hand_rules("ga_tuning", {"worst RMS error", "worst chattering"})}},
       .run = run,
   };

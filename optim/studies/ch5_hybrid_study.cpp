@@ -34,6 +34,10 @@ const char* kSmcLoaded =
     "x, y and roll agree within 2x; z and yaw are larger in sptune. The thesis gives no boundary layer (sptune's "
     "presets use Ψ = 0.05) and measured through numerical FK; the feed-forward misses the 200 kg payload, which the "
     "K = 1000 N switching term then carries inside its boundary layer.";
+const char* kNewSmcLoaded =
+    "x agrees within 2x; y and roll are smaller in sptune, z and yaw larger. The thesis gives no boundary layer "
+    "(sptune's presets use Ψ = 0.05) and measured through numerical FK; the feed-forward misses the 200 kg payload, "
+    "which the switching term and the synchronisation surface then carry inside the boundary layer.";
 
 // Tables 5.2 and 5.3, typed once. The PID yaw of Table 5.2 ("1.2 %" beside
 // "yaw is absolute") is ambiguous and left out (-1).
@@ -43,7 +47,7 @@ const std::vector<PercentErrorRow> kThesis = {
     {"new_smc", "no_load", "new SMC", "Table 5.2", 0.25, 0.25, 0.05, 0.067, 2e-4, kSmcNoLoad, kSmcNoLoad},
     {"pid", "loaded_200kg", "PID", "Table 5.3", 25.0, 25.0, 2.0, 6.0, 5e-3, "", kPid},
     {"simple_smc", "loaded_200kg", "simple SMC", "Table 5.3", 5.0, 5.0, 0.267, 1.0, 1e-3, kSmcLoaded, kSmcLoaded},
-    {"new_smc", "loaded_200kg", "new SMC", "Table 5.3", 3.5, 4.5, 0.133, 3.0, 5e-4, kSmcLoaded, kSmcLoaded},
+    {"new_smc", "loaded_200kg", "new SMC", "Table 5.3", 3.5, 4.5, 0.133, 3.0, 5e-4, kNewSmcLoaded, kNewSmcLoaded},
 };
 
 // Synchronisation errors ε_i = c_i e_i − c_{i+1} e_{i+1} (c = 1, leg 6's

@@ -217,8 +217,10 @@ StudyDefinition ch5_step_study() {
       .figures = figures(),
       .claims = {{"lambda_trend", "5.1.4.1 text",
                   "As Λ increases, overshoot and settling time decrease.",
-                  "It holds where the loop settles on its surface (200 kg); with no load the chatter of the "
-                  "sampled switching loop, unstable about s = 0, dominates.",
+                  "It holds with 200 kg, although the switching chatters there too (next claim): the heavier "
+                  "platform moves little under the chattering force, so the step's own response shows. With no "
+                  "load the chatter of the sampled switching loop, unstable about s = 0, dominates: the response "
+                  "does not stay in the 2 % band at the larger Λ.",
                   lambda_trend_rules()},
                  {"chatter_lambda3", "5.1.4.1 text",
                   "For Λ3 = 300 the chattering in the control signal is sustained with no load but vanishes after "

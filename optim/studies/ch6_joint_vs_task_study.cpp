@@ -2,6 +2,7 @@
 // the task-space ISMC of 6.5.2 under the same conditions, with ideal sensing
 // and with leg-length sensors (forward kinematics in the task-space loop).
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "optim/studies/controller_comparison.hpp"
@@ -49,6 +50,7 @@ StudyResult run(const StudyContext& ctx) {
 
   std::string ev_track, ev_force;
   double worst_um = 0.0, smallest_um = std::numeric_limits<double>::infinity();
+  double worst_fine_um = 0.0, smallest_fine_um = std::numeric_limits<double>::infinity();
   for (const char* k : kCases) {
     const SimSummary& j = c.run("jismc", k).summary;
     const SimSummary& t = c.run("tismc", k).summary;
@@ -57,6 +59,9 @@ StudyResult run(const StudyContext& ctx) {
     result.measured[std::string("max_translation_error_mm.joint.") + k] = ej;
     worst_um = std::max({worst_um, ej * 1e3, et * 1e3});
     smallest_um = std::min({smallest_um, ej * 1e3, et * 1e3});
+    const double fine_j = max_translation_error_fine_mm(j), fine_t = max_translation_error_fine_mm(t);
+    worst_fine_um = std::max({worst_fine_um, fine_j * 1e3, fine_t * 1e3});
+    smallest_fine_um = std::min({smallest_fine_um, fine_j * 1e3, fine_t * 1e3});
     ev_track += std::string(ev_track.empty() ? "" : "; ") + k + ": task " + sig(et) + " mm, joint " + sig(ej) + " mm";
     const auto& fj = j.metrics.effort;
     const auto& ft = t.metrics.effort;
@@ -72,9 +77,24 @@ StudyResult run(const StudyContext& ctx) {
   result.verdicts["joint_forces_smaller"] = {"", ev_force};
   result.measured["largest_translation_error_um"] = worst_um;
   result.measured["smallest_translation_error_um"] = smallest_um;
+  result.measured["largest_translation_error_fine_um"] = worst_fine_um;
+  result.measured["smallest_translation_error_fine_um"] = smallest_fine_um;
   result.verdicts["micro_errors"] = {"",  // decided by the claim's comparisons
                                      "translational error of both controllers, all four cases: largest " +
-                                         sig(worst_um) + " µm, smallest " + sig(smallest_um) + " µm"};
+                                         sig(worst_um) + " µm, smallest " + sig(smallest_um) +
+                                         " µm at the samples; with the motion between them, largest " +
+                                         sig(worst_fine_um) + " µm, smallest " + sig(smallest_fine_um) + " µm"};
+  // 6.5.2.2, Figs. 6.39-6.40: the task ISMC's leg forces, no load and 200 kg, ideal sensing.
+  std::string ev_smooth;
+  for (const char* k : {"no_load", "loaded_200kg"}) {
+    const auto& f = c.run("tismc", k).summary.metrics.effort;
+    result.measured[std::string("dominant_force_frequency.task.") + k] = f.dominant_frequency.value_or(std::nan(""));
+    result.measured[std::string("chattering_per_peak.task.") + k] = f.chattering / std::max(f.peak_force, 1e-9);
+    ev_smooth += std::string(ev_smooth.empty() ? "" : "; ") + k + ": forces peak at " +
+                 (f.dominant_frequency ? sig(*f.dominant_frequency, 3) : std::string("—")) + " Hz, chattering " +
+                 sig(f.chattering, 2) + " N/s for a peak of " + sig(f.peak_force) + " N";
+  }
+  result.verdicts["task_forces_below_50hz"] = {"", ev_smooth};
   result.tables.push_back(max_error_table(c, "Max tracking error after 0.2 s, both ISMCs, ideal and leg sensing"));
   result.details["runs"] = comparison_details(c);
 
@@ -125,7 +145,25 @@ StudyDefinition ch6_joint_vs_task_study() {
                   {{.what = "micrometres, not more: the largest error below 100 µm", .lhs = "largest_translation_error_um",
                     .relation = Relation::less, .factor = 100.0, .main = true},
                    {.what = "micrometres, not less: the smallest error above 0.1 µm", .lhs = "smallest_translation_error_um",
-                    .relation = Relation::greater, .factor = 0.1}}}},
+                    .relation = Relation::greater, .factor = 0.1},
+                   {.what = "between the samples too: the largest intersample error below 100 µm",
+                    .lhs = "largest_translation_error_fine_um", .relation = Relation::less, .factor = 100.0},
+                   {.what = "between the samples too: the smallest intersample error above 0.1 µm",
+                    .lhs = "smallest_translation_error_fine_um", .relation = Relation::greater, .factor = 0.1}}},
+                 {"task_forces_below_50hz", "6.5.2.2 text, Figs. 6.39-6.40",
+                  "The task-space ISMC's control force is smooth without any chattering; its initial swing has a "
+                  "frequency below 50 Hz.",
+                  "The force frequency is where the spectrum of the six leg forces (mean removed, whole run) peaks "
+                  "(docs/metrics.md); smooth is read as in ch5-controllers (variation per second below 100 times the "
+                  "peak).",
+                  {{.what = "below 50 Hz with 200 kg (Figs. 6.39-6.40)", .lhs = "dominant_force_frequency.task.loaded_200kg",
+                    .relation = Relation::less, .factor = 50.0, .main = true},
+                   {.what = "below 50 Hz with no load", .lhs = "dominant_force_frequency.task.no_load",
+                    .relation = Relation::less, .factor = 50.0},
+                   {.what = "smooth with 200 kg: variation per second below 100 times the peak",
+                    .lhs = "chattering_per_peak.task.loaded_200kg", .relation = Relation::less, .factor = 100.0},
+                   {.what = "smooth with no load: variation per second below 100 times the peak",
+                    .lhs = "chattering_per_peak.task.no_load", .relation = Relation::less, .factor = 100.0}}}},
       .run = run,
   };
 }

@@ -11,6 +11,8 @@
 #include "ga/dominance.hpp"
 #include "lib/config/csv_field.hpp"
 #include "lib/config/json_loader.hpp"
+#include "lib/control/controller_registry.hpp"
+#include "lib/control/switching_margin.hpp"
 #include "optim/design_report.hpp"
 #include "optim/design_run.hpp"
 #include "optim/studies/controller_comparison.hpp"
@@ -177,12 +179,26 @@ StudyResult run(const StudyContext& ctx) {
   }
   result.tables.push_back(g1);
   result.details["g1_sensitivity"] = sens;
+  // Where the thesis' boundary layer puts the sampled switching loop: at the
+  // thesis' Ts and at the three above (no delay, the no-load case's plant).
+  std::string margins;
+  {
+    const auto params = load_controller_parameters(gains, JsonPath{"<thesis task_ismc>", ""});
+    for (double ts : {1e-4, kTs[0], kTs[1], kTs[2]}) {
+      const auto m = switching_margin(*params, at_thesis_ts.cases[0].plant, ts, 0);
+      if (!m) continue;
+      const std::string key = "switching_loop_gain.ts_" + sig(ts * 1e3) + "ms";
+      result.measured[key] = m->loop_gain;
+      margins += std::string(margins.empty() ? "" : ", ") + sig(m->loop_gain, 3) + " at " + sig(ts * 1e3) + " ms";
+    }
+  }
   result.measured["g1_spread.ts_1ms"] = spreads[0];
   result.measured["g1_spread.ts_0.5ms"] = spreads[1];
   result.measured["g1_spread.ts_0.25ms"] = spreads[2];
   result.verdicts["g1_discretisation"] = {
       "", "spread of the worst RMS error over G1 = 100 ... 400: " + sig(spreads[0]) + " at 1 ms, " + sig(spreads[1]) +
-              " at 0.5 ms, " + sig(spreads[2]) + " at 0.25 ms"};
+              " at 0.5 ms, " + sig(spreads[2]) + " at 0.25 ms; the thesis design's switching loop gain "
+              "Ts·K/(φ·m) (stable below 2, no delay): " + margins};
   return result;
 }
 
@@ -192,7 +208,8 @@ StudyDefinition ch6_moga_study() {
   const std::string why_error =
       "sptune measures the true pose at the samples with ideal sensing; the thesis measured through a numerical FK "
       "estimate whose error it mentions. The sub-micrometre errors come with leg-force chattering at the sample "
-      "rate (φ = 0.01 is far inside the discrete stability limit of the switching loop, docs/simulation.md).";
+      "rate: φ = 0.01 puts the sampled switching loop's gain Ts·K/(φ·m) near or past its stability limit of 2 on "
+      "the axes of least inertia (the values at each Ts are in the evidence of the G1 claim; docs/simulation.md).";
   return {
       .name = "ch6-moga",
       .section = "6.5.2, (6.57)-(6.62), Figs. 6.26-6.40",
@@ -211,7 +228,7 @@ StudyDefinition ch6_moga_study() {
                    why_error},
                   {"error.loaded", "task ISMC (6.59)-(6.62), error bound, 200 kg + friction", "6.5.2.2 text", 0.1,
                    "mm", why_error}},
-      .claims = {{"thesis_point_optimal", "6.5.2.1 text, (6.59)-(6.62)",
+      .claims = {{"thesis_point_optimal", "6.5.2.2 text, (6.59)-(6.62)",
                   "(6.59)-(6.62) is one of the Pareto-optimal solutions of the multi-objective GA.",
                   "With G1 acting only through discretisation, Σ|s| and Σ|ṡ| are set mostly by K and the sampled "
                   "switching; rerun with the same settings, the GA finds designs that dominate the published one.",

@@ -2,6 +2,7 @@
 // of PID and the joint-space ISMC on the fast trajectory, no load without
 // friction and 200 kg with friction and disturbance; the other thesis
 // presets run alongside for sptune's own table.
+#include <algorithm>
 #include <cmath>
 
 #include "optim/studies/controller_comparison.hpp"
@@ -22,17 +23,26 @@ const char* kIsmc =
     "numerical FK and differentiated rates in Simulink. The sampled ISMC with φ = 0.01 keeps the errors far smaller "
     "here, at the price of leg-force chattering (see the chattering column).";
 
+const char* kSmc =
+    "The simple SMC shares the joint ISMC's nominal-model feed-forward and switching gain (K = 6000, Gs1 = 500; "
+    "the boundary layer 0.01 is sptune's, the ISMC's φ): with ideal sensing and no friction the feed-forward is "
+    "exact and little error is left; with the load the feed-forward misses the payload, and a surface without the "
+    "integral term leaves more of it than the ISMC.";
+
 // The thesis' percent errors, typed once.
 const std::vector<PercentErrorRow> kThesis = {
     {"pid", "no_load", "PID", "Table 6.1", 3.5, 3.65, 2.0, 1.0, 1e-3, "", kPidZ},
+    {"smc", "no_load", "simple SMC", "Table 6.1", 0.5, 0.5, 0.05, 0.133, 1.2e-3, kSmc, kSmc},
     {"jismc", "no_load", "joint ISMC", "Table 6.1", 0.25, 0.25, 0.05, 0.067, 2e-4, kIsmc, kIsmc},
     {"pid", "loaded_200kg", "PID", "Table 6.2", 26.8, 27.7, 21.33, 21.2, 0.007, "", kPidZ},
+    {"smc", "loaded_200kg", "simple SMC", "Table 6.2", 4.0, 4.7, 0.33, 1.27, 2e-3, kSmc, kSmc},
     {"jismc", "loaded_200kg", "joint ISMC", "Table 6.2", 0.31, 0.31, 0.0978, 0.202, 1.78e-4, kIsmc, kIsmc},
 };
 
 const std::vector<ComparedController> kControllers = {
     {"pid", "pid_table_6_1", {"no_load"}},
     {"pid", "pid_table_5_2", {"loaded_200kg"}},
+    {"smc", "joint_smc_table_6_1", {}},
     {"jismc", "joint_ismc", {"no_load"}},
     {"jismc", "joint_ismc_loaded", {"loaded_200kg"}},
     {"tismc", "task_ismc", {}},
@@ -54,12 +64,28 @@ StudyResult run(const StudyContext& ctx) {
   const double gain_pid = ex("pid", "no_load") / ex("jismc", "no_load");
   const double pid_growth = ex("pid", "loaded_200kg") / ex("pid", "no_load");
   const double ismc_growth = ex("jismc", "loaded_200kg") / ex("jismc", "no_load");
+  const double gain_smc = ex("smc", "no_load") / ex("jismc", "no_load");
+  const double smc_growth = ex("smc", "loaded_200kg") / ex("smc", "no_load");
+  result.measured["x_error_smc_over_ismc_no_load"] = gain_smc;
+  result.measured["x_error_growth_smc"] = smc_growth;
   result.measured["x_error_pid_over_ismc_no_load"] = gain_pid;
   result.measured["x_error_growth_pid"] = pid_growth;
   result.measured["x_error_growth_ismc"] = ismc_growth;
   result.verdicts["ismc_15x_pid"] = {"", "x error PID / joint ISMC, no load = " + sig(gain_pid)};
-  result.verdicts["load_growth"] = {"", "x error loaded / no load: PID " + sig(pid_growth) + "x (thesis 9x), joint ISMC " +
-                                            sig(ismc_growth) + "x (thesis 1.24x)"};
+  result.verdicts["ismc_12x_smc"] = {"", "x error simple SMC / joint ISMC, no load = " + sig(gain_smc)};
+  result.verdicts["load_growth"] = {"", "x error loaded / no load: PID " + sig(pid_growth) + "x (thesis 9x), simple SMC " +
+                                            sig(smc_growth) + "x (thesis 8x), joint ISMC " + sig(ismc_growth) +
+                                            "x (thesis 1.24x)"};
+  // Figs. 6.20-6.25: with the load, the ISMC's forces against the simple SMC's.
+  const auto& fi = c.run("jismc", "loaded_200kg").summary.metrics.effort;
+  const auto& fs = c.run("smc", "loaded_200kg").summary.metrics.effort;
+  result.measured["chattering.jismc.loaded_200kg"] = fi.chattering;
+  result.measured["chattering.smc.loaded_200kg"] = fs.chattering;
+  result.measured["chattering_per_peak.jismc.loaded_200kg"] = fi.chattering / std::max(fi.peak_force, 1e-9);
+  result.verdicts["smooth_reduced_chattering"] = {
+      "", "200 kg: chattering joint ISMC " + sig(fi.chattering, 2) + " N/s vs simple SMC " + sig(fs.chattering, 2) +
+              " N/s; ISMC peak |f| " + sig(fi.peak_force) + " N (" + sig(fi.chattering / std::max(fi.peak_force, 1e-9), 2) +
+              " per second of the peak)"};
   result.tables.push_back(max_error_table(c, "Max tracking error after 0.2 s, every preset, both cases"));
   result.details["runs"] = comparison_details(c);
   return result;
@@ -78,7 +104,9 @@ StudyDefinition ch6_tables_study() {
           "max |reference − home| (yaw absolute, as the thesis tables give it). `no_load`: no payload, no friction. "
           "`loaded_200kg`: 200 kg (uniform disc), friction (5.64) k_v = 50, k_c = 20, 50 N uniform leg disturbance, "
           "seed 1. Presets: PID `pid_table_6_1` (Kd 5e3) no load and `pid_table_5_2` (Kd 1e4) loaded, as the tables "
-          "give them; joint ISMC `joint_ismc` (Gs1 500) and `joint_ismc_loaded` (Gs1 1000). Pitch is not compared: "
+          "give them; simple SMC `joint_smc_table_6_1` (S = Gs1 e + ė on the legs, Gs1 = 500, K = 6000 as the "
+          "tables, boundary layer 0.01, with the same nominal feed-forward); joint ISMC `joint_ismc` (Gs1 500) and "
+          "`joint_ismc_loaded` (Gs1 1000). Pitch is not compared: "
           "ch5_fast has β ≡ 0.",
       .figures = percent_error_figures(kThesis),
       .claims = {{"ismc_15x_pid", "6.5.1.2 text",
@@ -86,6 +114,13 @@ StudyDefinition ch6_tables_study() {
                   "The ISMC is far better than 15x here for the reason given for its errors above.",
                   {{.what = "x error of PID over the joint ISMC's, no load, above 15", .lhs = "x_error_pid_over_ismc_no_load",
                     .relation = Relation::greater, .factor = 15.0, .main = true}}},
+                 {"ismc_12x_smc", "6.5.1.2 text",
+                  "No-load tracking error improves by 12 times with the ISMC compared with the simple SMC.",
+                  "Both share the exact feed-forward with no load: what the integral term adds is what the switching "
+                  "leaves, which at these errors (below a micrometre) is set by the sampling.",
+                  {{.what = "x error of the simple SMC over the joint ISMC's, no load, above 12",
+                    .lhs = "x_error_smc_over_ismc_no_load", .relation = Relation::greater, .factor = 12.0,
+                    .main = true}}},
                  {"load_growth", "6.5.1.2 text",
                   "With full load and friction the PID error grows about 9 times and the ISMC error only 1.24 times.",
                   "sptune's no-load ISMC error is tiny (ideal sensing, no friction), so under load it grows by "
@@ -96,7 +131,19 @@ StudyDefinition ch6_tables_study() {
                    {.what = "the PID error grows about 9x: at least 4.5x", .lhs = "x_error_growth_pid",
                     .relation = Relation::greater_equal, .factor = 4.5},
                    {.what = "the PID error grows about 9x: at most 18x", .lhs = "x_error_growth_pid",
-                    .relation = Relation::less_equal, .factor = 18.0}}}},
+                    .relation = Relation::less_equal, .factor = 18.0},
+                   {.what = "the simple SMC error grows about 8x: at least 4x", .lhs = "x_error_growth_smc",
+                    .relation = Relation::greater_equal, .factor = 4.0},
+                   {.what = "the simple SMC error grows about 8x: at most 16x", .lhs = "x_error_growth_smc",
+                    .relation = Relation::less_equal, .factor = 16.0}}},
+                 {"smooth_reduced_chattering", "6.5.1.2 text, Figs. 6.20-6.25",
+                  "With full load the ISMC's control signal is smooth and its chattering is reduced.",
+                  "Reduced is read against the simple SMC of the same tables, with the same switching gain.",
+                  {{.what = "reduced: the joint ISMC's chattering below the simple SMC's (200 kg)",
+                    .lhs = "chattering.jismc.loaded_200kg", .relation = Relation::less,
+                    .rhs = "chattering.smc.loaded_200kg", .main = true},
+                   {.what = "smooth: the forces' variation per second below 100 times their peak (200 kg)",
+                    .lhs = "chattering_per_peak.jismc.loaded_200kg", .relation = Relation::less, .factor = 100.0}}}},
       .run = run,
   };
 }

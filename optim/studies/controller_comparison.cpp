@@ -30,6 +30,8 @@ ControllerComparison compare_controllers(const StudyContext& context, StudyResul
       if (!c.cases.empty() && std::find(c.cases.begin(), c.cases.end(), pc.name) == c.cases.end()) continue;
       SimulationJob j{.scenario = &scenario, .case_index = k, .controller = spec, .seed = case_seed(context.seed, k)};
       j.horizon = horizon;
+      j.intersample_points = options.intersample_points;
+      j.force_spectrum = options.force_spectrum;
       if (options.traces) {
         const double h = horizon > 0 ? std::min(horizon, pc.options.horizon) : pc.options.horizon;
         TraceOptions t;
@@ -71,17 +73,33 @@ double max_translation_error_mm(const SimSummary& s) {
   return 1e3 * std::max({e[0], e[1], e[2]});
 }
 
+double max_translation_error_fine_mm(const SimSummary& s) {
+  const auto& e = s.metrics.max_abs_error_fine;
+  return 1e3 * std::max({e[0], e[1], e[2]});
+}
+
+std::string between_samples_cell(const SimSummary& s) {
+  const double at_samples = max_translation_error_mm(s), fine = max_translation_error_fine_mm(s);
+  std::string cell = sig(fine);
+  // Worth saying: the motion between the samples is clearly larger than what
+  // the samples show (a ripple at Ts/2 or a limit cycle the samples alias).
+  if (fine > kIntersampleRatioWorthSaying * at_samples) cell += " (" + sig(fine / at_samples, 2) + "× the samples')";
+  return cell;
+}
+
 StudyTable max_error_table(const ControllerComparison& c, const std::string& title) {
   StudyTable t{title,
                {"controller", "case", "status", "x (mm)", "y (mm)", "z (mm)", "α (mrad)", "β (mrad)", "γ (mrad)",
-                "peak |f| (N)", "chattering (N/s)"},
+                "x, y, z between samples (mm)", "peak |f| (N)", "chattering (N/s)", "force frequency (Hz)"},
                {}};
   for (const auto& r : c.runs) {
     const auto& m = r.summary.metrics;
     std::vector<std::string> row = {r.label, r.case_name, std::string(to_string(r.summary.status))};
     for (int i = 0; i < 6; ++i) row.push_back(sig(m.max_abs_error[i] * 1e3));
+    row.push_back(between_samples_cell(r.summary));
     row.push_back(sig(m.effort.peak_force));
     row.push_back(sig(m.effort.chattering, 2));
+    row.push_back(m.effort.dominant_frequency ? sig(*m.effort.dominant_frequency, 3) : "—");
     t.rows.push_back(std::move(row));
   }
   return t;

@@ -36,6 +36,12 @@ struct ComparisonOptions {
   // decimation so that a period-2 chatter shows.
   bool traces = true;
   double horizon = 0.0;  // s; positive: shortens every case (quick runs), 0: the cases' own
+  // The plant is also evaluated this many times between control samples, so
+  // a sampled sliding mode's ripple between them shows in the tables
+  // (max_abs_error_fine beside max_abs_error).
+  int intersample_points = 3;
+  // And the leg forces' dominant frequency (effort.dominant_frequency).
+  bool force_spectrum = true;
 };
 
 // Runs every controller on its cases.
@@ -50,9 +56,18 @@ nlohmann::json comparison_details(const ControllerComparison& c);
 // The largest translational error of a run, max over x, y, z of max |e| after
 // the settling window, in mm: what the thesis' "bounded within ±x mm" means.
 double max_translation_error_mm(const SimSummary& s);
+// The same over the control samples and the intersamples (max_abs_error_fine).
+double max_translation_error_fine_mm(const SimSummary& s);
 
-// Max |e| after the settling window per DOF (mm, mrad), peak force and
-// chattering: one row per run.
+// Where the intersample maximum exceeds the samples' by this factor, the
+// tables say so beside it.
+inline constexpr double kIntersampleRatioWorthSaying = 1.5;
+// "0.81", or "0.81 (3.2× the samples')" past that factor.
+std::string between_samples_cell(const SimSummary& s);
+
+// Max |e| after the settling window per DOF (mm, mrad), the largest of x, y,
+// z between the samples as well, peak force, chattering and the forces'
+// dominant frequency: one row per run.
 StudyTable max_error_table(const ControllerComparison& c, const std::string& title);
 
 }  // namespace sptune

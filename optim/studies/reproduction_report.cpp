@@ -1,13 +1,15 @@
 #include "optim/studies/reproduction_report.hpp"
 
 #include <cmath>
-#include <set>
+#include <map>
+#include <ostream>
 #include <sstream>
 
 #include "lib/config/input_error.hpp"
 #include "lib/scenario/scenario_file.hpp"
 #include "optim/studies/figure_format.hpp"
 #include "optim/studies/study_record.hpp"
+#include "optim/studies/thesis_conclusions.hpp"
 
 namespace sptune {
 namespace {
@@ -81,6 +83,60 @@ std::vector<std::string> rule_of(const nlohmann::json& doc, const std::string& i
 
 }  // namespace
 
+// Chapter 8: each conclusion with the verdicts of the claims that test it,
+// then the thesis' statements that its own tables contradict.
+void conclusions_section(std::ostream& o, const std::vector<StudyDefinition>& studies,
+                         const std::filesystem::path& results) {
+  const auto study_named = [&](const std::string& name) -> const StudyDefinition* {
+    for (const auto& s : studies)
+      if (s.name == name) return &s;
+    return nullptr;
+  };
+  std::map<std::string, Record> records;
+  const auto record_of = [&](const StudyDefinition& s) -> const Record& {
+    auto it = records.find(s.name);
+    if (it == records.end()) it = records.emplace(s.name, read_record(s, results)).first;
+    return it->second;
+  };
+  o << "<a id=\"conclusions\"></a>\n## The thesis' conclusions (chapter 8)\n\n"
+       "Each conclusion with the claims above that test it. Its verdict follows theirs: **holds** when every one "
+       "holds, **not reproduced** when none holds even partly, **partly** otherwise, **not tested** without a "
+       "claim.\n\n";
+  o << row({"#", "conclusion", "tested by", "sptune", "note"}) << rule(5);
+  for (const auto& c : thesis_conclusions()) {
+    std::vector<std::string> verdicts;
+    std::string tested;
+    for (const auto& ref : c.tested_by) {
+      const StudyDefinition* s = study_named(ref.study);
+      const Record* r = s ? &record_of(*s) : nullptr;
+      const std::string v = r && r->present ? verdict_of(r->doc, ref.claim) : "not measured";
+      verdicts.push_back(v);
+      tested += (tested.empty() ? "" : "; ") + std::string("[") + ref.study + "](#" + ref.study + ") `" + ref.claim +
+                "`: " + v;
+    }
+    o << row({std::to_string(c.number), c.text, tested, "**" + conclusion_verdict(verdicts) + "**", c.note});
+  }
+  o << "\n### Where the thesis contradicts its own tables\n\n";
+  o << row({"where", "the text says", "its tables give"}) << rule(3);
+  for (const auto& k : thesis_contradictions()) {
+    std::string given;
+    for (const auto& q : k.ratios) {
+      const StudyDefinition* s = study_named(q.study);
+      const ThesisFigure* num = nullptr;
+      const ThesisFigure* den = nullptr;
+      for (const auto& f : s ? s->figures : std::vector<ThesisFigure>{}) {
+        if (f.id == q.numerator) num = &f;
+        if (f.id == q.denominator) den = &f;
+      }
+      given += (given.empty() ? "" : "; ") + q.what + ": " +
+               (num && den ? sig(num->thesis, 4) + " / " + sig(den->thesis, 4) + " = " + sig(num->thesis / den->thesis, 3)
+                           : std::string("(figure not typed)"));
+    }
+    o << row({k.where, k.text, given});
+  }
+  o << "\n";
+}
+
 std::string reproduction_report(const std::vector<StudyDefinition>& studies, const std::filesystem::path& results) {
   std::ostringstream o;
   o << "# Reproduction of the thesis' studies\n\n"
@@ -108,16 +164,18 @@ std::string reproduction_report(const std::vector<StudyDefinition>& studies, con
       o << "**These results come from a `--quick` run (short horizons, small populations): not the full study.**\n\n";
     if (!s.figures.empty()) {
       o << row({"quantity", "source", "thesis", "sptune", "sptune / thesis", "why they differ"}) << rule(6);
-      std::set<std::string> shown;  // an explanation is printed once per table
+      std::map<std::string, std::string> shown;  // an explanation is printed once per table, then referred to
       for (const auto& f : s.figures) {
         double v = 0.0;
         const bool has = measured(r.doc, f.id, v);
         const double ratio = has ? figure_ratio(f.thesis, v) : std::nan("");
         const std::string unit = f.unit.empty() ? "" : " " + f.unit;
         const std::string why = figure_differs(f.thesis, has ? &v : nullptr) ? f.explanation : "";
+        const auto first = shown.find(why);
         o << row({f.quantity, f.source, sig(f.thesis, 4) + unit, has ? sig(v, 3) + unit : "not measured",
-                  std::isfinite(ratio) ? sig(ratio, 2) : "—", !why.empty() && shown.count(why) ? "as above" : why});
-        shown.insert(why);
+                  std::isfinite(ratio) ? sig(ratio, 2) : "—",
+                  !why.empty() && first != shown.end() ? "as for \"" + first->second + "\"" : why});
+        shown.emplace(why, f.quantity);
       }
       o << "\n";
     }
@@ -153,6 +211,7 @@ std::string reproduction_report(const std::vector<StudyDefinition>& studies, con
       o << ".\n\n";
     }
   }
+  conclusions_section(o, studies, results);
   return o.str();
 }
 

@@ -4,6 +4,7 @@
 // generator itself is checked on a synthetic study.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <set>
@@ -13,6 +14,7 @@
 #include "optim/studies/reproduction_report.hpp"
 #include "optim/studies/study_record.hpp"
 #include "optim/studies/study_registry.hpp"
+#include "optim/studies/thesis_conclusions.hpp"
 
 namespace sptune {
 namespace {
@@ -111,6 +113,52 @@ TEST(StudyRegistry, NamesAreUniqueAndUnknownNamesGetASuggestion) {
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("ch5-step"), std::string::npos);
   }
+}
+
+}  // namespace
+}  // namespace sptune
+
+namespace sptune {
+namespace {
+
+TEST(ThesisConclusions, EveryReferenceNamesAClaimOrFigureThatExists) {
+  const auto studies = thesis_studies();
+  const auto find = [&](const std::string& name) -> const StudyDefinition* {
+    for (const auto& s : studies)
+      if (s.name == name) return &s;
+    return nullptr;
+  };
+  for (const auto& c : thesis_conclusions())
+    for (const auto& ref : c.tested_by) {
+      const StudyDefinition* s = find(ref.study);
+      ASSERT_NE(s, nullptr) << ref.study;
+      EXPECT_TRUE(std::any_of(s->claims.begin(), s->claims.end(), [&](const ThesisClaim& k) { return k.id == ref.claim; }))
+          << "conclusion " << c.number << ": " << ref.study << "/" << ref.claim;
+    }
+  for (const auto& k : thesis_contradictions())
+    for (const auto& q : k.ratios) {
+      const StudyDefinition* s = find(q.study);
+      ASSERT_NE(s, nullptr) << q.study;
+      for (const std::string& id : {q.numerator, q.denominator})
+        EXPECT_TRUE(std::any_of(s->figures.begin(), s->figures.end(), [&](const ThesisFigure& f) { return f.id == id; }))
+            << q.study << "/" << id;
+    }
+}
+
+TEST(ThesisConclusions, AConclusionIsNeverKinderThanItsClaims) {
+  EXPECT_EQ(conclusion_verdict({}), "not tested");
+  EXPECT_EQ(conclusion_verdict({"holds", "holds"}), "holds");
+  EXPECT_EQ(conclusion_verdict({"holds", "partly"}), "partly");
+  EXPECT_EQ(conclusion_verdict({"holds", "not reproduced"}), "partly");
+  EXPECT_EQ(conclusion_verdict({"not reproduced", "not measured"}), "not reproduced");
+  EXPECT_EQ(conclusion_verdict({"partly", "not reproduced"}), "partly");
+}
+
+TEST(ThesisConclusions, TheReportStatesTheContradictionsWithTheTablesOwnNumbers) {
+  const std::string report = reproduction_report(thesis_studies(), kResults);
+  ASSERT_NE(report.find("## The thesis' conclusions (chapter 8)"), std::string::npos);
+  // Table 5.3 / 5.2: the new SMC's x error 3.5 % loaded against 0.25 % without load.
+  EXPECT_NE(report.find("new SMC, Ex, 200 kg / no load: 3.5 / 0.25 = 14"), std::string::npos);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include "lib/config/json_loader.hpp"
 #include "lib/config/json_saver.hpp"
+#include "lib/sim/force_spectrum.hpp"
 
 namespace sptune {
 namespace {
@@ -292,6 +293,73 @@ TEST(Metrics, SavesWithNamedKeys) {
   EXPECT_EQ(j["step"]["dof"], "x");
   EXPECT_FALSE(j["step"].contains("rise_time"));  // never reached: left out
   EXPECT_FALSE(j.contains("sliding"));
+}
+
+}  // namespace
+}  // namespace sptune
+
+namespace sptune {
+namespace {
+
+// Forces of six legs: leg i carries a_i sin(2 pi f_i t) on an offset.
+std::vector<double> sine_forces(std::size_t n, double ts, const std::vector<std::pair<double, double>>& tones) {
+  std::vector<double> f(6 * n);
+  for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t leg = 0; leg < 6; ++leg) {
+      double v = 500.0 + 10.0 * static_cast<double>(leg);  // the mean is removed
+      for (const auto& [amplitude, hz] : tones)
+        v += amplitude * std::sin(2.0 * std::numbers::pi * hz * static_cast<double>(k) * ts + 0.3 * static_cast<double>(leg));
+      f[6 * k + leg] = v;
+    }
+  return f;
+}
+
+TEST(ForceSpectrum, FindsTheStrongestToneWithinOneBin) {
+  const double ts = 1e-4;
+  const std::size_t n = 30000;  // padded to 32768: bins of 1/(32768 Ts) = 0.305 Hz
+  const double bin = 1.0 / (32768 * ts);
+  for (double hz : {2.0, 37.0, 480.0}) {
+    const auto f = sine_forces(n, ts, {{100.0, hz}, {30.0, 3.0 * hz + 11.0}});
+    EXPECT_NEAR(dominant_force_frequency(f, n, ts), hz, bin) << hz;
+  }
+  // The weaker tone wins when it is the stronger one.
+  const auto f = sine_forces(n, ts, {{30.0, 5.0}, {100.0, 120.0}});
+  EXPECT_NEAR(dominant_force_frequency(f, n, ts), 120.0, bin);
+}
+
+TEST(ForceSpectrum, APeriodTwoChatterIsAtHalfTheSampleRate) {
+  const double ts = 1e-3;
+  const std::size_t n = 1024;
+  std::vector<double> f(6 * n);
+  for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t leg = 0; leg < 6; ++leg) f[6 * k + leg] = 1000.0 + (k % 2 ? 50.0 : -50.0) + std::sin(0.01 * k);
+  EXPECT_DOUBLE_EQ(dominant_force_frequency(f, n, ts), 500.0);
+}
+
+TEST(ForceSpectrum, ConstantOrTooShortGivesZero) {
+  EXPECT_EQ(dominant_force_frequency(std::vector<double>(6 * 100, 42.0), 100, 1e-3), 0.0);
+  EXPECT_EQ(dominant_force_frequency(std::vector<double>(6 * 3, 1.0), 3, 1e-3), 0.0);
+}
+
+TEST(ForceSpectrum, TheAccumulatorReportsItOnlyWhenAsked) {
+  const double ts = 1e-3;
+  const std::size_t n = 2000;
+  const auto f = sine_forces(n, ts, {{100.0, 25.0}});
+  for (bool asked : {false, true}) {
+    MetricsOptions o = no_settle();
+    o.force_spectrum = asked;
+    MetricsAccumulator acc(o);
+    acc.reset(kHome, ts);
+    acc.reserve(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      Vec6 legs;
+      for (int i = 0; i < 6; ++i) legs(i) = f[6 * k + static_cast<std::size_t>(i)];
+      acc.add_sample(ts * static_cast<double>(k), ref_at(kHome), kHome, legs, nullptr);
+    }
+    const SimMetrics m = acc.result();
+    ASSERT_EQ(m.effort.dominant_frequency.has_value(), asked);
+    if (asked) EXPECT_NEAR(*m.effort.dominant_frequency, 25.0, 1.0 / (2048 * ts));
+  }
 }
 
 }  // namespace
