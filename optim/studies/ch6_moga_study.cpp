@@ -208,8 +208,8 @@ StudyDefinition ch6_moga_study() {
   const std::string why_error =
       "sptune measures the true pose at the samples with ideal sensing; the thesis measured through a numerical FK "
       "estimate whose error it mentions. The sub-micrometre errors come with leg-force chattering at the sample "
-      "rate: φ = 0.01 puts the sampled switching loop's gain Ts·K/(φ·m) near or past its stability limit of 2 on "
-      "the axes of least inertia (the values at each Ts are in the evidence of the G1 claim; docs/simulation.md).";
+      "rate: φ = 0.01 puts the sampled switching loop's gain Ts·K/(φ·m) far past its stability limit of 2, at the "
+      "thesis' 0.1 ms as at 1 ms (the values are in the evidence of the G1 claim; docs/simulation.md).";
   return {
       .name = "ch6-moga",
       .section = "6.5.2, (6.57)-(6.62), Figs. 6.26-6.40",

@@ -1,7 +1,8 @@
 // ch6-tables — thesis Tables 6.1 and 6.2: task-space percent tracking errors
-// of PID and the joint-space ISMC on the fast trajectory, no load without
-// friction and 200 kg with friction and disturbance; the other thesis
-// presets run alongside for sptune's own table.
+// of PID, the simple SMC and the joint-space ISMC on the fast trajectory, no
+// load without friction and 200 kg with friction and disturbance; the other
+// thesis presets run alongside for sptune's own table, and the task-space
+// ISMC against the simple task-space SMC (6.5.2.2).
 #include <algorithm>
 #include <cmath>
 
@@ -86,6 +87,21 @@ StudyResult run(const StudyContext& ctx) {
       "", "200 kg: chattering joint ISMC " + sig(fi.chattering, 2) + " N/s vs simple SMC " + sig(fs.chattering, 2) +
               " N/s; ISMC peak |f| " + sig(fi.peak_force) + " N (" + sig(fi.chattering / std::max(fi.peak_force, 1e-9), 2) +
               " per second of the peak)"};
+  // 6.5.2.2, Figs. 6.26-6.38: the task-space ISMC against the simple task-space SMC.
+  std::string ev_task;
+  for (const char* k : {"no_load", "loaded_200kg"}) {
+    const SimSummary& i = c.run("tismc", k).summary;
+    const SimSummary& t = c.run("tsmc", k).summary;
+    result.measured[std::string("max_translation_error_fine_mm.tismc.") + k] = max_translation_error_fine_mm(i);
+    result.measured[std::string("max_translation_error_fine_mm.tsmc.") + k] = max_translation_error_fine_mm(t);
+    result.measured[std::string("chattering.tismc.") + k] = i.metrics.effort.chattering;
+    result.measured[std::string("chattering.tsmc.") + k] = t.metrics.effort.chattering;
+    ev_task += std::string(ev_task.empty() ? "" : "; ") + k + ": max x, y, z error with the intersamples, task ISMC " +
+               sig(max_translation_error_fine_mm(i)) + " mm vs simple task SMC " + sig(max_translation_error_fine_mm(t)) +
+               " mm; chattering " + sig(i.metrics.effort.chattering, 2) + " vs " + sig(t.metrics.effort.chattering, 2) +
+               " N/s";
+  }
+  result.verdicts["task_ismc_beats_simple_smc"] = {"", ev_task};
   result.tables.push_back(max_error_table(c, "Max tracking error after 0.2 s, every preset, both cases"));
   result.details["runs"] = comparison_details(c);
   return result;
@@ -138,12 +154,34 @@ StudyDefinition ch6_tables_study() {
                     .relation = Relation::less_equal, .factor = 16.0}}},
                  {"smooth_reduced_chattering", "6.5.1.2 text, Figs. 6.20-6.25",
                   "With full load the ISMC's control signal is smooth and its chattering is reduced.",
-                  "Reduced is read against the simple SMC of the same tables, with the same switching gain.",
+                  "Reduced is read against the simple SMC of the same tables, with the same switching gain, and "
+                  "reduced it is, by far. Smooth, by the reading every force claim uses (docs/reproduce.md), it is "
+                  "not: the forces follow the trajectory (their spectrum peaks at its frequency), but the "
+                  "switching term adds a fast variation of small amplitude on top.",
                   {{.what = "reduced: the joint ISMC's chattering below the simple SMC's (200 kg)",
                     .lhs = "chattering.jismc.loaded_200kg", .relation = Relation::less,
                     .rhs = "chattering.smc.loaded_200kg", .main = true},
                    {.what = "smooth: the forces' variation per second below 100 times their peak (200 kg)",
-                    .lhs = "chattering_per_peak.jismc.loaded_200kg", .relation = Relation::less, .factor = 100.0}}}},
+                    .lhs = "chattering_per_peak.jismc.loaded_200kg", .relation = Relation::less, .factor = 100.0}}},
+                 {"task_ismc_beats_simple_smc", "6.5.2.2 text, Figs. 6.26-6.38",
+                  "The task-space ISMC tracks far better than the simple task-space SMC, with smoother control "
+                  "signals: below 0.05 mm in every direction with no load, within ±0.1 mm with 200 kg.",
+                  "The thesis does not give its simple task SMC's 'best gain values'; sptune's is the task SMC of "
+                  "5.1.4 (`task_smc`). The errors here include the motion between the samples.",
+                  {{.what = "far better with no load: a tenth of the simple SMC's error or less",
+                    .lhs = "max_translation_error_fine_mm.tismc.no_load", .relation = Relation::less_equal,
+                    .rhs = "max_translation_error_fine_mm.tsmc.no_load", .factor = 0.1, .main = true},
+                   {.what = "far better with 200 kg: a tenth of the simple SMC's error or less",
+                    .lhs = "max_translation_error_fine_mm.tismc.loaded_200kg", .relation = Relation::less_equal,
+                    .rhs = "max_translation_error_fine_mm.tsmc.loaded_200kg", .factor = 0.1, .main = true},
+                   {.what = "smoother with no load: less chattering than the simple SMC", .lhs = "chattering.tismc.no_load",
+                    .relation = Relation::less, .rhs = "chattering.tsmc.no_load"},
+                   {.what = "smoother with 200 kg: less chattering than the simple SMC",
+                    .lhs = "chattering.tismc.loaded_200kg", .relation = Relation::less, .rhs = "chattering.tsmc.loaded_200kg"},
+                   {.what = "below 0.05 mm in every direction with no load", .lhs = "max_translation_error_fine_mm.tismc.no_load",
+                    .relation = Relation::less, .factor = 0.05},
+                   {.what = "within 0.1 mm with 200 kg", .lhs = "max_translation_error_fine_mm.tismc.loaded_200kg",
+                    .relation = Relation::less_equal, .factor = 0.1}}}},
       .run = run,
   };
 }

@@ -30,7 +30,10 @@ ControllerComparison compare_controllers(const StudyContext& context, StudyResul
       if (!c.cases.empty() && std::find(c.cases.begin(), c.cases.end(), pc.name) == c.cases.end()) continue;
       SimulationJob j{.scenario = &scenario, .case_index = k, .controller = spec, .seed = case_seed(context.seed, k)};
       j.horizon = horizon;
-      j.intersample_points = options.intersample_points;
+      // A quick run checks the study's code, not the motion between samples:
+      // without intersamples it costs what it did before (a sanitizer build
+      // runs every study quickly).
+      j.intersample_points = context.quick ? 0 : options.intersample_points;
       j.force_spectrum = options.force_spectrum;
       if (options.traces) {
         const double h = horizon > 0 ? std::min(horizon, pc.options.horizon) : pc.options.horizon;

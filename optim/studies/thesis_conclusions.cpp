@@ -43,6 +43,7 @@ const std::vector<ThesisConclusion>& thesis_conclusions() {
        {{"ch6-joint-vs-task", "micro_errors"},
         {"ch6-tables", "ismc_15x_pid"},
         {"ch6-tables", "ismc_12x_smc"},
+        {"ch6-tables", "task_ismc_beats_simple_smc"},
         {"ch6-tables", "load_growth"},
         {"ch6-moga", "thesis_point_optimal"}},
        ""},
