@@ -124,10 +124,11 @@ void conclusions_section(std::ostream& o, const std::vector<StudyDefinition>& st
       const StudyDefinition* s = study_named(q.study);
       const ThesisFigure* num = nullptr;
       const ThesisFigure* den = nullptr;
-      for (const auto& f : s ? s->figures : std::vector<ThesisFigure>{}) {
-        if (f.id == q.numerator) num = &f;
-        if (f.id == q.denominator) den = &f;
-      }
+      if (s)
+        for (const ThesisFigure& f : s->figures) {  // pointers into the definition, which outlives this
+          if (f.id == q.numerator) num = &f;
+          if (f.id == q.denominator) den = &f;
+        }
       given += (given.empty() ? "" : "; ") + q.what + ": " +
                (num && den ? sig(num->thesis, 4) + " / " + sig(den->thesis, 4) + " = " + sig(num->thesis / den->thesis, 3)
                            : std::string("(figure not typed)"));

@@ -31,13 +31,17 @@ struct Design {
   std::vector<std::size_t> cases;
 };
 
-// A design's scenario with its cases cut to their first `horizon` seconds.
-Design load_design(const std::string& file, double horizon) {
+// A design's scenario with its cases cut to their first `horizon` seconds,
+// or to their first `max_samples` samples where that is shorter (the ch4
+// design samples at 10 us: 500 samples are enough to compare bits, and keep
+// the sanitizer suite inside its time).
+Design load_design(const std::string& file, double horizon, long max_samples = 500) {
   const ScenarioSpec spec = load_scenario_file(std::string(SPTUNE_SOURCE_DIR) + "/scenarios/" + file);
   const std::string path = std::string(SPTUNE_SOURCE_DIR) + "/scenarios/" + file;
   Design d{spec, load_from_json<DesignSpec>(*spec.design, JsonPath{path, "/design"}), prepare_scenario(spec, path), {}};
   for (std::size_t i = 0; i < d.prepared.cases.size(); ++i) {
-    d.prepared.cases[i].options.horizon = horizon;
+    SimOptions& o = d.prepared.cases[i].options;
+    o.horizon = std::min(horizon, static_cast<double>(max_samples) * o.sample_period);
     const auto& names = d.design.cases;  // none named: every case
     if (names.empty() || std::find(names.begin(), names.end(), d.prepared.cases[i].name) != names.end())
       d.cases.push_back(i);
