@@ -1,5 +1,6 @@
 #include "lib/sim/force_spectrum.hpp"
 
+#include <algorithm>
 #include <complex>
 
 #include <unsupported/Eigen/FFT>
@@ -23,10 +24,9 @@ double dominant_force_frequency(const std::vector<double>& forces, std::size_t s
     fft.fwd(spectrum, x);
     for (std::size_t k = 1; k <= n / 2; ++k) power[k] += std::norm(spectrum[k]);
   }
-  std::size_t best = 0;
-  for (std::size_t k = 1; k <= n / 2; ++k)
-    if (power[k] > (best == 0 ? 0.0 : power[best])) best = k;
-  return best == 0 ? 0.0 : static_cast<double>(best) / (static_cast<double>(n) * sample_period);
+  // power[0] stays 0: a bin above it is a peak, the lowest on a tie.
+  const std::size_t best = static_cast<std::size_t>(std::max_element(power.begin(), power.end()) - power.begin());
+  return static_cast<double>(best) / (static_cast<double>(n) * sample_period);
 }
 
 }  // namespace sptune

@@ -78,7 +78,7 @@ StudyResult run(const StudyContext& ctx) {
   // Of the fuzzy SMC (5.9), the law of the thesis' figure.
   const auto& f = c.run("tfsmc", "circle_no_load").summary.metrics.effort;
   const auto& fp = c.run("pid_ga", "circle_no_load").summary.metrics.effort;
-  const double ratio = f.chattering / std::max(f.peak_force, 1e-9);
+  const double ratio = chattering_per_peak(f);
   result.measured["tfsmc.chattering_per_peak"] = ratio;
   result.measured["tfsmc.peak_force_over_pid"] = f.peak_force / std::max(fp.peak_force, 1e-9);
   result.verdicts["smooth_forces"] = {
@@ -151,7 +151,8 @@ StudyDefinition ch5_controllers_study() {
                   "stability limit, so the forces chatter at the sample rate (docs/simulation.md); the thesis' "
                   "fuzzy switching in Simulink does not show it.",
                   {{.what = "smooth: the forces' variation per second below 100 times their peak (circle, no load)",
-                    .lhs = "tfsmc.chattering_per_peak", .relation = Relation::less, .factor = 100.0, .main = true},
+                    .lhs = "tfsmc.chattering_per_peak", .relation = Relation::less, .factor = kSmoothChatteringPerPeak,
+                    .main = true},
                    {.what = "not excessive: peak force at most twice the PID's", .lhs = "tfsmc.peak_force_over_pid",
                     .relation = Relation::less_equal, .factor = 2.0}}}},
       .run = run,

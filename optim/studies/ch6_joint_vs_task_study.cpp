@@ -89,7 +89,7 @@ StudyResult run(const StudyContext& ctx) {
   for (const char* k : {"no_load", "loaded_200kg"}) {
     const auto& f = c.run("tismc", k).summary.metrics.effort;
     result.measured[std::string("dominant_force_frequency.task.") + k] = f.dominant_frequency.value_or(std::nan(""));
-    result.measured[std::string("chattering_per_peak.task.") + k] = f.chattering / std::max(f.peak_force, 1e-9);
+    result.measured[std::string("chattering_per_peak.task.") + k] = chattering_per_peak(f);
     ev_smooth += std::string(ev_smooth.empty() ? "" : "; ") + k + ": forces peak at " +
                  (f.dominant_frequency ? sig(*f.dominant_frequency, 3) : std::string("—")) + " Hz, chattering " +
                  sig(f.chattering, 2) + " N/s for a peak of " + sig(f.peak_force) + " N";
@@ -160,10 +160,10 @@ StudyDefinition ch6_joint_vs_task_study() {
                     .relation = Relation::less, .factor = 50.0, .main = true},
                    {.what = "below 50 Hz with no load", .lhs = "dominant_force_frequency.task.no_load",
                     .relation = Relation::less, .factor = 50.0},
-                   {.what = "smooth with 200 kg: variation per second below 100 times the peak",
-                    .lhs = "chattering_per_peak.task.loaded_200kg", .relation = Relation::less, .factor = 100.0},
-                   {.what = "smooth with no load: variation per second below 100 times the peak",
-                    .lhs = "chattering_per_peak.task.no_load", .relation = Relation::less, .factor = 100.0}}}},
+                   smooth_forces_rule("smooth with 200 kg: variation per second below 100 times the peak",
+                                      "chattering_per_peak.task.loaded_200kg"),
+                   smooth_forces_rule("smooth with no load: variation per second below 100 times the peak",
+                                      "chattering_per_peak.task.no_load")}}},
       .run = run,
   };
 }

@@ -82,10 +82,11 @@ StudyResult run(const StudyContext& ctx) {
   const auto& fs = c.run("smc", "loaded_200kg").summary.metrics.effort;
   result.measured["chattering.jismc.loaded_200kg"] = fi.chattering;
   result.measured["chattering.smc.loaded_200kg"] = fs.chattering;
-  result.measured["chattering_per_peak.jismc.loaded_200kg"] = fi.chattering / std::max(fi.peak_force, 1e-9);
+  const double fi_per_peak = chattering_per_peak(fi);
+  result.measured["chattering_per_peak.jismc.loaded_200kg"] = fi_per_peak;
   result.verdicts["smooth_reduced_chattering"] = {
       "", "200 kg: chattering joint ISMC " + sig(fi.chattering, 2) + " N/s vs simple SMC " + sig(fs.chattering, 2) +
-              " N/s; ISMC peak |f| " + sig(fi.peak_force) + " N (" + sig(fi.chattering / std::max(fi.peak_force, 1e-9), 2) +
+              " N/s; ISMC peak |f| " + sig(fi.peak_force) + " N (" + sig(fi_per_peak, 2) +
               " per second of the peak)"};
   // 6.5.2.2, Figs. 6.26-6.38: the task-space ISMC against the simple task-space SMC.
   std::string ev_task;
@@ -161,8 +162,8 @@ StudyDefinition ch6_tables_study() {
                   {{.what = "reduced: the joint ISMC's chattering below the simple SMC's (200 kg)",
                     .lhs = "chattering.jismc.loaded_200kg", .relation = Relation::less,
                     .rhs = "chattering.smc.loaded_200kg", .main = true},
-                   {.what = "smooth: the forces' variation per second below 100 times their peak (200 kg)",
-                    .lhs = "chattering_per_peak.jismc.loaded_200kg", .relation = Relation::less, .factor = 100.0}}},
+                   smooth_forces_rule("smooth: the forces' variation per second below 100 times their peak (200 kg)",
+                                      "chattering_per_peak.jismc.loaded_200kg")}},
                  {"task_ismc_beats_simple_smc", "6.5.2.2 text, Figs. 6.26-6.38",
                   "The task-space ISMC tracks far better than the simple task-space SMC, with smoother control "
                   "signals: below 0.05 mm in every direction with no load, within ±0.1 mm with 200 kg.",

@@ -71,14 +71,21 @@ nlohmann::json comparison_details(const ControllerComparison& c) {
   return runs;
 }
 
-double max_translation_error_mm(const SimSummary& s) {
-  const auto& e = s.metrics.max_abs_error;
-  return 1e3 * std::max({e[0], e[1], e[2]});
-}
+namespace {
 
-double max_translation_error_fine_mm(const SimSummary& s) {
-  const auto& e = s.metrics.max_abs_error_fine;
-  return 1e3 * std::max({e[0], e[1], e[2]});
+double largest_translation_mm(const PerDof<double>& e) { return 1e3 * std::max({e[0], e[1], e[2]}); }
+
+}  // namespace
+
+double max_translation_error_mm(const SimSummary& s) { return largest_translation_mm(s.metrics.max_abs_error); }
+
+double max_translation_error_fine_mm(const SimSummary& s) { return largest_translation_mm(s.metrics.max_abs_error_fine); }
+
+double chattering_per_peak(const EffortMetrics& e) { return e.chattering / std::max(e.peak_force, 1e-9); }
+
+ClaimComparison smooth_forces_rule(std::string what, std::string lhs) {
+  return {.what = std::move(what), .lhs = std::move(lhs), .relation = Relation::less,
+          .factor = kSmoothChatteringPerPeak};
 }
 
 std::string between_samples_cell(const SimSummary& s) {

@@ -59,6 +59,14 @@ double max_translation_error_mm(const SimSummary& s);
 // The same over the control samples and the intersamples (max_abs_error_fine).
 double max_translation_error_fine_mm(const SimSummary& s);
 
+// "Smooth" for a force claim: its variation per second (the chattering
+// index) below this many times its peak, i.e. no full-amplitude swing faster
+// than about 16 Hz (docs/reproduce.md).
+inline constexpr double kSmoothChatteringPerPeak = 100.0;
+double chattering_per_peak(const EffortMetrics& e);
+// The comparison "<lhs> < kSmoothChatteringPerPeak", lhs a chattering_per_peak value.
+ClaimComparison smooth_forces_rule(std::string what, std::string lhs);
+
 // Where the intersample maximum exceeds the samples' by this factor, the
 // tables say so beside it.
 inline constexpr double kIntersampleRatioWorthSaying = 1.5;

@@ -81,22 +81,15 @@ std::vector<std::string> rule_of(const nlohmann::json& doc, const std::string& i
   return lines;
 }
 
-}  // namespace
-
 // Chapter 8: each conclusion with the verdicts of the claims that test it,
-// then the thesis' statements that its own tables contradict.
+// then the thesis' statements that its own tables contradict. `records` are
+// the studies' records, read once by the report, by study name.
 void conclusions_section(std::ostream& o, const std::vector<StudyDefinition>& studies,
-                         const std::filesystem::path& results) {
+                         const std::map<std::string, Record>& records) {
   const auto study_named = [&](const std::string& name) -> const StudyDefinition* {
     for (const auto& s : studies)
       if (s.name == name) return &s;
     return nullptr;
-  };
-  std::map<std::string, Record> records;
-  const auto record_of = [&](const StudyDefinition& s) -> const Record& {
-    auto it = records.find(s.name);
-    if (it == records.end()) it = records.emplace(s.name, read_record(s, results)).first;
-    return it->second;
   };
   o << "<a id=\"conclusions\"></a>\n## The thesis' conclusions (chapter 8)\n\n"
        "Each conclusion with the claims above that test it. Its verdict follows theirs: **holds** when every one "
@@ -107,9 +100,8 @@ void conclusions_section(std::ostream& o, const std::vector<StudyDefinition>& st
     std::vector<std::string> verdicts;
     std::string tested;
     for (const auto& ref : c.tested_by) {
-      const StudyDefinition* s = study_named(ref.study);
-      const Record* r = s ? &record_of(*s) : nullptr;
-      const std::string v = r && r->present ? verdict_of(r->doc, ref.claim) : "not measured";
+      const auto r = records.find(ref.study);
+      const std::string v = r != records.end() && r->second.present ? verdict_of(r->second.doc, ref.claim) : "not measured";
       verdicts.push_back(v);
       tested += (tested.empty() ? "" : "; ") + std::string("[") + ref.study + "](#" + ref.study + ") `" + ref.claim +
                 "`: " + v;
@@ -138,6 +130,8 @@ void conclusions_section(std::ostream& o, const std::vector<StudyDefinition>& st
   o << "\n";
 }
 
+}  // namespace
+
 std::string reproduction_report(const std::vector<StudyDefinition>& studies, const std::filesystem::path& results) {
   std::ostringstream o;
   o << "# Reproduction of the thesis' studies\n\n"
@@ -151,12 +145,13 @@ std::string reproduction_report(const std::vector<StudyDefinition>& studies, con
   o << row({"study", "thesis", "what it reproduces"}) << rule(3);
   for (const auto& s : studies) o << row({"[" + s.name + "](#" + s.name + ")", s.section, s.title});
   o << "\n";
+  std::map<std::string, Record> records;
   for (const auto& s : studies) {
     o << "<a id=\"" << s.name << "\"></a>\n## " << s.name << " — " << s.title << "\n\n";
     o << "Thesis: " << s.section << ". Command: `sptune reproduce " << s.name << "` (outputs in `results/" << s.name
       << "/`).\n\n"
       << s.conditions << "\n\n";
-    const Record r = read_record(s, results);
+    const Record& r = records.emplace(s.name, read_record(s, results)).first->second;
     if (!r.present) {
       o << "*Not run yet: no `results/" << s.name << "/study.json`.*\n\n";
       continue;
@@ -212,7 +207,7 @@ std::string reproduction_report(const std::vector<StudyDefinition>& studies, con
       o << ".\n\n";
     }
   }
-  conclusions_section(o, studies, results);
+  conclusions_section(o, studies, records);
   return o.str();
 }
 

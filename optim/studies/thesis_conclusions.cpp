@@ -36,7 +36,7 @@ const std::vector<ThesisConclusion>& thesis_conclusions() {
        "The task-space fuzzy SMC performs better than the joint-space SMC or PID, and the fuzzy SMC with an "
        "integral loop much better.",
        {{"ch5-controllers", "ordering"}, {"ch5-fsmc", "fsmcip_tracks_better"}, {"ch5-fsmc", "fsmcip_smoother"}},
-       "ch5-controllers compares the task-space SMC with the thesis' switching gain, not the fuzzy SMC itself."},
+       "ch5-controllers runs the fuzzy SMC (5.9) with the thesis' switching gain, the crisp SMC beside it."},
       {7,
        "The ISMC designed with the proposed GA method performs best: micrometre precision for a large platform "
        "carrying 200 kg.",
