@@ -42,12 +42,12 @@ const char* kNewSmcLoaded =
 // Tables 5.2 and 5.3, typed once. The PID yaw of Table 5.2 ("1.2 %" beside
 // "yaw is absolute") is ambiguous and left out (-1).
 const std::vector<PercentErrorRow> kThesis = {
-    {"pid", "no_load", "PID", "Table 5.2", 4.0, 4.0, 0.4, 1.0, -1, "", kPid},
-    {"simple_smc", "no_load", "simple SMC", "Table 5.2", 0.5, 0.5, 0.05, 0.133, 1.2e-3, kSmcNoLoad, kSmcNoLoad},
-    {"new_smc", "no_load", "new SMC", "Table 5.2", 0.25, 0.25, 0.05, 0.067, 2e-4, kSmcNoLoad, kSmcNoLoad},
-    {"pid", "loaded_200kg", "PID", "Table 5.3", 25.0, 25.0, 2.0, 6.0, 5e-3, "", kPid},
-    {"simple_smc", "loaded_200kg", "simple SMC", "Table 5.3", 5.0, 5.0, 0.267, 1.0, 1e-3, kSmcLoaded, kSmcLoaded},
-    {"new_smc", "loaded_200kg", "new SMC", "Table 5.3", 3.5, 4.5, 0.133, 3.0, 5e-4, kNewSmcLoaded, kNewSmcLoaded},
+    {"pid", "no_load", "PID", "Table 5.2", 4.0, 4.0, 0.4, 1.0, 1.0, -1, "", kPid},
+    {"simple_smc", "no_load", "simple SMC", "Table 5.2", 0.5, 0.5, 0.05, 0.133, 0.133, 1.2e-3, kSmcNoLoad, kSmcNoLoad},
+    {"new_smc", "no_load", "new SMC", "Table 5.2", 0.25, 0.25, 0.05, 0.067, 0.067, 2e-4, kSmcNoLoad, kSmcNoLoad},
+    {"pid", "loaded_200kg", "PID", "Table 5.3", 25.0, 25.0, 2.0, 6.0, 6.0, 5e-3, "", kPid},
+    {"simple_smc", "loaded_200kg", "simple SMC", "Table 5.3", 5.0, 5.0, 0.267, 1.0, 1.0, 1e-3, kSmcLoaded, kSmcLoaded},
+    {"new_smc", "loaded_200kg", "new SMC", "Table 5.3", 3.5, 4.5, 0.133, 3.0, 3.0, 5e-4, kNewSmcLoaded, kNewSmcLoaded},
 };
 
 // Synchronisation errors ε_i = c_i e_i − c_{i+1} e_{i+1} (c = 1, leg 6's
@@ -170,7 +170,7 @@ StudyDefinition ch5_hybrid_study() {
           "k_c = 20 and a 50 N uniform leg disturbance, seed 1. Presets: PID `pid_table_5_2` (Kp 1e6, Kd 1e4, "
           "Ki 1e3), simple SMC `joint_smc_simple` (Λ1 = 1000, Λ3 = 0, K = 1000, Ψ = 0.05), new SMC "
           "`hybrid_sync_smc` (Λ1 = 1000, Λ3 = 500, K = 1000, c = 1, μ = 1, Ψ = 0.05). Percent errors as Tables "
-          "5.2/5.3 (yaw absolute); pitch is not compared (β ≡ 0). The synchronisation error ε_i = e_i − e_{i+1} is "
+          "5.2/5.3 (yaw absolute); pitch, with β ≡ 0, in percent of the roll range. The synchronisation error ε_i = e_i − e_{i+1} is "
           "computed from the leg errors of the trace.",
       .figures = percent_error_figures(kThesis),
       .claims = {{"ordering", "5.3.3 text, Tables 5.2-5.3",

@@ -32,12 +32,12 @@ const char* kSmc =
 
 // The thesis' percent errors, typed once.
 const std::vector<PercentErrorRow> kThesis = {
-    {"pid", "no_load", "PID", "Table 6.1", 3.5, 3.65, 2.0, 1.0, 1e-3, "", kPidZ},
-    {"smc", "no_load", "simple SMC", "Table 6.1", 0.5, 0.5, 0.05, 0.133, 1.2e-3, kSmc, kSmc},
-    {"jismc", "no_load", "joint ISMC", "Table 6.1", 0.25, 0.25, 0.05, 0.067, 2e-4, kIsmc, kIsmc},
-    {"pid", "loaded_200kg", "PID", "Table 6.2", 26.8, 27.7, 21.33, 21.2, 0.007, "", kPidZ},
-    {"smc", "loaded_200kg", "simple SMC", "Table 6.2", 4.0, 4.7, 0.33, 1.27, 2e-3, kSmc, kSmc},
-    {"jismc", "loaded_200kg", "joint ISMC", "Table 6.2", 0.31, 0.31, 0.0978, 0.202, 1.78e-4, kIsmc, kIsmc},
+    {"pid", "no_load", "PID", "Table 6.1", 3.5, 3.65, 2.0, 1.0, 1.0, 1e-3, "", kPidZ},
+    {"smc", "no_load", "simple SMC", "Table 6.1", 0.5, 0.5, 0.05, 0.133, 0.133, 1.2e-3, kSmc, kSmc},
+    {"jismc", "no_load", "joint ISMC", "Table 6.1", 0.25, 0.25, 0.05, 0.067, 0.067, 2e-4, kIsmc, kIsmc},
+    {"pid", "loaded_200kg", "PID", "Table 6.2", 26.8, 27.7, 21.33, 21.2, 25.4, 0.007, "", kPidZ},
+    {"smc", "loaded_200kg", "simple SMC", "Table 6.2", 4.0, 4.7, 0.33, 1.27, 1.27, 2e-3, kSmc, kSmc},
+    {"jismc", "loaded_200kg", "joint ISMC", "Table 6.2", 0.31, 0.31, 0.0978, 0.202, 0.084, 1.78e-4, kIsmc, kIsmc},
 };
 
 const std::vector<ComparedController> kControllers = {
@@ -123,8 +123,9 @@ StudyDefinition ch6_tables_study() {
           "seed 1. Presets: PID `pid_table_6_1` (Kd 5e3) no load and `pid_table_5_2` (Kd 1e4) loaded, as the tables "
           "give them; simple SMC `joint_smc_table_6_1` (S = Gs1 e + ė on the legs, Gs1 = 500, K = 6000 as the "
           "tables, boundary layer 0.01, with the same nominal feed-forward); joint ISMC `joint_ismc` (Gs1 500) and "
-          "`joint_ismc_loaded` (Gs1 1000). Pitch is not compared: "
-          "ch5_fast has β ≡ 0.",
+          "`joint_ismc_loaded` (Gs1 1000). ch5_fast has β ≡ 0, so "
+          "pitch has no range of its own: its error is in percent of the roll range, the scale the tables' pitch "
+          "figures share with their roll ones in most rows.",
       .figures = percent_error_figures(kThesis),
       .claims = {{"ismc_15x_pid", "6.5.1.2 text",
                   "No-load tracking error improves by more than 15 times with the ISMC compared with PID.",
