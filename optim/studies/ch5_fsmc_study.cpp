@@ -1,6 +1,7 @@
 // ch5-fsmc — thesis 5.2.3, Figs. 5.10-5.15: the fuzzy SMC against the fuzzy
-// SMC with integral loop (FSMCIP), with the gains of (5.27)-(5.29), on the
-// fast trajectory without load (Figs. 5.10-5.12, tracking) and on the helix
+// SMC with integral loop (FSMCIP), with the gains of (5.27)-(5.29), without
+// load on both trajectories the thesis numbers (5.16) (Figs. 5.10-5.12,
+// tracking; the circle of 5.1.4 is the one 5.2.3 names) and on the helix
 // with 200 kg (Figs. 5.14-5.15, leg forces and chattering); each also with
 // its fuzzy switching tuned by the GA.
 #include <algorithm>
@@ -34,15 +35,18 @@ StudyResult run(const StudyContext& ctx) {
   const PreparedScenario scenario = prepared_thesis_scenario("thesis/ch5_fsmc");
   const ControllerComparison c = compare_controllers(ctx, result, scenario, controllers, {.horizon = ctx.quick ? 0.5 : 0.0});
 
-  // Figs. 5.10-5.12: FSMCIP "slightly better" in tracking, fast trajectory.
+  // Figs. 5.10-5.12: FSMCIP "slightly better" in tracking, decided by the
+  // claim's comparisons on both (5.16) trajectories.
   const auto err = [&](const char* label, const char* k) { return max_translation_error_mm(c.run(label, k).summary); };
-  // Decided by the claims' comparisons.
-  const double ef = err("fsmc", "fast_no_load"), ep = err("fsmcip", "fast_no_load");
-  result.measured["max_translation_error_mm.fsmc.fast_no_load"] = ef;
-  result.measured["max_translation_error_mm.fsmcip.fast_no_load"] = ep;
-  result.verdicts["fsmcip_tracks_better"] = {"", "max translational error after 0.2 s, ch5_fast: FSMC " + sig(ef) +
-                                                     " mm, FSMCIP " + sig(ep) + " mm (" +
-                                                     sig(100.0 * (1.0 - ep / ef)) + " % less)"};
+  std::string tracking;
+  for (const char* k : {"circle_no_load", "fast_no_load"}) {
+    const double ef = err("fsmc", k), ep = err("fsmcip", k);
+    result.measured[std::string("max_translation_error_mm.fsmc.") + k] = ef;
+    result.measured[std::string("max_translation_error_mm.fsmcip.") + k] = ep;
+    tracking += std::string(tracking.empty() ? "" : "; ") + k + ": FSMC " + sig(ef) + " mm, FSMCIP " + sig(ep) +
+                " mm (" + sig(100.0 * (1.0 - ep / ef)) + " % less)";
+  }
+  result.verdicts["fsmcip_tracks_better"] = {"", "max translational error after 0.2 s, " + tracking};
   // Figs. 5.14-5.15: on the loaded helix, the FSMC has bigger, chattering forces.
   const auto& ff = c.run("fsmc", "helix_loaded_200kg").summary.metrics.effort;
   const auto& fp = c.run("fsmcip", "helix_loaded_200kg").summary.metrics.effort;
@@ -66,13 +70,13 @@ StudyResult run(const StudyContext& ctx) {
 
   const char* dofs[] = {"x", "y", "z"};
   for (int i = 0; i < 3; ++i) {
-    PlotSpec p{std::string("tracking error ") + dofs[i] + ", ch5_fast, no load (thesis Fig. 5." + std::to_string(10 + i) +
-                   ")",
+    PlotSpec p{std::string("tracking error ") + dofs[i] + ", ch5_circle, no load (thesis Fig. 5." +
+                   std::to_string(10 + i) + ")",
                "t (s)", "mm", {}};
     for (const auto& cc : controllers)
-      p.series.push_back({ctx.dir / c.run(cc.label, "fast_no_load").trace_file, "1",
+      p.series.push_back({ctx.dir / c.run(cc.label, "circle_no_load").trace_file, "1",
                           "($" + std::to_string(trace_column(std::string("e_") + dofs[i])) + "*1e3)", cc.label});
-    ctx.render(result, std::string("error-") + dofs[i] + "-fast_no_load.svg", plot_script(p));
+    ctx.render(result, std::string("error-") + dofs[i] + "-circle_no_load.svg", plot_script(p));
   }
   for (const auto& cc : controllers) {
     PlotSpec f{"leg forces, " + cc.label + ", helix, 200 kg (thesis Figs. 5.14-5.15)", "t (s)", "kN", {}};
@@ -90,8 +94,9 @@ StudyDefinition ch5_fsmc_study() {
       .section = "5.2.3, Figs. 5.10-5.15",
       .title = "Fuzzy SMC vs fuzzy SMC with integral loop (FSMCIP)",
       .conditions =
-          "Scenario `scenarios/thesis/ch5_fsmc.json`: `ch5_fast` without load and the helix (4.6)-(4.8) with 200 kg, "
-          "both with the actuator friction (5.64), 5 s, Ts = 0.1 ms (the thesis' fixed step), ideal measurement, "
+          "Scenario `scenarios/thesis/ch5_fsmc.json`: without load on `ch5_circle` (the first (5.16), of 5.1.4: "
+          "'the same type of desired trajectory used in previous section') and on `ch5_fast` (the thesis numbers it "
+          "(5.16) too, in 5.3.3), and the helix (4.6)-(4.8) with 200 kg, all with the actuator friction (5.64), 5 s, Ts = 0.1 ms (the thesis' fixed step), ideal measurement, "
           "seed 1. Controllers: `task_fsmc_5_2` (Λ = 6, K = 6000 of (5.27)-(5.28)) and `task_fsmc_pi` (the same "
           "and K_I = 5000, (5.29)), both with the 7-term switching of 5.1.3 on s / s_scale, s_scale = 0.05 "
           "(ours); and each with s_scale and the S/U breakpoints (symmetric) tuned by the GA "
@@ -100,10 +105,14 @@ StudyDefinition ch5_fsmc_study() {
           "figures, only its reading of them: the claims below.",
       .figures = {},
       .claims = {{"fsmcip_tracks_better", "5.2.3 text, Figs. 5.10-5.12",
-                  "FSMCIP tracks the fast trajectory slightly better than the FSMC.", "",
-                  {{.what = "FSMCIP's max translational error below the FSMC's (ch5_fast, no load)",
+                  "FSMCIP tracks the trajectory (5.16) slightly better than the FSMC.", "",
+                  {{.what = "FSMCIP's max translational error below the FSMC's on the trajectory of 5.1.4 (ch5_circle, "
+                            "no load)",
+                    .lhs = "max_translation_error_mm.fsmcip.circle_no_load", .relation = Relation::less,
+                    .rhs = "max_translation_error_mm.fsmc.circle_no_load", .main = true},
+                   {.what = "the same on the other (5.16), ch5_fast (no load)",
                     .lhs = "max_translation_error_mm.fsmcip.fast_no_load", .relation = Relation::less,
-                    .rhs = "max_translation_error_mm.fsmc.fast_no_load", .main = true}}},
+                    .rhs = "max_translation_error_mm.fsmc.fast_no_load"}}},
                  {"fsmcip_smoother", "5.2.3 text, Figs. 5.14-5.15",
                   "On the helix with 200 kg the FSMC has bigger control signals with more chattering than FSMCIP.",
                   "sptune's FSMC does not chatter on the loaded helix: with 200 kg the platform's inertia keeps the "
