@@ -16,7 +16,8 @@ namespace {
 const std::vector<ComparedController> kControllers = {
     {"tfsmc", "task_fsmc", {}},
     {"tsmc", "task_smc", {}},
-    {"jsmc", "joint_smc_ch5", {}},
+    {"jsmc", "joint_smc_ch5_task_gains", {}},
+    {"jsmc_k1000", "joint_smc_ch5", {}},
     {"pid_ga", "pid_ga", {}},
 };
 const char* kCases[] = {"circle_no_load", "circle_loaded_200kg", "fast_no_load", "fast_loaded_200kg"};
@@ -30,9 +31,9 @@ const char* kTsmc =
     "(`task_smc`, Ψ = 0.05) beside it in the table behaves alike. The thesis ran the fuzzy SMC in Simulink and read "
     "the bound off its figures.";
 const char* kJsmc =
-    "The thesis gives its joint-space SMC only as 'gains and slope the same as the task-space one'; sptune's is the "
-    "hybrid SMC with Λ3 = 0, whose nominal-model feed-forward is exact with no load, so little error is left (with "
-    "200 kg the feed-forward misses the payload and the error grows to centimetres: see the table).";
+    "The thesis gives its joint-space SMC only as 'gains and slope the same as the task-space one': sptune takes Λ1 = "
+    "200 and the diagonal of (5.22) leg by leg, which with Ψ = 0.05 chatters at the sample rate (peak forces near "
+    "3e5 N), as the TSMC does.";
 const char* kPid = "";
 
 // TSMC < JSMC < PID in each case, for the fuzzy SMC (5.9) the thesis ran and
@@ -130,9 +131,11 @@ StudyDefinition ch5_controllers_study() {
           "compared on it. The same controllers also run on `ch5_fast` (5.3.3; 200 kg with friction and a 50 N "
           "disturbance). Controllers: `task_fsmc` (the fuzzy SMC (5.9) the thesis' figures show: Λ = 200, K of (5.22), "
           "the 7-term switching of 5.1.3 on s / 0.05), `task_smc` (the same with a crisp boundary layer Ψ = 0.05), "
-          "`joint_smc_ch5` (hybrid SMC with "
-          "Λ3 = 0: s = Λ1 e + ė on leg lengths, Λ1 = 200 as the TSMC, K = 1000 N per leg, Ψ = 0.05, nominal-model "
-          "feed-forward from the reference) and `pid_ga` ((5.23)-(5.24)). Errors: max over x, y, z of max |e| after "
+          "the joint-space SMC `jsmc` = `joint_smc_ch5_task_gains` (hybrid SMC with Λ3 = 0: s = Λ1 e + ė on leg "
+          "lengths, nominal-model feed-forward from the reference, Ψ = 0.05; 'gains and slope the same as the "
+          "task-space one': Λ1 = 200 and the diagonal of (5.22) taken leg by leg, K = [3e5, 9e3, 3e5, 9e3, 9e3, 9e3] "
+          "N), beside it `jsmc_k1000` = `joint_smc_ch5` (the same with K = 1000 N per leg, a switching gain that "
+          "does not chatter; not the thesis') and `pid_ga` ((5.23)-(5.24)). Errors: max over x, y, z of max |e| after "
           "0.2 s.",
       .figures = {{"pid.no_load", "PID error bound, no load", "5.1.4.2 text, Fig. 5.6", 15.0, "mm", kPid},
                   {"jsmc.no_load", "joint-space SMC error bound, no load", "5.1.4.2 text, Fig. 5.6", 5.0, "mm", kJsmc},
@@ -140,9 +143,11 @@ StudyDefinition ch5_controllers_study() {
                   {"tfsmc.loaded", "fuzzy TSMC (5.9) error bound, 200 kg", "5.1.4.2 text, Fig. 5.7", 1.0, "mm", kTsmc}},
       .claims = {{"ordering", "5.1.4.2 text, Figs. 5.6-5.7",
                   "The TSMC tracks better than the joint-space SMC, which tracks better than PID.",
-                  "With 200 kg the thesis' order holds, for the fuzzy and the crisp TSMC. With no load sptune's "
-                  "joint-space SMC beats both: its feed-forward is exact and its switching gain small, while the "
-                  "TSMCs chatter about their surface at this sample rate.",
+                  "The order holds on the trajectory of 5.1.4 with and without load, and on ch5_fast with 200 kg. On "
+                  "ch5_fast without load the joint-space SMC with the thesis' gains is as good as the fuzzy TSMC and "
+                  "better than the crisp one: all three chatter at the sample rate, and the error each leaves is "
+                  "set by the chattering, not by the surface. A joint-space SMC with a small switching gain "
+                  "(`jsmc_k1000` in the table, not the thesis') beats both TSMCs without load.",
                   ordering_rules()},
                  {"smooth_forces", "5.1.4.2 text, Fig. 5.8",
                   "The TSMC's leg forces are not excessive and are smooth, without chattering.",
