@@ -167,7 +167,7 @@ StudyDefinition ch5_hybrid_study() {
       .conditions =
           "Scenario `scenarios/thesis/ch6_tables.json` (the conditions of 5.3.3): `ch5_fast`, 5 s, Ts = 0.1 ms, "
           "ideal measurement of the true pose; no load without friction, and 200 kg with friction (5.64) k_v = 50, "
-          "k_c = 20 and a 50 N uniform leg disturbance, seed 1. Presets: PID `pid_table_5_2` (Kp 1e6, Kd 1e4, "
+          "k_c = 20, a 50 N uniform leg disturbance and a 20 N backlash dead band (docs/decisions.md), seed 1. Presets: PID `pid_table_5_2` (Kp 1e6, Kd 1e4, "
           "Ki 1e3), simple SMC `joint_smc_simple` (Λ1 = 1000, Λ3 = 0, K = 1000, Ψ = 0.05), new SMC "
           "`hybrid_sync_smc` (Λ1 = 1000, Λ3 = 500, K = 1000, c = 1, μ = 1, Ψ = 0.05). Percent errors as Tables "
           "5.2/5.3 (yaw absolute); pitch, with β ≡ 0, in percent of the roll range. The synchronisation error ε_i = e_i − e_{i+1} is "

@@ -122,7 +122,7 @@ StudyDefinition ch6_joint_vs_task_study() {
       .title = "Joint-space vs task-space ISMC under the same conditions",
       .conditions =
           "Scenario `scenarios/thesis/ch6_joint_vs_task.json`: `ch5_fast`, 5 s, Ts = 0.1 ms, seed 1; no load without "
-          "friction and 200 kg with friction (5.64) and a 50 N leg disturbance; each with ideal sensing and with "
+          "friction and 200 kg with friction (5.64), a 50 N leg disturbance and a 20 N backlash dead band; each with ideal sensing and with "
           "leg-length sensors (`legs`: 1 µm resolution, warm-started Newton-Raphson FK in the loop, rates by "
           "differences low-passed at 0.5 ms). Presets: `joint_ismc` (Gs1 500; `joint_ismc_loaded`, Gs1 1000, with "
           "the load, as in Tables 6.1/6.2) and `task_ismc` ((6.59)-(6.62), φ = 0.01).",

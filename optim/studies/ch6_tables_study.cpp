@@ -119,7 +119,7 @@ StudyDefinition ch6_tables_study() {
           "Scenario `scenarios/thesis/ch6_tables.json`: trajectory `ch5_fast` ((5.16) as in 5.3.3), 5 s, Ts = 0.1 ms, "
           "RK4 plant, ideal measurement, errors from the true pose at the samples, max over t ≥ 0.2 s, in percent of "
           "max |reference − home| (yaw absolute, as the thesis tables give it). `no_load`: no payload, no friction. "
-          "`loaded_200kg`: 200 kg (uniform disc), friction (5.64) k_v = 50, k_c = 20, 50 N uniform leg disturbance, "
+          "`loaded_200kg`: 200 kg (uniform disc), friction (5.64) k_v = 50, k_c = 20, 50 N uniform leg disturbance, 20 N backlash dead band (5.3.3; docs/decisions.md), "
           "seed 1. Presets: PID `pid_table_6_1` (Kd 5e3) no load and `pid_table_5_2` (Kd 1e4) loaded, as the tables "
           "give them; simple SMC `joint_smc_table_6_1` (S = Gs1 e + ė on the legs, Gs1 = 500, K = 6000 as the "
           "tables, boundary layer 0.01, with the same nominal feed-forward); joint ISMC `joint_ismc` (Gs1 500) and "
