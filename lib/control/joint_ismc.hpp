@@ -4,7 +4,12 @@
 //   s = Gs1 (e - e0 - integral(de)) + Gs2 (de - de0 + integral(Kp e + Kd de)),
 //   f = f0 + K s / (||s|| + phi),
 // where f0 realises qdd* = qdd_d + Kp e + Kd de on the nominal model:
-//   Xdd* = J^-1 (qdd* - Jdot Xd), F = M_N Xdd* + Cv_N + G_N, f0 = J^-T F.
+//   Xdd* = J^-1 (qdd* - Jdot Xd), F = M_N Xdd* + Cv_N + G_N, f0 = J^-T F,
+// plus, when its coefficients are set, a friction compensation
+// k_v qdot + k_c tanh(qdot / 1 mm/s) on the measured leg rates: the thesis
+// adds a "fuzzy friction estimator" (6.5.1) it does not specify; a
+// compensation with the plant's own coefficients bounds what any estimator
+// can add (docs/reproduce.md).
 #include "lib/config/field_doc.hpp"
 #include "lib/config/gains6.hpp"
 #include "lib/control/controller.hpp"
@@ -17,6 +22,7 @@ struct JointIsmcParams {
   Gains6 gs2{1.0};
   Gains6 kp, kd, k;
   double phi = 0.01;
+  double friction_viscous = 0.0, friction_coulomb = 0.0;  // compensation, 0 = none
 
   template <class V>
   void visit_fields(V& v) {
@@ -29,6 +35,12 @@ struct JointIsmcParams {
     v.field("phi", phi,
             {.description = "smoothing of K s/(||s|| + phi)", .unit = "m/s", .bounds = Bounds::positive(),
              .required = false});
+    v.field("friction_viscous", friction_viscous,
+            {.description = "friction compensation: viscous coefficient (0 = none)", .unit = "N*s/m",
+             .bounds = Bounds::non_negative(), .required = false});
+    v.field("friction_coulomb", friction_coulomb,
+            {.description = "friction compensation: Coulomb force, smoothed as the plant's (0 = none)", .unit = "N",
+             .bounds = Bounds::non_negative(), .required = false});
   }
 };
 

@@ -46,6 +46,7 @@ const std::vector<ComparedController> kControllers = {
     {"smc", "joint_smc_table_6_1", {}},
     {"jismc", "joint_ismc", {"no_load"}},
     {"jismc", "joint_ismc_loaded", {"loaded_200kg"}},
+    {"jismc_fc", "joint_ismc_loaded_friction_compensated", {"loaded_200kg"}},
     {"tismc", "task_ismc", {}},
     {"tsmc", "task_smc", {}},
     {"pid_ga", "pid_ga", {}},
@@ -123,7 +124,11 @@ StudyDefinition ch6_tables_study() {
           "seed 1. Presets: PID `pid_table_6_1` (Kd 5e3) no load and `pid_table_5_2` (Kd 1e4) loaded, as the tables "
           "give them; simple SMC `joint_smc_table_6_1` (S = Gs1 e + ė on the legs, Gs1 = 500, K = 6000 as the "
           "tables, boundary layer 0.01, with the same nominal feed-forward); joint ISMC `joint_ismc` (Gs1 500) and "
-          "`joint_ismc_loaded` (Gs1 1000). ch5_fast has β ≡ 0, so "
+          "`joint_ismc_loaded` (Gs1 1000). The thesis adds a 'fuzzy friction estimator' to the ISMC (6.5.1) but gives "
+          "neither its inputs, rules, membership functions nor gains, so sptune does not invent one: the row "
+          "`jismc_fc` (`joint_ismc_loaded_friction_compensated`) compensates the friction with the plant's own "
+          "coefficients (5.64) on the measured leg rates, the best any estimator could do, and shows what "
+          "friction estimation can add at most. ch5_fast has β ≡ 0, so "
           "pitch has no range of its own: its error is in percent of the roll range, the scale the tables' pitch "
           "figures share with their roll ones in most rows.",
       .figures = percent_error_figures(kThesis),
