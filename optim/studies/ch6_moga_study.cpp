@@ -146,10 +146,32 @@ StudyResult run(const StudyContext& ctx) {
         jobs.push_back({.scenario = &retimed_scenarios[t], .case_index = k, .controller = c,
                         .seed = case_seed(ctx.seed, k)});
     }
-  ctx.say("simulating " + std::to_string(jobs.size()) + " runs (thesis error bounds, G1 sensitivity)");
+  // Fig. 6.26: the step response the gains were selected by (10 mm in x, as ch5-step), no load and 200 kg.
+  const PreparedScenario step = prepared_thesis_scenario("thesis/ch5_step");
+  const std::size_t first_step = jobs.size();
+  for (std::size_t k = 0; k < step.cases.size(); ++k) {
+    SimulationJob j{.scenario = &step, .case_index = k, .controller = gains, .seed = case_seed(ctx.seed, k)};
+    if (ctx.quick) j.horizon = 0.25;
+    jobs.push_back(std::move(j));
+  }
+  ctx.say("simulating " + std::to_string(jobs.size()) + " runs (thesis error bounds, G1 sensitivity, step response)");
   const auto out = run_simulations(jobs, ctx.threads);
   result.measured["error.no_load"] = max_translation_error_mm(out[0].summary);
   result.measured["error.loaded"] = max_translation_error_mm(out[1].summary);
+  std::string step_evidence;
+  for (std::size_t k = 0; k < step.cases.size(); ++k) {
+    const auto& m = out[first_step + k].summary.metrics.step;
+    const std::string& name = step.cases[k].name;
+    const double rise = m && m->rise_time ? *m->rise_time : INFINITY;
+    const double overshoot = m ? m->overshoot_percent : INFINITY;
+    result.measured["step.rise_time_ms." + name] = rise * 1e3;
+    result.measured["step.overshoot_percent." + name] = overshoot;
+    step_evidence += std::string(step_evidence.empty() ? "" : "; ") + name + ": rise time (10-90 %) " +
+                     (std::isfinite(rise) ? sig(rise * 1e3) + " ms" : std::string("none")) + ", overshoot " +
+                     sig(overshoot) + " %, chattering " + sig(out[first_step + k].summary.metrics.effort.chattering, 2) +
+                     " N/s";
+  }
+  result.verdicts["step_response"] = {"", "10 mm step in x, thesis gains (6.59)-(6.62), Ts = 0.1 ms: " + step_evidence};
 
   StudyTable g1{"G1 sensitivity of the thesis design (K, Kp, Kd, φ of (6.60)-(6.62)), ch5_fast 3 s, worst case over "
                 "no load and 200 kg: RMS error (µm) / chattering (N/s)",
@@ -223,7 +245,9 @@ StudyDefinition ch6_moga_study() {
           "objectives worst RMS error (x, y, z) and worst chattering index, population 40, 30 generations. The "
           "thesis' error bounds are checked with its gains (6.59)-(6.62) at Ts = 0.1 ms, 5 s, on both loads "
           "(max over x, y, z of max |e| after 0.2 s). The G1 sensitivity runs the thesis gains with G1 replaced "
-          "at Ts = 1, 0.5, 0.25 ms.",
+          "at Ts = 1, 0.5, 0.25 ms. The step response of Fig. 6.26 is run with the thesis gains on "
+          "`scenarios/thesis/ch5_step.json` (10 mm in x from home, no load and 200 kg, no friction, Ts = 0.1 ms, "
+          "0.5 s; the thesis gives no step size).",
       .figures = {{"error.no_load", "task ISMC (6.59)-(6.62), error bound, no load", "6.5.2.2 text", 0.05, "mm",
                    why_error},
                   {"error.loaded", "task ISMC (6.59)-(6.62), error bound, 200 kg + friction", "6.5.2.2 text", 0.1,
@@ -242,6 +266,21 @@ StudyDefinition ch6_moga_study() {
                   {{.what = "at least one front point dominates the thesis' design",
                     .lhs = "reposed_problem.front_points_dominating_thesis_design", .relation = Relation::greater,
                     .factor = 0.0, .main = true}}},
+                 {"step_response", "Fig. 6.26 caption",
+                  "The selected gains meet the step requirement the parameters were chosen by: rise time below "
+                  "50 ms with no overshoot.",
+                  "Fast, but not without overshoot. Kd = 200 against Kp = 4e4 (6.62) gives the nominal error loop a "
+                  "damping ratio Kd/(2√Kp) = 0.5, 16 % overshoot on its own (6.5.1 asks for 0.7, Kd = 2√Kp); the "
+                  "switching term with φ = 0.01 chatters about the surface and adds to it, and with 200 kg the "
+                  "nominal model misses the payload, so the loop is slower and less damped still.",
+                  {{.what = "rise time below 50 ms, no load", .lhs = "step.rise_time_ms.no_load",
+                    .relation = Relation::less, .factor = 50.0, .main = true},
+                   {.what = "rise time below 50 ms, 200 kg", .lhs = "step.rise_time_ms.loaded_200kg",
+                    .relation = Relation::less, .factor = 50.0, .main = true},
+                   {.what = "no overshoot (below 1 %), no load", .lhs = "step.overshoot_percent.no_load",
+                    .relation = Relation::less, .factor = 1.0},
+                   {.what = "no overshoot (below 1 %), 200 kg", .lhs = "step.overshoot_percent.loaded_200kg",
+                    .relation = Relation::less, .factor = 1.0}}},
                  {"g1_discretisation", "docs/simulation.md, (6.57)",
                   "G1 multiplies e − e(0) − ∫ė dt, which is zero in continuous time, so it acts only through "
                   "discretisation: its effect shrinks as Ts decreases.",
