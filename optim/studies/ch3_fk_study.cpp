@@ -77,7 +77,9 @@ std::string size_id(const std::vector<int>& hidden) {
 const char* kMseWhy =
     "The thesis does not say in which units its MSE is (MATLAB's mse of trainlm, probably on its normalised "
     "targets); sptune's is the mean over the six outputs of the squared error in m² and rad² on the held-out set. "
-    "Only the order of the sizes is comparable.";
+    "Only the order of the sizes could compare, and it agrees only in part: bigger networks do better in both, but "
+    "sptune's 40-6 beats the 10-10-6 and 15-15-6 networks and its 30-35-6 beats 25-35-6, where the thesis found "
+    "the three-layer networks better and 30-35-6 worse than 25-35-6.";
 const char* kTimeWhy =
     "The thesis trained with MATLAB's trainlm on a PC of the time the work was done (2007-2011); sptune trains each size with the same fixed L-BFGS "
     "budget in C++ on 2 cores. The time is not a measure of the same work.";
@@ -213,7 +215,7 @@ StudyResult run(const StudyContext& ctx) {
   auto cell = [](const MethodErrors& m) {
     return sig(m.errors.max_position * 1e3) + " / " + sig(m.errors.max_angle * 1e3) + (m.failures ? " (" + std::to_string(m.failures) + " failed)" : "");
   };
-  double nn_min = 1e300, nn_max = 0.0, nr_pitch = 0.0, nr_flat = 0.0;
+  double nn_min = 1e300, nn_max = 0.0, nn_min_angle = 1e300, nn_max_angle = 0.0, nr_pitch = 0.0, nr_flat = 0.0;
   nlohmann::json path_details = nlohmann::json::array();
   for (std::size_t p = 0; p < paths.paths.size(); ++p) {
     const FkTestPath& path = paths.paths[p];
@@ -261,6 +263,8 @@ StudyResult run(const StudyContext& ctx) {
                         sig(nr_cold.micros), sig(nn.micros), sig(hybrid.micros)});
     nn_min = std::min(nn_min, nn.errors.max_position);
     nn_max = std::max(nn_max, nn.errors.max_position);
+    nn_min_angle = std::min(nn_min_angle, nn.errors.max_angle);
+    nn_max_angle = std::max(nn_max_angle, nn.errors.max_angle);
     const double nr_err = nr_warm.failures ? 1e300 : nr_warm.errors.max_position;
     (path.pitches() ? nr_pitch : nr_flat) = std::max(path.pitches() ? nr_pitch : nr_flat, nr_err);
     path_details.push_back({{"path", path.name},
@@ -274,10 +278,13 @@ StudyResult run(const StudyContext& ctx) {
   // Decided by the claims' comparisons.
   result.measured["nn_max_position_mm"] = nn_max * 1e3;
   result.measured["nn_min_position_mm"] = nn_min * 1e3;
+  result.measured["nn_max_angle_mrad"] = nn_max_angle * 1e3;
+  result.measured["nn_min_angle_mrad"] = nn_min_angle * 1e3;
   result.measured["nr_max_position_mm.pitch"] = nr_pitch * 1e3;
   result.measured["nr_max_position_mm.no_pitch"] = nr_flat * 1e3;
-  result.verdicts["nn_uniform"] = {"", "network max position error over the seven paths " + sig(nn_min * 1e3) +
-                                           " to " + sig(nn_max * 1e3) + " mm"};
+  result.verdicts["nn_uniform"] = {"", "network max error over the seven paths: position " + sig(nn_min * 1e3) +
+                                           " to " + sig(nn_max * 1e3) + " mm, angle " + sig(nn_min_angle * 1e3) +
+                                           " to " + sig(nn_max_angle * 1e3) + " mrad"};
   result.verdicts["nr_worse_with_pitch"] = {
       "", "warm-started Newton-Raphson, max position error: paths with pitch " +
               (nr_pitch >= 1e300 ? std::string("failed") : sig(nr_pitch * 1e3) + " mm") + ", without " +
@@ -314,6 +321,7 @@ StudyResult run(const StudyContext& ctx) {
     }
   }
   result.measured["hybrid_cold_success"] = 100.0 * hybrid_ok / n_random;
+  result.measured["newton_from_home_success"] = 100.0 * home_right / n_random;
   result.details["random_poses"] = {{"poses", n_random},
                                     {"hybrid_within_1e-9_in_2_iterations", hybrid_ok},
                                     {"hybrid_max_position_error", hybrid_pos},
@@ -372,8 +380,9 @@ StudyResult run(const StudyContext& ctx) {
   }
   const auto outcomes = run_simulations(jobs, ctx.threads);
   StudyTable loop{"Fig. 5.4: ch5_fast with 200 kg + friction + 50 N, task ISMC, pose from leg lengths",
-                  {"measurement", "leg noise (µm)", "max |e| x (µm)", "max |e| z (µm)", "max |e| α (µrad)",
-                   "max estimation error (µm, µrad)", "Newton iterations per sample", "fallbacks"},
+                  {"measurement", "leg noise (µm)", "max |e| x (µm)", "max |e| y (µm)", "max |e| z (µm)",
+                   "max |e| α (µrad)", "max |e| β (µrad)", "max |e| γ (µrad)", "max estimation error (µm, µrad)",
+                   "Newton iterations per sample", "fallbacks"},
                   {}};
   nlohmann::json loop_details = nlohmann::json::array();
   std::ostringstream est;
@@ -383,8 +392,9 @@ StudyResult run(const StudyContext& ctx) {
     const SimMetrics& m = outcomes[i].summary.metrics;
     const auto& s = m.sensing;
     loop.rows.push_back(
-        {loops[i].label, sig(loops[i].noise * 1e6), sig(m.max_abs_error[0] * 1e6), sig(m.max_abs_error[2] * 1e6),
-         sig(m.max_abs_error[3] * 1e6),
+        {loops[i].label, sig(loops[i].noise * 1e6), sig(m.max_abs_error[0] * 1e6), sig(m.max_abs_error[1] * 1e6),
+         sig(m.max_abs_error[2] * 1e6), sig(m.max_abs_error[3] * 1e6), sig(m.max_abs_error[4] * 1e6),
+         sig(m.max_abs_error[5] * 1e6),
          s ? sig(s->max_position_error * 1e6) + " / " + sig(s->max_angle_error * 1e6) : "-",
          s ? sig(static_cast<double>(s->newton_iterations) / std::max(1, s->estimates)) : "-",
          s ? std::to_string(s->fallbacks) : "-"});
@@ -421,6 +431,9 @@ StudyResult run(const StudyContext& ctx) {
   const double vs_legs = std::max(max_difference(hyb, by_legs), max_difference(hyb_noisy, legs_noisy));
   const double vs_ideal = max_difference(hyb, ideal);
   const double noise_effect = max_difference(hyb_noisy, hyb);
+  double worst_ratio = 0.0;  // of legs_hybrid's max error to ideal measurement's, over the six coordinates
+  for (int d = 0; d < 6; ++d) worst_ratio = std::max(worst_ratio, hyb.max_abs_error[d] / ideal.max_abs_error[d]);
+  result.measured["legs_hybrid.worst_error_ratio_to_ideal"] = worst_ratio;
   result.measured["legs_hybrid.difference_from_legs"] = vs_legs;
   result.measured["legs.max_error"] = max_error(by_legs);
   result.measured["legs_hybrid.difference_from_ideal"] = vs_ideal;
@@ -430,7 +443,8 @@ StudyResult run(const StudyContext& ctx) {
                                        : std::nan("");
   result.verdicts["legs_hybrid_like_ideal"] = {
       "", "max |e| with legs_hybrid differs from legs (warm Newton-Raphson) by at most " + sig(vs_legs * 1e6) +
-              " µm/µrad, from ideal measurement by " + sig(vs_ideal * 1e6) + " µm/µrad (without noise), while 1 µm of "
+              " µm/µrad, from ideal measurement by " + sig(vs_ideal * 1e6) + " µm/µrad (without noise; at most " +
+              sig(worst_ratio) + " times ideal's error in one coordinate), while 1 µm of "
               "leg noise changes it by " + sig(noise_effect * 1e6) + " µm/µrad; fallbacks " +
               (hyb.sensing ? std::to_string(hyb.sensing->fallbacks) : "-") + " and " +
               (hyb_noisy.sensing ? std::to_string(hyb_noisy.sensing->fallbacks) : "-")};
@@ -490,9 +504,10 @@ StudyDefinition ch3_fk_study() {
       .claims = {{"nn_uniform", "3.5.2 text", "The trained network gives more or less a constant estimation error for all trajectories.",
                   "The network's error depends on where a path runs: paths reaching the corners of the workspace "
                   "(large radius, low z, large angles) see larger errors.",
-                  {{.what = "more or less constant: the largest path error below 3 times the smallest",
-                    .lhs = "nn_max_position_mm", .relation = Relation::less, .rhs = "nn_min_position_mm", .factor = 3.0,
-                    .main = true}}},
+                  {{.what = "more or less constant in position: the largest path error below 3 times the smallest",
+                    .lhs = "nn_max_position_mm", .relation = Relation::less, .rhs = "nn_min_position_mm", .factor = 3.0},
+                   {.what = "more or less constant in angle: the largest path error below 3 times the smallest",
+                    .lhs = "nn_max_angle_mrad", .relation = Relation::less, .rhs = "nn_min_angle_mrad", .factor = 3.0}}},
                  {"nr_worse_with_pitch", "3.5.2 text, Table 3.4",
                   "Newton-Raphson has bigger errors on trajectories with pitching motion (2, 5, 7).",
                   "sptune's damped Newton-Raphson with the analytic Jacobian converges to a 1e-12 m residual on "
@@ -511,20 +526,30 @@ StudyDefinition ch3_fk_study() {
                   nn_faster_rules()},
                  {"hybrid_cold", "Fig. 5.4; 2.2.1 text (a cascade of network and numerical method is reported to give better solutions)",
                   "The network followed by Newton-Raphson gives the exact pose without a previous estimate.",
-                  "Poses where two Newton steps from the network's estimate do not reach 1e-9 are counted above.",
+                  "The cascade reaches the exact pose from no previous estimate on every random workspace pose, but "
+                  "Newton-Raphson from the home pose does too (with more iterations; Table 3.4 has the times), so "
+                  "inside the workspace the cascade is not the better solution the cited text reports, only as "
+                  "good.",
                   {{.what = "nearly always: the right pose on at least 99 % of random workspace poses",
                     .lhs = "hybrid_cold_success", .relation = Relation::greater_equal, .factor = 99.0},
                    {.what = "the exact pose: on every random workspace pose (100 %)", .lhs = "hybrid_cold_success",
-                    .relation = Relation::greater_equal, .factor = 100.0}}},
+                    .relation = Relation::greater_equal, .factor = 100.0},
+                   {.what = "better solutions than the numerical method alone: right more often than Newton-Raphson "
+                            "from home",
+                    .lhs = "hybrid_cold_success", .relation = Relation::greater, .rhs = "newton_from_home_success"}}},
                  {"legs_hybrid_like_ideal", "Fig. 5.4",
                   "With the network-assisted estimate the loop tracks as with the true pose.",
                   "The hybrid's estimate equals warm Newton-Raphson's to round-off, so the loop's metrics are those of "
                   "`legs`. What remains against ideal measurement comes from the rates, which are differenced from "
-                  "the estimated pose instead of measured.",
+                  "the estimated pose instead of measured; the chattering loop magnifies that into sub-micrometre "
+                  "differences, several times ideal's tiny error in some coordinates (the table).",
                   {{.what = "as with the true pose: the difference from ideal measurement below a tenth of what 1 µm "
                             "of leg noise does",
                     .lhs = "legs_hybrid.difference_from_ideal", .relation = Relation::less_equal,
                     .rhs = "legs_hybrid.effect_of_1um_noise", .factor = 0.1, .main = true},
+                   {.what = "as with the true pose in every coordinate: each max error within 25 % of ideal "
+                            "measurement's",
+                    .lhs = "legs_hybrid.worst_error_ratio_to_ideal", .relation = Relation::less_equal, .factor = 1.25},
                    {.what = "the estimate is warm Newton-Raphson's: loop errors within 1e-3 of legs' largest",
                     .lhs = "legs_hybrid.difference_from_legs", .relation = Relation::less_equal,
                     .rhs = "legs.max_error", .factor = 1e-3},

@@ -120,9 +120,9 @@ StudyDefinition ch5_fsmc_study() {
                   "trajectory asks. So there is no chatter for the integral loop to remove, and K_I = 5000 adds only "
                   "a slow correction of the payload's weight. The thesis itself notes that its numerically "
                   "differentiated velocities were 'initially very big'; this study measures ideally.",
-                  {{.what = "bigger control signals: the FSMC's peak force above FSMCIP's",
-                    .lhs = "peak_force.fsmcip.helix_loaded_200kg", .relation = Relation::less,
-                    .rhs = "peak_force.fsmc.helix_loaded_200kg", .main = true},
+                  {{.what = "bigger control signals: FSMCIP's peak force at most 0.9 of the FSMC's",
+                    .lhs = "peak_force.fsmcip.helix_loaded_200kg", .relation = Relation::less_equal,
+                    .rhs = "peak_force.fsmc.helix_loaded_200kg", .factor = 0.9, .main = true},
                    {.what = "more chattering: FSMCIP's chattering at most 0.9 of the FSMC's",
                     .lhs = "chattering.fsmcip.helix_loaded_200kg", .relation = Relation::less_equal,
                     .rhs = "chattering.fsmc.helix_loaded_200kg", .factor = 0.9, .main = true}}},

@@ -35,9 +35,11 @@ const char* kSmcLoaded =
     "presets use Ψ = 0.05) and measured through numerical FK; the feed-forward misses the 200 kg payload, which the "
     "K = 1000 N switching term then carries inside its boundary layer.";
 const char* kNewSmcLoaded =
-    "x agrees within 2x; y and roll are smaller in sptune, z and yaw larger. The thesis gives no boundary layer "
-    "(sptune's presets use Ψ = 0.05) and measured through numerical FK; the feed-forward misses the 200 kg payload, "
-    "which the switching term and the synchronisation surface then carry inside the boundary layer.";
+    "x agrees within 2x; y, roll and pitch are smaller in sptune, z and yaw larger. Larger: the feed-forward misses "
+    "the 200 kg payload, which the switching term and the synchronisation surface then carry inside the boundary "
+    "layer (the thesis gives none; sptune's presets use Ψ = 0.05). Smaller: not explained by sptune's model; the "
+    "thesis' own row is uneven (Ey 4.5 % against Ex 3.5 % on a trajectory that moves x and y alike, and roll 3 %, "
+    "three times its simple SMC's, which its text does not mention), and it measured through numerical FK.";
 
 // Tables 5.2 and 5.3, typed once. The PID yaw of Table 5.2 ("1.2 %" beside
 // "yaw is absolute") is ambiguous and left out (-1).
@@ -125,6 +127,9 @@ StudyResult run(const StudyContext& ctx) {
   const auto ef = sync_errors(*c.run("new_smc", "no_load").trace, scenario.nominal);
   const double f_horizon = c.run("new_smc", "no_load").summary.stop_time;
   const double f_early = rms_between(ef, 0.2, 1.0), f_late = rms_between(ef, f_horizon - 1.0, f_horizon);
+  const auto sf = sync_errors(*c.run("simple_smc", "no_load").trace, scenario.nominal);
+  const double sf_late = rms_between(sf, f_horizon - 1.0, f_horizon);
+  result.measured["sync_rms_um.simple.no_friction.late"] = sf_late * 1e6;
   result.measured["sync_rms_um.new.no_friction.early"] = f_early * 1e6;
   result.measured["sync_rms_um.new.no_friction.late"] = f_late * 1e6;
   result.measured["sync_rms_um.new.loaded.early"] = n_early * 1e6;
@@ -134,7 +139,7 @@ StudyResult run(const StudyContext& ctx) {
   result.verdicts["sync_to_zero"] = {
       "",  // decided by the claim's comparisons
       "RMS synchronisation error, no load and no friction: new SMC " + sig(f_early * 1e6) + " µm (0.2-1 s) → " +
-          sig(f_late * 1e6) + " µm (last second); 200 kg with friction: simple SMC " + sig(s_early * 1e6) + " → " +
+          sig(f_late * 1e6) + " µm (last second), simple SMC " + sig(sf_late * 1e6) + " µm (last second); 200 kg with friction: simple SMC " + sig(s_early * 1e6) + " → " +
           sig(s_late * 1e6) + " µm, new SMC " + sig(n_early * 1e6) + " → " + sig(n_late * 1e6) + " µm"};
   result.details["sync_error_rms"] = {{"simple", {s_early, s_late}}, {"new", {n_early, n_late}}};
   result.tables.push_back(max_error_table(c, "Max tracking error after 0.2 s, the three controllers"));
@@ -198,14 +203,21 @@ StudyDefinition ch5_hybrid_study() {
                   "The new sliding surface drives the synchronisation error to zero.",
                   "The claim is made without friction ((5.45) shows the friction term that would otherwise remain), "
                   "so it is judged on the no-load case, which has none; with friction and 200 kg the new surface is "
-                  "only required to beat the simple SMC. With c = 1, μ = 1 the surface is mostly a steeper Λ1 "
-                  "(docs/simulation.md).",
+                  "only required to beat the simple SMC; there both grow over the run (the thesis too calls them only "
+                  "bounded), the new SMC's from about 97 to 349 µm RMS. Without friction the error does go to "
+                  "zero, but the simple SMC, with the same exact feed-forward, takes it lower still: the zero is the "
+                  "feed-forward's, not the synchronisation surface's. With c = 1, μ = 1 the surface is mostly a "
+                  "steeper Λ1 (docs/simulation.md).",
                   {{.what = "without friction the new SMC's synchronisation error is driven to zero: below 0.1 µm "
                             "RMS in the last second",
                     .lhs = "sync_rms_um.new.no_friction.late", .relation = Relation::less, .factor = 0.1, .main = true},
                    {.what = "without friction it falls: the last second's RMS below that of 0.2-1 s",
                     .lhs = "sync_rms_um.new.no_friction.late", .relation = Relation::less,
                     .rhs = "sync_rms_um.new.no_friction.early"},
+                   {.what = "without friction, and owed to the synchronisation surface: below the simple SMC's "
+                            "in the last second",
+                    .lhs = "sync_rms_um.new.no_friction.late", .relation = Relation::less,
+                    .rhs = "sync_rms_um.simple.no_friction.late"},
                    {.what = "with friction and 200 kg, smaller than the simple SMC's early on",
                     .lhs = "sync_rms_um.new.loaded.early", .relation = Relation::less,
                     .rhs = "sync_rms_um.simple.loaded.early"},

@@ -54,7 +54,9 @@ const char* kOvershoot =
     "overshoot is 0.";
 const char* kEss =
     "The thesis gives neither the unit of ess nor the step size; sptune reports the mean |e| over the last 0.1 s "
-    "divided by the 10 mm step, and with no load that mean is the amplitude of the sustained chatter.";
+    "divided by the 10 mm step. With no load that is the offset below the step that the sustained chatter leaves "
+    "(see the overshoot rows). With 200 kg the response comes to rest just past the step and stays there, so ess "
+    "equals the overshoot: what the overshoot column shows there is a steady offset, not a transient.";
 const char* kSettling =
     "With no load the chatter keeps the error outside the 2 % band to the end, so no settling time exists; with "
     "200 kg the error settles on the surface s = Λe + ė in about ln(50)/Λ (14-20 ms), faster than the thesis' "
@@ -228,12 +230,13 @@ StudyDefinition ch5_step_study() {
                   "Sampled at 0.1 ms with K of (5.22) and s_scale = 0.05, the switching loop's gain "
                   "Ts·K·f'(0)/(s_scale·m) is above "
                   "the discrete stability limit with and without the load (docs/simulation.md), so the chatter is "
-                  "sustained in both cases; a larger s_scale would change that.",
+                  "sustained in both cases, and the contrast the claim is about does not appear; a larger s_scale "
+                  "would change that.",
                   {{.what = "sustained with no load: last 0.1 s above a tenth of the first",
                     .lhs = "chatter_late_over_early.no_load.lambda300", .relation = Relation::greater, .factor = 0.1},
                    {.what = "vanishes with 200 kg: last 0.1 s below a tenth of the first",
                     .lhs = "chatter_late_over_early.loaded_200kg.lambda300", .relation = Relation::less,
-                    .factor = 0.1}}},
+                    .factor = 0.1, .main = true}}},
                  {"rise_time", "Fig. 5.5 caption and text",
                   "Λ = 200 gives a rise time below 50 ms with no overshoot.",
                   "It rises fast without overshoot, but the unloaded loop chatters on (the sampled switching loop is "

@@ -37,9 +37,9 @@ std::vector<ClaimComparison> joint_forces_rules() {
   std::vector<ClaimComparison> rules;
   for (const char* k : kCases)
     for (const char* what : {"peak_force", "chattering"})
-      rules.push_back({.what = std::string("joint ") + what + " below half the task one, " + k,
+      rules.push_back({.what = std::string("very small: joint ") + what + " below a fifth of the task one, " + k,
                        .lhs = std::string(what) + ".joint." + k, .relation = Relation::less,
-                       .rhs = std::string(what) + ".task." + k, .factor = 0.5});
+                       .rhs = std::string(what) + ".task." + k, .factor = 0.2});
   return rules;
 }
 
@@ -135,8 +135,9 @@ StudyDefinition ch6_joint_vs_task_study() {
                   task_better_rules()},
                  {"joint_forces_smaller", "6.6 text",
                   "The joint-space control forces are very small compared with the task-space ones.",
-                  "The peak forces of both are set by the same feed-forward of the fast trajectory; what differs is "
-                  "the chattering of the switching term.",
+                  "The peak forces of both are set by the same feed-forward of the fast trajectory, and the joint "
+                  "ones are about a third of the task ones, smaller but not 'very small'; what differs most is the "
+                  "chattering of the switching term, where only some cases reach a fifth.",
                   joint_forces_rules()},
                  {"micro_errors", "6.6 text", "The tracking errors are of the order of micrometres.",
                   "With ideal sensing and no load the task ISMC's error at the samples is far below a micrometre "

@@ -131,7 +131,8 @@ StudyResult run(const StudyContext& ctx) {
   const ControllerSpec gains = thesis_controller("task_ismc");
   std::vector<SimulationJob> jobs;
   for (std::size_t k = 0; k < at_thesis_ts.cases.size(); ++k)
-    jobs.push_back({.scenario = &at_thesis_ts, .case_index = k, .controller = gains, .seed = case_seed(ctx.seed, k)});
+    jobs.push_back({.scenario = &at_thesis_ts, .case_index = k, .controller = gains, .seed = case_seed(ctx.seed, k),
+                    .intersample_points = ctx.quick ? 0 : 3});  // the thesis' bounds are read off continuous plots
   // G1 sensitivity: the thesis' gains with every G1 = 100, 200, 400 and (6.59), at three sample periods.
   const double kTs[] = {1e-3, 5e-4, 2.5e-4};
   const double kG1[] = {100, 200, 400};
@@ -156,8 +157,8 @@ StudyResult run(const StudyContext& ctx) {
   }
   ctx.say("simulating " + std::to_string(jobs.size()) + " runs (thesis error bounds, G1 sensitivity, step response)");
   const auto out = run_simulations(jobs, ctx.threads);
-  result.measured["error.no_load"] = max_translation_error_mm(out[0].summary);
-  result.measured["error.loaded"] = max_translation_error_mm(out[1].summary);
+  result.measured["error.no_load"] = max_translation_error_fine_mm(out[0].summary);
+  result.measured["error.loaded"] = max_translation_error_fine_mm(out[1].summary);
   std::string step_evidence;
   for (std::size_t k = 0; k < step.cases.size(); ++k) {
     const auto& m = out[first_step + k].summary.metrics.step;
@@ -244,7 +245,7 @@ StudyDefinition ch6_moga_study() {
           "same search space at Ts = 1 ms, worst case over no load and 200 kg + friction + 50 N (ch5_fast, 3 s), "
           "objectives worst RMS error (x, y, z) and worst chattering index, population 40, 30 generations. The "
           "thesis' error bounds are checked with its gains (6.59)-(6.62) at Ts = 0.1 ms, 5 s, on both loads "
-          "(max over x, y, z of max |e| after 0.2 s). The G1 sensitivity runs the thesis gains with G1 replaced "
+          "(max over x, y, z of max |e| after 0.2 s, with three points between samples). The G1 sensitivity runs the thesis gains with G1 replaced "
           "at Ts = 1, 0.5, 0.25 ms. The step response of Fig. 6.26 is run with the thesis gains on "
           "`scenarios/thesis/ch5_step.json` (10 mm in x from home, no load and 200 kg, no friction, Ts = 0.1 ms, "
           "0.5 s; the thesis gives no step size).",
@@ -269,18 +270,19 @@ StudyDefinition ch6_moga_study() {
                  {"step_response", "Fig. 6.26 caption",
                   "The selected gains meet the step requirement the parameters were chosen by: rise time below "
                   "50 ms with no overshoot.",
-                  "Fast, but not without overshoot. Kd = 200 against Kp = 4e4 (6.62) gives the nominal error loop a "
-                  "damping ratio Kd/(2√Kp) = 0.5, 16 % overshoot on its own (6.5.1 asks for 0.7, Kd = 2√Kp); the "
-                  "switching term with φ = 0.01 chatters about the surface and adds to it, and with 200 kg the "
+                  "Fast, but far from without overshoot. Kd = 200 against Kp = 4e4 (6.62), Kd = √Kp, gives the "
+                  "nominal error loop a damping ratio Kd/(2√Kp) = 0.5, 16 % overshoot on its own (6.5.1 asks for "
+                  "'a damping factor of 0.7 so that Kd = 2√Kp', itself inconsistent: Kd = 2√Kp is a ratio of 1); "
+                  "the switching term with φ = 0.01 chatters about the surface and adds to it, and with 200 kg the "
                   "nominal model misses the payload, so the loop is slower and less damped still.",
                   {{.what = "rise time below 50 ms, no load", .lhs = "step.rise_time_ms.no_load",
                     .relation = Relation::less, .factor = 50.0, .main = true},
                    {.what = "rise time below 50 ms, 200 kg", .lhs = "step.rise_time_ms.loaded_200kg",
                     .relation = Relation::less, .factor = 50.0, .main = true},
                    {.what = "no overshoot (below 1 %), no load", .lhs = "step.overshoot_percent.no_load",
-                    .relation = Relation::less, .factor = 1.0},
+                    .relation = Relation::less, .factor = 1.0, .main = true},
                    {.what = "no overshoot (below 1 %), 200 kg", .lhs = "step.overshoot_percent.loaded_200kg",
-                    .relation = Relation::less, .factor = 1.0}}},
+                    .relation = Relation::less, .factor = 1.0, .main = true}}},
                  {"g1_discretisation", "docs/simulation.md, (6.57)",
                   "G1 multiplies e − e(0) − ∫ė dt, which is zero in continuous time, so it acts only through "
                   "discretisation: its effect shrinks as Ts decreases.",

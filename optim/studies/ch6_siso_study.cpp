@@ -123,6 +123,11 @@ StudyResult run(const StudyContext& ctx) {
               sig(chatter_ratio, 2) + "x the LMI design's)"};
   const ComparedDesign& lqr = base.design("lqr");
   result.measured["ise_lqr"] = lqr.metrics.ise;
+  // "Close to the desired decay, compared with the LMI design": how far each is from the LQR loop's.
+  result.measured["ise_gap_thesis_ga"] = std::abs(th.metrics.ise - lqr.metrics.ise);
+  result.measured["ise_gap_lmi"] = std::abs(lmi.metrics.ise - lqr.metrics.ise);
+  result.measured["decay_gap_thesis_ga"] = std::abs(th.decay.alpha - lqr.decay.alpha);
+  result.measured["decay_gap_lmi"] = std::abs(lmi.decay.alpha - lqr.decay.alpha);
   result.verdicts["decay_close"] = {
       "", "ISE: published design " + sig(th.metrics.ise) + ", nominal LQR loop " + sig(lqr.metrics.ise) +
               ", LMI design " + sig(lmi.metrics.ise) + "; certified decay α*: published " + sig(th.decay.alpha) +
@@ -174,15 +179,16 @@ StudyDefinition ch6_siso_study() {
                     .relation = Relation::less, .rhs = "tv_u_lmi", .main = true}}},
                  {"decay_close", "6.3.5 text",
                   "The decay of the states is very close to the desired one, compared with the LMI design.",
-                  "The published design follows the nominal LQR response it was built on, but the LMI design "
-                  "decays faster, and the published surface lowers the certified robust decay rate.",
+                  "",
                   {{.what = "very close to the desired (nominal LQR) decay: ISE within 5 % of the LQR loop's",
                     .lhs = "ise_thesis_ga", .relation = Relation::less_equal, .rhs = "ise_lqr", .factor = 1.05,
                     .main = true},
                    {.what = "and not faster than desired: ISE at least 0.95 of the LQR loop's", .lhs = "ise_thesis_ga",
                     .relation = Relation::greater_equal, .rhs = "ise_lqr", .factor = 0.95},
-                   {.what = "compared with the LMI design: ISE no larger than the LMI design's", .lhs = "ise_thesis_ga",
-                    .relation = Relation::less_equal, .rhs = "ise_lmi"}}}},
+                   {.what = "closer to it than the LMI design: ISE nearer the LQR loop's", .lhs = "ise_gap_thesis_ga",
+                    .relation = Relation::less, .rhs = "ise_gap_lmi"},
+                   {.what = "closer to it than the LMI design: certified decay rate α* nearer the LQR loop's",
+                    .lhs = "decay_gap_thesis_ga", .relation = Relation::less, .rhs = "decay_gap_lmi"}}}},
       .run = run,
   };
 }

@@ -26,9 +26,14 @@ const char* kIsmc =
 
 const char* kSmc =
     "The simple SMC shares the joint ISMC's nominal-model feed-forward and switching gain (K = 6000, Gs1 = 500; "
-    "the boundary layer 0.01 is sptune's, the ISMC's φ): with ideal sensing and no friction the feed-forward is "
-    "exact and little error is left; with the load the feed-forward misses the payload, and a surface without the "
-    "integral term leaves more of it than the ISMC.";
+    "the boundary layer 0.01 is sptune's, the ISMC's φ). Its sampled switching loop is past its discrete stability "
+    "limit and chatters at the sample rate in both cases (see the chattering column); the limit cycle is larger on "
+    "the lighter, unloaded platform, so sptune's error is smaller with the load than without, where the thesis' "
+    "grows. Ideal sensing keeps both far below the thesis' figures, which were measured through numerical FK.";
+const char* kIsmcLoaded =
+    "With 200 kg the joint ISMC does not chatter (its force spectrum peaks at the trajectory's 0.9 Hz): its error "
+    "is what the integral surface leaves of the payload the nominal model lacks, measured ideally at the samples. "
+    "The thesis measured through numerical FK and differentiated rates in Simulink.";
 
 // The thesis' percent errors, typed once.
 const std::vector<PercentErrorRow> kThesis = {
@@ -37,7 +42,8 @@ const std::vector<PercentErrorRow> kThesis = {
     {"jismc", "no_load", "joint ISMC", "Table 6.1", 0.25, 0.25, 0.05, 0.067, 0.067, 2e-4, kIsmc, kIsmc},
     {"pid", "loaded_200kg", "PID", "Table 6.2", 26.8, 27.7, 21.33, 21.2, 25.4, 0.007, "", kPidZ},
     {"smc", "loaded_200kg", "simple SMC", "Table 6.2", 4.0, 4.7, 0.33, 1.27, 1.27, 2e-3, kSmc, kSmc},
-    {"jismc", "loaded_200kg", "joint ISMC", "Table 6.2", 0.31, 0.31, 0.0978, 0.202, 0.084, 1.78e-4, kIsmc, kIsmc},
+    {"jismc", "loaded_200kg", "joint ISMC", "Table 6.2", 0.31, 0.31, 0.0978, 0.202, 0.084, 1.78e-4, kIsmcLoaded,
+     kIsmcLoaded},
 };
 
 const std::vector<ComparedController> kControllers = {
@@ -139,11 +145,14 @@ StudyDefinition ch6_tables_study() {
                     .relation = Relation::greater, .factor = 15.0, .main = true}}},
                  {"ismc_12x_smc", "6.5.1.2 text",
                   "No-load tracking error improves by 12 times with the ISMC compared with the simple SMC.",
-                  "Both share the exact feed-forward with no load: what the integral term adds is what the switching "
-                  "leaves, which at these errors (below a micrometre) is set by the sampling.",
-                  {{.what = "x error of the simple SMC over the joint ISMC's, no load, above 12",
-                    .lhs = "x_error_smc_over_ismc_no_load", .relation = Relation::greater, .factor = 12.0,
-                    .main = true}}},
+                  "The ISMC is far better than 12 times here: with ideal sensing and no load its error at the "
+                  "samples is sub-nanometre, the sampled loop sitting on its surface, while the simple SMC's limit "
+                  "cycle leaves micrometres. The factor is set by sptune's ideal sampling, not by the thesis' regime.",
+                  {{.what = "about 12 times: at least 6 (half)",
+                    .lhs = "x_error_smc_over_ismc_no_load", .relation = Relation::greater_equal, .factor = 6.0,
+                    .main = true},
+                   {.what = "about 12 times: at most 24 (twice)", .lhs = "x_error_smc_over_ismc_no_load",
+                    .relation = Relation::less_equal, .factor = 24.0, .main = true}}},
                  {"load_growth", "6.5.1.2 text",
                   "With full load and friction the PID error grows about 9 times and the ISMC error only 1.24 times.",
                   "sptune's no-load ISMC error is tiny (ideal sensing, no friction), so under load it grows by "

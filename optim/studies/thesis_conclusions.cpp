@@ -26,7 +26,8 @@ const std::vector<ThesisConclusion>& thesis_conclusions() {
       {4,
        "The GA solves the design problem of the ISMC, and it is a better and easier design method.",
        {{"ch6-moga", "thesis_point_optimal"}, {"ch6-moga", "reposed_dominates"}, {"ch6-siso", "ga_beats_lmi"}},
-       "'Easier' is not measured."},
+       "Both claims about the thesis' own GA designs are not reproduced; what holds is sptune's re-posed problem, "
+       "whose GA beats the thesis design at Ts = 1 ms, where that design chatters. 'Easier' is not measured."},
       {5,
        "The independent-leg joint-space PID can be improved at low cost by the hybrid SMC with the new sliding "
        "surface.",
@@ -36,7 +37,9 @@ const std::vector<ThesisConclusion>& thesis_conclusions() {
        "The task-space fuzzy SMC performs better than the joint-space SMC or PID, and the fuzzy SMC with an "
        "integral loop much better.",
        {{"ch5-controllers", "ordering"}, {"ch5-fsmc", "fsmcip_tracks_better"}, {"ch5-fsmc", "fsmcip_smoother"}},
-       "ch5-controllers runs the fuzzy SMC (5.9) with the thesis' switching gain, the crisp SMC beside it."},
+       "ch5-controllers runs the fuzzy SMC (5.9) with the thesis' switching gain, the crisp SMC beside it. 'Much "
+       "better' for the integral loop is not reproduced: FSMCIP tracks 1-2 % better (5.2.3 itself says "
+       "'slightly') and is not smoother."},
       {7,
        "The ISMC designed with the proposed GA method performs best: micrometre precision for a large platform "
        "carrying 200 kg.",
@@ -49,9 +52,11 @@ const std::vector<ThesisConclusion>& thesis_conclusions() {
        ""},
       {8,
        "A hybrid implementation that avoids the forward kinematics is an alternative that can perform better.",
-       {{"ch6-joint-vs-task", "task_tracks_better"}, {"ch6-joint-vs-task", "joint_forces_smaller"}},
+       {{"ch6-joint-vs-task", "joint_forces_smaller"}},
        "Tested as the joint-space ISMC (task-space feed-forward, joint-space switching, no forward kinematics in "
-       "the loop) against the task-space ISMC; it tracks better where task_tracks_better fails."},
+       "the loop) against the task-space ISMC. Only its forces can make it better: in tracking the task-space "
+       "ISMC is better in three of the four cases and 1.4 % behind in the fourth, no load with leg sensors "
+       "(ch6-joint-vs-task task_tracks_better)."},
       {9,
        "The neuro-fuzzy SMC can reduce chattering and give better sliding dynamics; combining it with the "
        "GA-designed ISMC may give the best controller.",
@@ -63,8 +68,7 @@ const std::vector<ThesisConclusion>& thesis_conclusions() {
       {10,
        "The problems of classical SMC are addressed by soft computing: the reaching phase by the GA-designed ISMC, "
        "the unmatched uncertainty by the GA, the chattering by the neuro-fuzzy SMC.",
-       {{"ch6-moga", "reposed_dominates"}, {"ch7-nfsmc", "nfsmc_suppresses_chattering"},
-        {"ch7-nfsmc", "platform_network_smooths"}},
+       {{"ch7-nfsmc", "nfsmc_suppresses_chattering"}, {"ch7-nfsmc", "platform_network_smooths"}},
        "The reaching phase and the unmatched uncertainty have no study of their own."},
   };
   return kConclusions;
