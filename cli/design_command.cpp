@@ -264,7 +264,7 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
   const bool interrupted = r.ga.summary.reason == ga::TerminationReason::stopped_by_user;
   run["choice"] = choice_json(problem, r);
   run["interrupted"] = interrupted;
-  const GainsContext ctx{spec.name, fnv1a_hex(save_value(spec).dump()), kVersion, a.seed, interrupted};
+  const GainsContext ctx{spec.name, scenario_hash(spec), platform_hash(spec), kVersion, a.seed, interrupted};
   write_file_atomically(dir / "gains.json", gains_json(problem, r, prepared, ctx).dump(2) + "\n");
   // Traces of the final design, one per case as the scenario gives it, for the plots.
   std::vector<TraceRecorder> traces;

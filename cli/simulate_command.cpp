@@ -24,10 +24,14 @@ struct SimulateArgs {
   std::optional<double> ts, horizon;
   std::string integrator;
   bool certify = false;
+  bool allow_other_scenario = false;
 };
 
 void run_simulate(const SimulateArgs& a, GlobalOptions& global) {
   auto [spec, source] = load_scenario_input(a.scenario, "simulate", global.quiet);
+  JsonPath controller_at;  // chosen before the overrides: a gains file is checked against the scenario as loaded
+  const ControllerSpec controller =
+      choose_controller(spec, source, a.controller, controller_at, {a.allow_other_scenario, global.quiet});
   if (a.ts) spec.simulation.sample_period = *a.ts;
   if (a.horizon) spec.simulation.horizon = *a.horizon;
   if (!a.integrator.empty()) {
@@ -42,8 +46,6 @@ void run_simulate(const SimulateArgs& a, GlobalOptions& global) {
       if (a.horizon) c.horizon = *a.horizon;
     }
   spec.simulation.validate();
-  JsonPath controller_at;
-  const ControllerSpec controller = choose_controller(spec, source, a.controller, controller_at);
   PreparedScenario prepared = prepare_scenario(spec, source);
   (void)make_controller(controller, prepared.nominal, controller_at);  // bad parameters fail before any run
   const auto cases = choose_cases(prepared, a.case_name, source);
@@ -120,6 +122,8 @@ void add_simulate_command(CLI::App& app, GlobalOptions& global) {
   cmd->add_option("--horizon", a->horizon, "simulated time, s (overrides the scenario)");
   cmd->add_option("--integrator", a->integrator, "rk4 | cvode_adams | cvode_bdf | auto (overrides the scenario)");
   cmd->add_flag("--certify", a->certify, "re-simulate with tight CVODE and report how far the RK4 metrics are");
+  cmd->add_flag("--allow-other-scenario", a->allow_other_scenario,
+                "no warning when a gains file was designed on another scenario (another platform is still refused)");
   cmd->callback([a, &global] { run_simulate(*a, global); });
 }
 

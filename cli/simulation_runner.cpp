@@ -25,9 +25,33 @@ ControllerSpec load_controller_document(const nlohmann::json& doc, const std::st
   return load_from_json<ControllerSpec>(doc, at);
 }
 
+void check_gains_against_scenario(const GainsFile& gains, const std::string& gains_source, const ScenarioSpec& s,
+                                  const std::string& source, const GainsCheck& check) {
+  switch (match_gains_to_scenario(gains, s)) {
+    case GainsScenarioMatch::same:
+      return;
+    case GainsScenarioMatch::other_platform:
+      throw InputError(gains_source, gains_mismatch_message(gains, s, source));
+    case GainsScenarioMatch::other_scenario:
+      if (!check.allow_other_scenario && !check.quiet)
+        std::cerr << "sptune: warning: " << gains_source << ": " << gains_mismatch_message(gains, s, source)
+                  << "; --allow-other-scenario silences this\n";
+      return;
+  }
+}
+
 ControllerSpec choose_controller(const ScenarioSpec& s, const std::string& source, const std::string& controller_file,
-                                 JsonPath& at) {
-  if (!controller_file.empty()) return load_controller_document(read_json_file(controller_file), controller_file, at);
+                                 JsonPath& at, const GainsCheck& check) {
+  if (!controller_file.empty()) {
+    const nlohmann::json doc = read_json_file(controller_file);
+    if (is_gains_document(doc)) {
+      const GainsFile gains = load_gains(doc, controller_file);
+      check_gains_against_scenario(gains, controller_file, s, source, check);
+      at = JsonPath{controller_file, "/controller"};
+      return gains.controller;
+    }
+    return load_controller_document(doc, controller_file, at);
+  }
   if (!s.controller)
     throw InputError(JsonPath{source, ""}.where(), "the scenario has no \"controller\"; give one with --controller FILE");
   at = JsonPath{source, "/controller"};

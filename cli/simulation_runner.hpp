@@ -9,6 +9,7 @@
 
 #include "lib/scenario/case_selection.hpp"
 #include "lib/scenario/prepared_scenario.hpp"
+#include "optim/gains_file.hpp"
 
 namespace sptune::cli {
 
@@ -16,9 +17,21 @@ namespace sptune::cli {
 // controller); `at` is set to where the controller spec lies in `source`.
 ControllerSpec load_controller_document(const nlohmann::json& doc, const std::string& source, JsonPath& at);
 
-// --controller FILE if given, else the scenario's controller.
+// --controller FILE if given, else the scenario's controller. A gains file
+// designed on another scenario is checked against `s` as loaded (call this
+// before any command-line override changes it): another platform geometry
+// is an InputError, another scenario a warning on stderr unless
+// `allow_other_scenario` (or quiet).
+struct GainsCheck {
+  bool allow_other_scenario = false;
+  bool quiet = false;
+};
 ControllerSpec choose_controller(const ScenarioSpec& s, const std::string& source, const std::string& controller_file,
-                                 JsonPath& controller_at);
+                                 JsonPath& controller_at, const GainsCheck& check = {});
+
+// That check on its own, for a gains file read elsewhere (verify).
+void check_gains_against_scenario(const GainsFile& gains, const std::string& gains_source, const ScenarioSpec& s,
+                                  const std::string& source, const GainsCheck& check);
 
 // The case named `name` (with a suggestion when unknown), or all cases.
 std::vector<const PreparedCase*> choose_cases(const PreparedScenario& p, const std::string& name,

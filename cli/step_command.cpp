@@ -21,10 +21,14 @@ struct StepArgs {
   double horizon = 1.0;
   std::optional<double> ts;
   std::uint64_t seed = 1;
+  bool allow_other_scenario = false;
 };
 
 void run_step(const StepArgs& a, GlobalOptions& global) {
   auto [spec, source] = load_scenario_input(a.scenario, "simulate", global.quiet);
+  JsonPath controller_at;  // chosen first: a gains file is checked against the scenario as loaded
+  const ControllerSpec controller =
+      choose_controller(spec, source, a.controller, controller_at, {a.allow_other_scenario, global.quiet});
   if (spec.cases.empty()) spec.cases.push_back(CaseSpec{.name = "no_load", .trajectory = {.type = "step"}});
   // The chosen case's conditions with a step trajectory instead of its own.
   std::size_t index = 0;
@@ -42,8 +46,6 @@ void run_step(const StepArgs& a, GlobalOptions& global) {
   if (a.ts) c.sample_period = *a.ts;
   spec.simulation.metrics.step = StepAnalysisOptions{.dof = a.dof, .size = a.size};
   spec.simulation.metrics.settle_time = 0.0;
-  JsonPath controller_at;
-  const ControllerSpec controller = choose_controller(spec, source, a.controller, controller_at);
   const Platform nominal = Platform::from_spec(spec.platform);
   const PreparedCase prepared = prepare_case(spec, c, JsonPath{source, "/cases/" + std::to_string(index)});
   auto ctrl = make_controller(controller, nominal, controller_at);
@@ -91,6 +93,8 @@ void add_step_command(CLI::App& app, GlobalOptions& global) {
   cmd->add_option("--horizon", a->horizon, "simulated time, s")->check(CLI::Range(1e-3, 100.0));
   cmd->add_option("--ts", a->ts, "controller sample period, s");
   cmd->add_option("--seed", a->seed, "seed of disturbances and sensor noise");
+  cmd->add_flag("--allow-other-scenario", a->allow_other_scenario,
+                "no warning when a gains file was designed on another scenario (another platform is still refused)");
   cmd->callback([a, &global] { run_step(*a, global); });
 }
 

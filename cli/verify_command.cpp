@@ -40,6 +40,7 @@ struct VerifyArgs {
   bool no_sensitivity = false;
   bool progress = false;
   bool mpi = false;
+  bool allow_other_scenario = false;
 };
 
 bool is_gains_file(const nlohmann::json& doc) {
@@ -74,12 +75,10 @@ VerifyInput load_input(const VerifyArgs& a, bool quiet) {
       in.spec = std::move(s.spec);
       in.source = std::move(s.source);
     }
-    const std::string hash = fnv1a_hex(save_value(in.spec).dump());
-    if (!quiet && gains.value("scenario_hash", "") != hash)
-      std::cerr << "sptune: note: " << a.input << " was designed on another version of the scenario (or another one); "
-                << "verifying on " << in.source << "\n";
+    const GainsFile loaded = load_gains(gains, a.input);
+    check_gains_against_scenario(loaded, a.input, in.spec, in.source, {a.allow_other_scenario, quiet});
     controller_at = JsonPath{a.input, "/controller"};
-    in.controller = load_from_json<ControllerSpec>(gains["controller"], controller_at);
+    in.controller = loaded.controller;
     in.controller_source = a.input;
   } else {
     if (!a.scenario.empty())
@@ -92,7 +91,7 @@ VerifyInput load_input(const VerifyArgs& a, bool quiet) {
       in.source = a.input;
       (void)check_scenario_input(in.spec, in.source, quiet);  // what `validate` checks
     }
-    in.controller = choose_controller(in.spec, in.source, a.controller, controller_at);
+    in.controller = choose_controller(in.spec, in.source, a.controller, controller_at, {a.allow_other_scenario, quiet});
     in.controller_source = a.controller.empty() ? in.source + " (controller)" : a.controller;
   }
   return in;
@@ -345,6 +344,8 @@ void add_verify_command(CLI::App& app, GlobalOptions& global) {
   cmd->add_option("-j,--threads", a->threads, "worker threads (0 = all cores); results do not depend on it");
   cmd->add_option("-o,--out", a->out, "output folder (default runs/<time>-verify-<name>)");
   cmd->add_flag("--no-sensitivity", a->no_sensitivity, "skip the gain sensitivity");
+  cmd->add_flag("--allow-other-scenario", a->allow_other_scenario,
+                "no warning when a gains file was designed on another scenario (another platform is still refused)");
   cmd->add_flag("--certify", a->certify,
                 "also re-simulate the nominal cases with tight CVODE and report the RK4 deviation in run.json");
   cmd->add_flag("--progress", a->progress, "progress line even when stderr is not a terminal");

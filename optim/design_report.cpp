@@ -107,6 +107,7 @@ nlohmann::json gains_json(const DesignProblem& problem, const DesignResult& r, c
                         {"parameters", parameters},
                         {"scenario", ctx.scenario_name},
                         {"scenario_hash", ctx.scenario_hash},
+                        {"platform_hash", ctx.platform_hash},
                         {"seed", ctx.seed},
                         {"cases", case_names},
                         {"refined", r.refinement_kept()}};

@@ -16,6 +16,7 @@ inline constexpr int kGainsSchemaVersion = 1;
 struct GainsContext {
   std::string scenario_name;
   std::string scenario_hash;  // FNV-1a of the scenario as loaded (canonical JSON)
+  std::string platform_hash;  // the same of its platform alone: the geometry the gains belong to
   std::string sptune_version;
   std::uint64_t seed = 0;
   bool interrupted = false;  // stopped by the user: the outputs are of the last whole generation

@@ -2,6 +2,7 @@
 
 #include "lib/config/input_error.hpp"
 #include "lib/config/json_loader.hpp"
+#include "lib/config/json_saver.hpp"
 #include "optim/design_report.hpp"
 
 namespace sptune {
@@ -34,11 +35,32 @@ GainsFile load_gains(const nlohmann::json& doc, const std::string& source) {
   g.controller = load_from_json<ControllerSpec>(doc["controller"], JsonPath{source, "/controller"});
   g.scenario = optional_text(doc, "scenario", source);
   g.scenario_hash = optional_text(doc, "scenario_hash", source);
+  g.platform_hash = optional_text(doc, "platform_hash", source);
   if (const auto it = doc.find("seed"); it != doc.end()) {
     if (!it->is_number_unsigned()) throw InputError(JsonPath{source, "/seed"}.where(), "expected a non-negative integer");
     g.seed = it->get<std::uint64_t>();
   }
   return g;
+}
+
+std::string scenario_hash(const ScenarioSpec& spec) { return fnv1a_hex(save_value(spec).dump()); }
+std::string platform_hash(const ScenarioSpec& spec) { return fnv1a_hex(save_value(spec.platform).dump()); }
+
+GainsScenarioMatch match_gains_to_scenario(const GainsFile& gains, const ScenarioSpec& spec) {
+  if (gains.scenario_hash.empty() || gains.scenario_hash == scenario_hash(spec)) return GainsScenarioMatch::same;
+  if (!gains.platform_hash.empty() && gains.platform_hash != platform_hash(spec)) return GainsScenarioMatch::other_platform;
+  return GainsScenarioMatch::other_scenario;
+}
+
+std::string gains_mismatch_message(const GainsFile& gains, const ScenarioSpec& spec, const std::string& scenario_source) {
+  const auto name = [](const std::string& n) { return n.empty() ? std::string("(unnamed)") : "\"" + n + "\""; };
+  std::string text = "designed on scenario " + name(gains.scenario) + " (hash " + gains.scenario_hash + "), not on " +
+                     scenario_source + ", scenario " + name(spec.name) + " (hash " + scenario_hash(spec) + ")";
+  if (gains.scenario == spec.name) text += ": another version of it, or the same one as another sptune version reads it (the hash covers every setting, defaults included)";
+  if (match_gains_to_scenario(gains, spec) == GainsScenarioMatch::other_platform)
+    text += ", and for another platform geometry (platform hash " + gains.platform_hash + ", here " +
+            platform_hash(spec) + "): the gains do not belong to this platform; design for it with sptune design";
+  return text;
 }
 
 }  // namespace sptune

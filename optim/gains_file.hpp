@@ -8,6 +8,7 @@
 #include <string>
 
 #include "lib/control/controller_registry.hpp"
+#include "lib/scenario/scenario_spec.hpp"
 
 namespace sptune {
 
@@ -15,8 +16,25 @@ struct GainsFile {
   ControllerSpec controller;  // loaded and resolved like a controller file
   std::string scenario;       // "" when absent
   std::string scenario_hash;  // "" when absent
+  std::string platform_hash;  // "" when absent (files written before it was recorded)
   std::uint64_t seed = 0;
 };
+
+// FNV-1a of the scenario, and of its platform alone, as loaded (canonical
+// JSON): what gains.json records as scenario_hash and platform_hash.
+std::string scenario_hash(const ScenarioSpec& spec);
+std::string platform_hash(const ScenarioSpec& spec);
+
+// How a gains file belongs to the scenario it is about to run on.
+enum class GainsScenarioMatch {
+  same,            // designed on this scenario, or the file records no hash
+  other_scenario,  // another scenario (or version of it) on the same platform, or platform unknown
+  other_platform,  // another platform geometry: the gains do not belong to it
+};
+GainsScenarioMatch match_gains_to_scenario(const GainsFile& gains, const ScenarioSpec& spec);
+
+// The warning or error text for a mismatch: both scenarios by name and hash.
+std::string gains_mismatch_message(const GainsFile& gains, const ScenarioSpec& spec, const std::string& scenario_source);
 
 // A document that is a gains file rather than a controller file: an object
 // with "schema_version" and "controller".
