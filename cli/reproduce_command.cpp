@@ -1,6 +1,7 @@
 // `sptune reproduce [STUDY ...] [--quick] [--out DIR] [--threads N] [--list]
 // [--report]`: regenerates the thesis studies (optim/studies/) into
 // <out>/<study>/ and <out>/REPRODUCTION.md from their study.json files.
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
@@ -42,6 +43,34 @@ void remove_previous_outputs(const std::filesystem::path& dir) {
   std::filesystem::remove(dir / "timing.json");
 }
 
+// A study runs in a staging folder beside its own and its files move into
+// place only when it has finished: a run that is interrupted, killed or
+// fails leaves the previous record whole (and its staging folder, which the
+// next run of that study clears).
+std::filesystem::path staging_folder(const std::filesystem::path& dir) {
+  return dir.parent_path() / ("." + dir.filename().string() + ".staging");
+}
+
+void move_staged_outputs(const std::filesystem::path& staging, const std::filesystem::path& dir) {
+  remove_previous_outputs(dir);
+  // study.json last: a folder with a record always has the record's files.
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(staging)) files.push_back(e.path());
+  std::sort(files.begin(), files.end(), [](const auto& x, const auto& y) {
+    return (x.filename() == "study.json") < (y.filename() == "study.json") ||
+           ((x.filename() == "study.json") == (y.filename() == "study.json") && x < y);
+  });
+  for (const auto& f : files) {
+    std::error_code ec;
+    // A sub-folder (a design's outputs) replaces the earlier run's whole.
+    if (std::filesystem::is_directory(f) && std::filesystem::is_directory(dir / f.filename()))
+      std::filesystem::remove_all(dir / f.filename(), ec);
+    std::filesystem::rename(f, dir / f.filename(), ec);
+    if (ec) throw InputError((dir / f.filename()).string(), "cannot move the study's output into place: " + ec.message());
+  }
+  std::filesystem::remove(staging);
+}
+
 void write_report(const std::filesystem::path& out, bool quiet) {
   write_file_atomically(out / "REPRODUCTION.md", reproduction_report(thesis_studies(), out));
   for (const auto& problem : unexplained_differences(thesis_studies(), out))
@@ -79,9 +108,11 @@ void run_reproduce(const ReproduceArgs& a, GlobalOptions& global) {
   const auto t_all = std::chrono::steady_clock::now();
   for (const StudyDefinition* s : chosen) {
     const std::filesystem::path dir = prepare_run_folder((root / s->name).string(), "reproduce", s->name);
-    remove_previous_outputs(dir);
+    const std::filesystem::path staging = staging_folder(dir);
+    std::filesystem::remove_all(staging);  // of an earlier run that did not finish
+    (void)prepare_run_folder(staging.string(), "reproduce", s->name);
     StudyContext ctx;
-    ctx.dir = dir;
+    ctx.dir = staging;
     ctx.quick = a.quick;
     ctx.seed = a.seed;
     ctx.threads = a.threads;
@@ -89,19 +120,20 @@ void run_reproduce(const ReproduceArgs& a, GlobalOptions& global) {
     const std::string name = s->name;
     if (!global.quiet) ctx.progress = [name](const std::string& line) { std::cerr << "sptune: " << name << ": " << line << "\n"; };
     if (plots)
-      ctx.plot = [dir, quiet = global.quiet](const std::string& script, const std::string& file) {
+      ctx.plot = [staging, quiet = global.quiet](const std::string& script, const std::string& file) {
         std::string error;
-        if (render_svg(script, dir / file, error)) return true;
+        if (render_svg(script, staging / file, error)) return true;
         if (!quiet) std::cerr << "sptune: warning: plot " << file << " failed: " << error << "\n";
         return false;
       };
     const auto t0 = std::chrono::steady_clock::now();
     const StudyResult r = s->run(ctx);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    write_file_atomically(dir / "study.json", study_record(*s, r, ctx).dump(2) + "\n");
-    write_file_atomically(dir / "timing.json",
+    write_file_atomically(staging / "study.json", study_record(*s, r, ctx).dump(2) + "\n");
+    write_file_atomically(staging / "timing.json",
                           nlohmann::json{{"wall_seconds", seconds}, {"threads", a.threads}, {"quick", a.quick}}.dump(2) +
                               "\n");
+    move_staged_outputs(staging, dir);
     if (!global.quiet) std::cerr << "sptune: " << name << ": done in " << std::lround(seconds * 10) / 10.0 << " s\n";
   }
   write_report(root, global.quiet);
