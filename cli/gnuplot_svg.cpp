@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -18,6 +19,23 @@ TraceOptions plot_trace_options(double horizon, double sample_period) {
 
 bool gnuplot_available() { return std::system("command -v gnuplot > /dev/null 2>&1") == 0; }
 
+namespace {
+
+// gnuplot exits 0 even when the disk filled up under its output: a whole SVG
+// ends with its closing tag.
+bool svg_is_whole(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary | std::ios::ate);
+  if (!in) return false;
+  const std::streamoff size = in.tellg();
+  const std::streamoff tail = std::min<std::streamoff>(size, 64);
+  std::string end(static_cast<std::size_t>(tail), '\0');
+  in.seekg(size - tail);
+  in.read(end.data(), tail);
+  return in && end.find("</svg>") != std::string::npos;
+}
+
+}  // namespace
+
 bool render_svg(const std::string& script, const std::filesystem::path& svg, std::string& error) {
   std::filesystem::path tmp = svg;
   tmp += ".tmp-" + std::to_string(::getpid());
@@ -32,16 +50,22 @@ bool render_svg(const std::string& script, const std::filesystem::path& svg, std
   const std::string cmd = "gnuplot '" + gp.string() + "' 2> '" + gp.string() + ".err'";
   const int rc = std::system(cmd.c_str());
   std::filesystem::remove(gp);
-  if (rc != 0 || !std::filesystem::exists(tmp)) {
+  if (rc != 0 || !svg_is_whole(tmp)) {
     std::ifstream err(gp.string() + ".err");
     std::getline(err, error);
     std::filesystem::remove(gp.string() + ".err");
+    if (error.empty()) error = std::filesystem::exists(tmp) ? "gnuplot wrote an incomplete SVG (disk full?)" : "gnuplot failed";
     std::filesystem::remove(tmp);
-    if (error.empty()) error = "gnuplot failed";
     return false;
   }
   std::filesystem::remove(gp.string() + ".err");
-  std::filesystem::rename(tmp, svg);
+  std::error_code ec;
+  std::filesystem::rename(tmp, svg, ec);
+  if (ec) {
+    std::filesystem::remove(tmp);
+    error = "cannot replace " + svg.string() + ": " + ec.message();
+    return false;
+  }
   return true;
 }
 

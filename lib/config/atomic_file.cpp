@@ -17,9 +17,8 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw InputError(path.string(), "cannot write output file (is the folder writable?)");
     out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
-    out.flush();
+    out.close();  // a full disk can show only here, when the last buffer goes out
     if (!out) {
-      out.close();
       std::filesystem::remove(tmp);
       throw InputError(path.string(), "writing the output file failed (disk full?)");
     }

@@ -1,11 +1,13 @@
 // The sample loop, and the per-sample calls of the metrics, the trace recorder,
-// the leg sensor and the controllers, must not touch the heap (STYLE §2):
-// this binary counts every
-// operator new, and (outside sanitizer builds, whose runtime owns malloc)
-// every malloc, through which Eigen's dynamic-size storage is allocated.
+// the leg sensor and the controllers, must not touch the heap: this binary
+// counts every operator new (plain, array, aligned, nothrow) and, outside
+// sanitizer builds, whose runtime owns malloc, every malloc, calloc, realloc,
+// posix_memalign, aligned_alloc and memalign (Eigen's dynamic-size storage
+// comes through malloc).
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cerrno>
 #include <cstdlib>
 #include <memory>
 #include <new>
@@ -39,32 +41,147 @@ std::atomic<long> g_allocations{0};
 #endif
 #endif
 
+// Every way to the heap is counted: the malloc family (outside sanitizer
+// builds) and every replaceable operator new, plain, array, aligned and
+// nothrow (the array and nothrow forms call the plain ones by default, the
+// aligned ones aligned_alloc, which ASan owns: so they are replaced too).
+void* counted_aligned(std::size_t n, std::size_t align);
 #if defined(SPTUNE_ASAN)
 void* operator new(std::size_t n) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
   if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
   throw std::bad_alloc();
 }
+void* counted_aligned(std::size_t n, std::size_t align) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return std::aligned_alloc(align, (n + align - 1) / align * align);
+}
 #else
 extern "C" void* __libc_malloc(std::size_t n);
-// Interposes glibc's malloc for the whole process; operator new below goes through it.
+extern "C" void* __libc_calloc(std::size_t n, std::size_t size);
+extern "C" void* __libc_realloc(void* p, std::size_t n);
+extern "C" void* __libc_memalign(std::size_t align, std::size_t n);
+// Interpose glibc's allocation functions for the whole process; operator new below goes through them.
 extern "C" void* malloc(std::size_t n) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
   return __libc_malloc(n);
+}
+extern "C" void* calloc(std::size_t n, std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_calloc(n, size);
+}
+extern "C" void* realloc(void* p, std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_realloc(p, n);
+}
+extern "C" int posix_memalign(void** out, std::size_t align, std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  *out = __libc_memalign(align, n);
+  return *out ? 0 : ENOMEM;
+}
+extern "C" void* aligned_alloc(std::size_t align, std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_memalign(align, n);
+}
+extern "C" void* memalign(std::size_t align, std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_memalign(align, n);
 }
 void* operator new(std::size_t n) {
   if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
   throw std::bad_alloc();
 }
+void* counted_aligned(std::size_t n, std::size_t align) { return aligned_alloc(align, n == 0 ? align : n); }
 #endif
+void* operator new(std::size_t n, std::align_val_t a) {
+  if (void* p = counted_aligned(n, static_cast<std::size_t>(a))) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n, std::align_val_t a) { return operator new(n, a); }
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 
 namespace sptune {
 namespace {
 
 // Keeps the compiler from dropping an allocation whose result is unused.
 void keep_alive(const void* p) { asm volatile("" : : "g"(p) : "memory"); }
+
+TEST(NoAllocation, TheCounterSeesEveryEntryPoint) {
+  const auto counts = [](auto&& allocate) {
+    const long before = g_allocations.load();
+    allocate();
+    return g_allocations.load() - before;
+  };
+  struct alignas(64) Wide {
+    double v[8];
+  };
+  // keep_alive: new and delete of an unused pointer may be elided.
+  EXPECT_GE(counts([] {
+              int* p = new int[7];
+              keep_alive(p);
+              delete[] p;
+            }),
+            1)
+      << "new[]";
+  EXPECT_GE(counts([] {
+              int* p = new (std::nothrow) int(1);
+              keep_alive(p);
+              delete p;
+            }),
+            1)
+      << "nothrow new";
+  EXPECT_GE(counts([] {
+              Wide* p = new Wide{};
+              keep_alive(p);
+              delete p;
+            }),
+            1)
+      << "aligned new";
+  EXPECT_GE(counts([] {
+              Wide* p = new Wide[3];
+              keep_alive(p);
+              delete[] p;
+            }),
+            1)
+      << "aligned new[]";
+#if !defined(SPTUNE_ASAN)
+  EXPECT_GE(counts([] {
+              void* p = std::calloc(4, 8);
+              keep_alive(p);
+              std::free(p);
+            }),
+            1)
+      << "calloc";
+  EXPECT_GE(counts([] {
+              void* p = std::malloc(8);
+              void* q = std::realloc(p, 4096);
+              keep_alive(q);
+              std::free(q);
+            }),
+            2)
+      << "realloc";
+  EXPECT_GE(counts([] {
+              void* p = nullptr;
+              ASSERT_EQ(posix_memalign(&p, 64, 256), 0);
+              keep_alive(p);
+              std::free(p);
+            }),
+            1)
+      << "posix_memalign";
+  EXPECT_GE(counts([] {
+              void* p = std::aligned_alloc(64, 256);
+              keep_alive(p);
+              std::free(p);
+            }),
+            1)
+      << "aligned_alloc";
+#endif
+}
 
 TEST(NoAllocation, TheCounterSeesEigenAndNew) {
   // What the other tests rely on: both ways to the heap are counted.
