@@ -29,7 +29,14 @@ std::string scenario_of(const json& run) {
 
 class CommittedDesigns : public ::testing::Test {
  protected:
-  void SetUp() override { dir_ = make_temp_dir("committed-designs"); }
+  void SetUp() override {
+#ifdef SPTUNE_SANITIZED
+    // Release only: minutes of simulation under the sanitizers, for code the
+    // every-controller design test and the verify tests run there already.
+    GTEST_SKIP() << "the committed results are checked in the Release suite";
+#endif
+    dir_ = make_temp_dir("committed-designs");
+  }
   void TearDown() override { std::filesystem::remove_all(dir_); }
   std::filesystem::path dir_;
 };

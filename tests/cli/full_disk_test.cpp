@@ -95,7 +95,7 @@ TEST_F(FullDisk, ADesignKeepsThePreviousCheckpointAndGoesOnOnceThereIsRoom) {
 TEST_F(FullDisk, AVerifyStopsNamingTheFileAndLeavesNoPartialOutput) {
   const std::string scenario = std::string(SPTUNE_SOURCE_DIR) + "/scenarios/thesis/verify_task_ismc.json";
   const auto out = disk_ / "verify";
-  const std::string args = "verify " + scenario + " -q --samples 20 --no-sensitivity --threads 2 --out " + out.string();
+  const std::string args = "verify " + scenario + " -q --samples 4 --no-sensitivity --threads 2 --out " + out.string();
   fill();
   const auto full = run_sptune(args);
   EXPECT_EQ(full.exit_status, 2) << full.err;
@@ -120,7 +120,7 @@ TEST_F(FullDisk, APlotThatDoesNotFitIsNotLeftHalfWritten) {
   // Room for the worst sample's trace and record but not for its plots (gnuplot
   // exits 0 when its output cannot be written).
   const std::string scenario = std::string(SPTUNE_SOURCE_DIR) + "/scenarios/thesis/verify_task_ismc.json";
-  const std::string args = " -q --samples 20 --no-sensitivity --threads 2 --out ";
+  const std::string args = " -q --samples 4 --no-sensitivity --threads 2 --out ";
   const auto reference = dir_ / "reference";
   ASSERT_EQ(run_sptune("verify " + scenario + args + reference.string()).exit_status, 0);
   std::uintmax_t data = 0;

@@ -93,6 +93,17 @@ void* operator new(std::size_t n) {
 }
 void* counted_aligned(std::size_t n, std::size_t align) { return aligned_alloc(align, n == 0 ? align : n); }
 #endif
+// Every other form explicitly: ASan replaces them all itself, so a form left
+// to the default would bypass the count there and pair its new with our free.
+void* operator new[](std::size_t n) { return operator new(n); }
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+  try {
+    return operator new(n);
+  } catch (...) {
+    return nullptr;
+  }
+}
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { return operator new(n, std::nothrow); }
 void* operator new(std::size_t n, std::align_val_t a) {
   if (void* p = counted_aligned(n, static_cast<std::size_t>(a))) return p;
   throw std::bad_alloc();
@@ -100,6 +111,10 @@ void* operator new(std::size_t n, std::align_val_t a) {
 void* operator new[](std::size_t n, std::align_val_t a) { return operator new(n, a); }
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
 void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
