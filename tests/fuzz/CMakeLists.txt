@@ -2,10 +2,13 @@
 # sanitizer tree (preset asan: SPTUNE_FUZZ with SPTUNE_SANITIZE) beside the
 # GoogleTest suite. Each is two ctest tests, labelled "fuzz": the committed
 # corpus replayed input by input, and a short fuzzing run from it
-# (SPTUNE_FUZZ_SECONDS, default 10 s) whose new inputs go to the build tree,
-# never to the committed corpus.
+# (SPTUNE_FUZZ_SECONDS, default 10 s; a new seed each run, printed) whose new
+# inputs go to the build tree, never to the committed corpus.
 set(SPTUNE_FUZZ_SECONDS 10 CACHE STRING "Seconds each harness fuzzes in its ctest run")
 set(SPTUNE_FUZZ_CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
+# 0: libFuzzer draws a seed for each run and prints it ("INFO: Seed: N"), so
+# every CI run explores other inputs; -DSPTUNE_FUZZ_SEED=N replays one.
+set(SPTUNE_FUZZ_SEED 0 CACHE STRING "libFuzzer -seed of the short fuzzing runs (0 = a new one each run)")
 
 # name: harness file <name>_fuzzer.cpp, corpus/<name>/; JSON harnesses use json.dict.
 function(sptune_fuzzer name)
@@ -27,7 +30,7 @@ function(sptune_fuzzer name)
   set(where ${PROJECT_SOURCE_DIR}/scenarios/thesis)
   add_test(NAME fuzz.${name}.corpus COMMAND fuzz_${name} ${options} ${seeds} WORKING_DIRECTORY ${where})
   add_test(NAME fuzz.${name}.run
-           COMMAND fuzz_${name} ${options} -max_total_time=${SPTUNE_FUZZ_SECONDS} -seed=1 -print_final_stats=1
+           COMMAND fuzz_${name} ${options} -max_total_time=${SPTUNE_FUZZ_SECONDS} -seed=${SPTUNE_FUZZ_SEED} -print_final_stats=1
                    -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/crash-${name}- ${scratch} ${corpus}
            WORKING_DIRECTORY ${where})
   # libFuzzer reports and stops by itself: no abort_on_error, which the
