@@ -67,7 +67,7 @@ class FullDisk : public ::testing::Test {
 };
 
 TEST_F(FullDisk, ADesignKeepsThePreviousCheckpointAndGoesOnOnceThereIsRoom) {
-  json s = small_design(0.3, 2);
+  json s = small_design(0.1, 2);
   s["design"].erase("refine");
   write_file(dir_ / "design.json", s.dump(2));
   const auto run = disk_ / "run";

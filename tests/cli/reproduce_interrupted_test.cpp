@@ -35,9 +35,9 @@ pid_t start(const std::vector<std::string>& words, const std::filesystem::path& 
 
 TEST(ReproduceInterrupted, AKilledRunKeepsThePreviousRecordAndItsFiles) {
   const auto dir = make_temp_dir("reproduce-killed");
-  const auto study = dir / "ch5-hybrid", staging = dir / ".ch5-hybrid.staging";
+  const auto study = dir / "ch6-tables", staging = dir / ".ch6-tables.staging";
   // The record a rerun must not destroy: the quick study.
-  const auto quick = run_sptune("-q reproduce ch5-hybrid --quick --no-plots --out " + dir.string());
+  const auto quick = run_sptune("-q reproduce ch6-tables --quick --no-plots --out " + dir.string());
   ASSERT_EQ(quick.exit_status, 0) << quick.err;
   const std::string record = read_file(study / "study.json");
   ASSERT_FALSE(record.empty());
@@ -47,8 +47,8 @@ TEST(ReproduceInterrupted, AKilledRunKeepsThePreviousRecordAndItsFiles) {
   ASSERT_FALSE(files.empty());
   EXPECT_FALSE(std::filesystem::exists(staging)) << "a finished run leaves no staging folder";
 
-  // The full study (seconds, minutes under the sanitizers), killed once it has started writing.
-  const pid_t pid = start({SPTUNE_EXE, "-q", "reproduce", "ch5-hybrid", "--no-plots", "--out", dir.string()},
+  // The full study (seconds, a minute under the sanitizers), killed once it has started.
+  const pid_t pid = start({SPTUNE_EXE, "-q", "reproduce", "ch6-tables", "--no-plots", "--out", dir.string()},
                           dir / "killed.log");
   ASSERT_GT(pid, 0);
   const auto deadline = Clock::now() + std::chrono::minutes(5);
@@ -66,7 +66,7 @@ TEST(ReproduceInterrupted, AKilledRunKeepsThePreviousRecordAndItsFiles) {
   EXPECT_TRUE(std::filesystem::exists(staging)) << "what the killed run staged stays out of the study's folder";
 
   // The next run replaces the record and clears the staging folder.
-  const auto again = run_sptune("-q reproduce ch5-hybrid --quick --no-plots --out " + dir.string());
+  const auto again = run_sptune("-q reproduce ch6-tables --quick --no-plots --out " + dir.string());
   ASSERT_EQ(again.exit_status, 0) << again.err;
   EXPECT_EQ(read_file(study / "study.json"), record) << "the same quick study, the same record";
   EXPECT_FALSE(std::filesystem::exists(staging));
