@@ -62,19 +62,9 @@ class CrashSafety : public ::testing::Test {
   }
   // `sptune design ... --out DIR` in the background; its output goes to DIR.log.
   pid_t start_design(const std::string& out) const {
-    const std::string log = (dir_ / (out + ".log")).string();
-    const std::vector<std::string> words = {SPTUNE_EXE, "design", (dir_ / "design.json").string(), "-q", "--no-refine",
-                                            "--threads", "2", "--out", (dir_ / out).string()};
-    const pid_t pid = ::fork();
-    if (pid == 0) {
-      if (!std::freopen(log.c_str(), "w", stdout) || !std::freopen(log.c_str(), "a", stderr)) ::_exit(127);
-      std::vector<char*> argv;
-      for (const auto& w : words) argv.push_back(const_cast<char*>(w.c_str()));
-      argv.push_back(nullptr);
-      ::execv(argv[0], argv.data());
-      ::_exit(127);
-    }
-    return pid;
+    return start_sptune({"design", (dir_ / "design.json").string(), "-q", "--no-refine", "--threads", "2", "--out",
+                         (dir_ / out).string()},
+                        dir_ / (out + ".log"));
   }
   std::filesystem::path dir_;
 };
@@ -170,17 +160,8 @@ TEST_F(CrashSafety, CtrlCEndsWithTheLastGenerationMarkedAndNeitherRefinedNorCert
   s["design"]["refine"] = {{"enabled", true}, {"max_evaluations", 5}};
   write_file(dir_ / "design.json", s.dump(2));
   const std::string log = (dir_ / "int.log").string();
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    if (!std::freopen(log.c_str(), "w", stdout) || !std::freopen(log.c_str(), "a", stderr)) ::_exit(127);
-    const std::vector<std::string> words = {SPTUNE_EXE, "design", (dir_ / "design.json").string(), "--threads", "2",
-                                            "--out", (dir_ / "int").string()};
-    std::vector<char*> argv;
-    for (const auto& w : words) argv.push_back(const_cast<char*>(w.c_str()));
-    argv.push_back(nullptr);
-    ::execv(argv[0], argv.data());
-    ::_exit(127);
-  }
+  const pid_t pid =
+      start_sptune({"design", (dir_ / "design.json").string(), "--threads", "2", "--out", (dir_ / "int").string()}, log);
   ASSERT_GT(pid, 0);
   const auto deadline = Clock::now() + std::chrono::minutes(5);
   while (checkpoint_generation(dir_ / "int" / "checkpoint.json") < 2 && Clock::now() < deadline)

@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <nlohmann/json.hpp>
@@ -20,24 +19,15 @@ namespace {
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
-pid_t start(const std::vector<std::string>& words, const std::filesystem::path& log) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    if (!std::freopen(log.c_str(), "w", stdout) || !std::freopen(log.c_str(), "a", stderr)) ::_exit(127);
-    std::vector<char*> argv;
-    for (const auto& w : words) argv.push_back(const_cast<char*>(w.c_str()));
-    argv.push_back(nullptr);
-    ::execv(argv[0], argv.data());
-    ::_exit(127);
-  }
-  return pid;
-}
-
 TEST(ReproduceInterrupted, AKilledRunKeepsThePreviousRecordAndItsFiles) {
+#ifdef SPTUNE_SANITIZED
+  // File moves only; the sanitizer suite runs reproduce's code in its quick-run test.
+  GTEST_SKIP() << "Release only: the sanitizer suite is at its ten minutes";
+#endif
   const auto dir = make_temp_dir("reproduce-killed");
-  const auto study = dir / "ch6-tables", staging = dir / ".ch6-tables.staging";
+  const auto study = dir / "ch6-moga", staging = dir / ".ch6-moga.staging";
   // The record a rerun must not destroy: the quick study.
-  const auto quick = run_sptune("-q reproduce ch6-tables --quick --no-plots --out " + dir.string());
+  const auto quick = run_sptune("-q reproduce ch6-moga --quick --no-plots --out " + dir.string());
   ASSERT_EQ(quick.exit_status, 0) << quick.err;
   const std::string record = read_file(study / "study.json");
   ASSERT_FALSE(record.empty());
@@ -47,9 +37,9 @@ TEST(ReproduceInterrupted, AKilledRunKeepsThePreviousRecordAndItsFiles) {
   ASSERT_FALSE(files.empty());
   EXPECT_FALSE(std::filesystem::exists(staging)) << "a finished run leaves no staging folder";
 
-  // The full study (seconds, a minute under the sanitizers), killed once it has started.
-  const pid_t pid = start({SPTUNE_EXE, "-q", "reproduce", "ch6-tables", "--no-plots", "--out", dir.string()},
-                          dir / "killed.log");
+  // The full study (over a minute), killed once it has started.
+  const pid_t pid = start_sptune({"-q", "reproduce", "ch6-moga", "--no-plots", "--out", dir.string()},
+                                 dir / "killed.log");
   ASSERT_GT(pid, 0);
   const auto deadline = Clock::now() + std::chrono::minutes(5);
   while (!std::filesystem::exists(staging) && Clock::now() < deadline)
@@ -66,7 +56,7 @@ TEST(ReproduceInterrupted, AKilledRunKeepsThePreviousRecordAndItsFiles) {
   EXPECT_TRUE(std::filesystem::exists(staging)) << "what the killed run staged stays out of the study's folder";
 
   // The next run replaces the record and clears the staging folder.
-  const auto again = run_sptune("-q reproduce ch6-tables --quick --no-plots --out " + dir.string());
+  const auto again = run_sptune("-q reproduce ch6-moga --quick --no-plots --out " + dir.string());
   ASSERT_EQ(again.exit_status, 0) << again.err;
   EXPECT_EQ(read_file(study / "study.json"), record) << "the same quick study, the same record";
   EXPECT_FALSE(std::filesystem::exists(staging));

@@ -2,6 +2,8 @@
 // Runs the sptune binary as a user would and captures what it printed.
 #include <filesystem>
 #include <string>
+#include <sys/types.h>
+#include <vector>
 
 namespace sptune::test {
 
@@ -15,6 +17,10 @@ struct CommandResult {
 CommandResult run_sptune(const std::string& args, const std::string& input = "");
 // The same started by `launcher` (shell words before the binary, e.g. "mpirun -n 3").
 CommandResult run_sptune_under(const std::string& launcher, const std::string& args, const std::string& input = "");
+
+// `sptune args...` started in the background, stdout and stderr to `log`;
+// the caller waits for (or kills) the returned process.
+pid_t start_sptune(const std::vector<std::string>& args, const std::filesystem::path& log);
 
 // A fresh folder under the system temp dir, removed by the caller's fixture.
 std::filesystem::path make_temp_dir(const std::string& tag);
