@@ -1,7 +1,6 @@
 // `sptune reproduce [STUDY ...] [--quick] [--out DIR] [--threads N] [--list]
 // [--report]`: regenerates the thesis studies (optim/studies/) into
 // <out>/<study>/ and <out>/REPRODUCTION.md from their study.json files.
-#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
@@ -51,23 +50,22 @@ std::filesystem::path staging_folder(const std::filesystem::path& dir) {
   return dir.parent_path() / ("." + dir.filename().string() + ".staging");
 }
 
+void move_into_place(const std::filesystem::path& from, const std::filesystem::path& to) {
+  std::error_code ec;
+  // A sub-folder (a design's outputs) replaces the earlier run's whole.
+  if (std::filesystem::is_directory(from) && std::filesystem::is_directory(to)) std::filesystem::remove_all(to, ec);
+  std::filesystem::rename(from, to, ec);
+  if (ec) throw InputError(to.string(), "cannot move the study's output into place: " + ec.message());
+}
+
 void move_staged_outputs(const std::filesystem::path& staging, const std::filesystem::path& dir) {
   remove_previous_outputs(dir);
   // study.json last: a folder with a record always has the record's files.
   std::vector<std::filesystem::path> files;
-  for (const auto& e : std::filesystem::directory_iterator(staging)) files.push_back(e.path());
-  std::sort(files.begin(), files.end(), [](const auto& x, const auto& y) {
-    return (x.filename() == "study.json") < (y.filename() == "study.json") ||
-           ((x.filename() == "study.json") == (y.filename() == "study.json") && x < y);
-  });
-  for (const auto& f : files) {
-    std::error_code ec;
-    // A sub-folder (a design's outputs) replaces the earlier run's whole.
-    if (std::filesystem::is_directory(f) && std::filesystem::is_directory(dir / f.filename()))
-      std::filesystem::remove_all(dir / f.filename(), ec);
-    std::filesystem::rename(f, dir / f.filename(), ec);
-    if (ec) throw InputError((dir / f.filename()).string(), "cannot move the study's output into place: " + ec.message());
-  }
+  for (const auto& e : std::filesystem::directory_iterator(staging))
+    if (e.path().filename() != "study.json") files.push_back(e.path());
+  for (const auto& f : files) move_into_place(f, dir / f.filename());
+  move_into_place(staging / "study.json", dir / "study.json");
   std::filesystem::remove(staging);
 }
 

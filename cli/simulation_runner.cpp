@@ -15,11 +15,15 @@
 
 namespace sptune::cli {
 
-ControllerSpec load_controller_document(const nlohmann::json& doc, const std::string& source, JsonPath& at) {
+ControllerSpec load_controller_document(const nlohmann::json& doc, const std::string& source, JsonPath& at,
+                                        std::optional<GainsFile>* gains) {
   // A gains.json of sptune design carries its controller under "controller".
   if (is_gains_document(doc)) {
     at = JsonPath{source, "/controller"};
-    return load_gains(doc, source).controller;
+    GainsFile g = load_gains(doc, source);
+    ControllerSpec controller = g.controller;
+    if (gains) *gains = std::move(g);
+    return controller;
   }
   at = JsonPath{source, ""};
   return load_from_json<ControllerSpec>(doc, at);
@@ -27,14 +31,15 @@ ControllerSpec load_controller_document(const nlohmann::json& doc, const std::st
 
 void check_gains_against_scenario(const GainsFile& gains, const std::string& gains_source, const ScenarioSpec& s,
                                   const std::string& source, const GainsCheck& check) {
-  switch (match_gains_to_scenario(gains, s)) {
+  const GainsScenarioComparison c = compare_gains_to_scenario(gains, s);
+  switch (c.match) {
     case GainsScenarioMatch::same:
       return;
     case GainsScenarioMatch::other_platform:
-      throw InputError(gains_source, gains_mismatch_message(gains, s, source));
+      throw InputError(gains_source, gains_mismatch_message(gains, c, s, source));
     case GainsScenarioMatch::other_scenario:
       if (!check.allow_other_scenario && !check.quiet)
-        std::cerr << "sptune: warning: " << gains_source << ": " << gains_mismatch_message(gains, s, source)
+        std::cerr << "sptune: warning: " << gains_source << ": " << gains_mismatch_message(gains, c, s, source)
                   << "; --allow-other-scenario silences this\n";
       return;
   }
@@ -43,14 +48,10 @@ void check_gains_against_scenario(const GainsFile& gains, const std::string& gai
 ControllerSpec choose_controller(const ScenarioSpec& s, const std::string& source, const std::string& controller_file,
                                  JsonPath& at, const GainsCheck& check) {
   if (!controller_file.empty()) {
-    const nlohmann::json doc = read_json_file(controller_file);
-    if (is_gains_document(doc)) {
-      const GainsFile gains = load_gains(doc, controller_file);
-      check_gains_against_scenario(gains, controller_file, s, source, check);
-      at = JsonPath{controller_file, "/controller"};
-      return gains.controller;
-    }
-    return load_controller_document(doc, controller_file, at);
+    std::optional<GainsFile> gains;
+    ControllerSpec controller = load_controller_document(read_json_file(controller_file), controller_file, at, &gains);
+    if (gains) check_gains_against_scenario(*gains, controller_file, s, source, check);
+    return controller;
   }
   if (!s.controller)
     throw InputError(JsonPath{source, ""}.where(), "the scenario has no \"controller\"; give one with --controller FILE");

@@ -46,20 +46,23 @@ GainsFile load_gains(const nlohmann::json& doc, const std::string& source) {
 std::string scenario_hash(const ScenarioSpec& spec) { return fnv1a_hex(save_value(spec).dump()); }
 std::string platform_hash(const ScenarioSpec& spec) { return fnv1a_hex(save_value(spec.platform).dump()); }
 
-GainsScenarioMatch match_gains_to_scenario(const GainsFile& gains, const ScenarioSpec& spec) {
-  if (gains.scenario_hash.empty() || gains.scenario_hash == scenario_hash(spec)) return GainsScenarioMatch::same;
-  if (!gains.platform_hash.empty() && gains.platform_hash != platform_hash(spec)) return GainsScenarioMatch::other_platform;
-  return GainsScenarioMatch::other_scenario;
+GainsScenarioComparison compare_gains_to_scenario(const GainsFile& gains, const ScenarioSpec& spec) {
+  GainsScenarioComparison c{GainsScenarioMatch::same, scenario_hash(spec), platform_hash(spec)};
+  if (gains.scenario_hash.empty() || gains.scenario_hash == c.scenario_hash) return c;
+  const bool other_platform = !gains.platform_hash.empty() && gains.platform_hash != c.platform_hash;
+  c.match = other_platform ? GainsScenarioMatch::other_platform : GainsScenarioMatch::other_scenario;
+  return c;
 }
 
-std::string gains_mismatch_message(const GainsFile& gains, const ScenarioSpec& spec, const std::string& scenario_source) {
+std::string gains_mismatch_message(const GainsFile& gains, const GainsScenarioComparison& comparison,
+                                   const ScenarioSpec& spec, const std::string& scenario_source) {
   const auto name = [](const std::string& n) { return n.empty() ? std::string("(unnamed)") : "\"" + n + "\""; };
   std::string text = "designed on scenario " + name(gains.scenario) + " (hash " + gains.scenario_hash + "), not on " +
-                     scenario_source + ", scenario " + name(spec.name) + " (hash " + scenario_hash(spec) + ")";
+                     scenario_source + ", scenario " + name(spec.name) + " (hash " + comparison.scenario_hash + ")";
   if (gains.scenario == spec.name) text += ": another version of it, or the same one as another sptune version reads it (the hash covers every setting, defaults included)";
-  if (match_gains_to_scenario(gains, spec) == GainsScenarioMatch::other_platform)
+  if (comparison.match == GainsScenarioMatch::other_platform)
     text += ", and for another platform geometry (platform hash " + gains.platform_hash + ", here " +
-            platform_hash(spec) + "): the gains do not belong to this platform; design for it with sptune design";
+            comparison.platform_hash + "): the gains do not belong to this platform; design for it with sptune design";
   return text;
 }
 

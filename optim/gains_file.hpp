@@ -31,10 +31,15 @@ enum class GainsScenarioMatch {
   other_scenario,  // another scenario (or version of it) on the same platform, or platform unknown
   other_platform,  // another platform geometry: the gains do not belong to it
 };
-GainsScenarioMatch match_gains_to_scenario(const GainsFile& gains, const ScenarioSpec& spec);
+struct GainsScenarioComparison {
+  GainsScenarioMatch match = GainsScenarioMatch::same;
+  std::string scenario_hash, platform_hash;  // of the scenario the gains meet
+};
+GainsScenarioComparison compare_gains_to_scenario(const GainsFile& gains, const ScenarioSpec& spec);
 
 // The warning or error text for a mismatch: both scenarios by name and hash.
-std::string gains_mismatch_message(const GainsFile& gains, const ScenarioSpec& spec, const std::string& scenario_source);
+std::string gains_mismatch_message(const GainsFile& gains, const GainsScenarioComparison& comparison,
+                                   const ScenarioSpec& spec, const std::string& scenario_source);
 
 // A document that is a gains file rather than a controller file: an object
 // with "schema_version" and "controller".

@@ -26,8 +26,7 @@ ControlStatus JointIsmc::do_compute(const ControllerInput& in, ControllerOutput&
   const Vec6 force = d_.mass * acc + d_.coriolis + d_.gravity;
   if (auto st = task_to_leg_forces(d_, force, out.forces); st != ControlStatus::ok) return st;
   out.forces += p_.k.value.cwiseProduct(s) / (s.norm() + p_.phi);
-  if (p_.friction_viscous > 0 || p_.friction_coulomb > 0)
-    out.forces += friction_forces({p_.friction_viscous, p_.friction_coulomb, FrictionSpec{}.smoothing_velocity}, in.leg_rates);
+  if (compensates_) out.forces += friction_forces(compensation_, in.leg_rates);
   int_ed_ += in.ts * ed;
   int_nominal_ += in.ts * (p_.kp.value.cwiseProduct(e) + p_.kd.value.cwiseProduct(ed));
   out.sliding = s;

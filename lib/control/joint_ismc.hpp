@@ -13,6 +13,7 @@
 #include "lib/config/field_doc.hpp"
 #include "lib/config/gains6.hpp"
 #include "lib/control/controller.hpp"
+#include "lib/model/actuator_spec.hpp"
 #include "lib/model/platform_dynamics.hpp"
 
 namespace sptune {
@@ -48,7 +49,11 @@ class JointIsmc final : public Controller {
  public:
   using Params = JointIsmcParams;
   static constexpr std::string_view kType = "joint_ismc";
-  JointIsmc(const Params& p, const Platform& nominal) : p_(p), nominal_(nominal) {}
+  JointIsmc(const Params& p, const Platform& nominal)
+      : p_(p),
+        nominal_(nominal),
+        compensation_{p.friction_viscous, p.friction_coulomb, FrictionSpec{}.smoothing_velocity},
+        compensates_(p.friction_viscous > 0 || p.friction_coulomb > 0) {}
   std::string_view type() const override { return kType; }
 
  private:
@@ -57,6 +62,8 @@ class JointIsmc final : public Controller {
 
   Params p_;
   const Platform& nominal_;
+  FrictionSpec compensation_;  // (5.64) with the plant's smoothing, from the two coefficients
+  bool compensates_;
   DynamicsData d_;
   Vec6 e0_ = Vec6::Zero(), ed0_ = Vec6::Zero();
   Vec6 int_ed_ = Vec6::Zero(), int_nominal_ = Vec6::Zero();

@@ -120,15 +120,18 @@ StudyResult run(const StudyContext& ctx) {
     csv << "\n";
   }
   ctx.write(result, "sync-error-loaded_200kg.csv", csv.str());
-  const double horizon = c.run("new_smc", "loaded_200kg").summary.stop_time;
-  const double s_early = rms_between(es, 0.2, 1.0), s_late = rms_between(es, horizon - 1.0, horizon);
-  const double n_early = rms_between(en, 0.2, 1.0), n_late = rms_between(en, horizon - 1.0, horizon);
+  // RMS over 0.2-1 s and over the last second of a run.
+  const auto windows = [&](const std::vector<std::pair<double, Vec6>>& eps, const char* label, const char* case_name) {
+    const double end = c.run(label, case_name).summary.stop_time;
+    return std::pair{rms_between(eps, 0.2, 1.0), rms_between(eps, end - 1.0, end)};
+  };
+  const auto [s_early, s_late] = windows(es, "simple_smc", "loaded_200kg");
+  const auto [n_early, n_late] = windows(en, "new_smc", "loaded_200kg");
   // The claim (5.45) is made without friction: the no-load case has none.
-  const auto ef = sync_errors(*c.run("new_smc", "no_load").trace, scenario.nominal);
-  const double f_horizon = c.run("new_smc", "no_load").summary.stop_time;
-  const double f_early = rms_between(ef, 0.2, 1.0), f_late = rms_between(ef, f_horizon - 1.0, f_horizon);
-  const auto sf = sync_errors(*c.run("simple_smc", "no_load").trace, scenario.nominal);
-  const double sf_late = rms_between(sf, f_horizon - 1.0, f_horizon);
+  const auto [f_early, f_late] =
+      windows(sync_errors(*c.run("new_smc", "no_load").trace, scenario.nominal), "new_smc", "no_load");
+  const double sf_late =
+      windows(sync_errors(*c.run("simple_smc", "no_load").trace, scenario.nominal), "simple_smc", "no_load").second;
   result.measured["sync_rms_um.simple.no_friction.late"] = sf_late * 1e6;
   result.measured["sync_rms_um.new.no_friction.early"] = f_early * 1e6;
   result.measured["sync_rms_um.new.no_friction.late"] = f_late * 1e6;

@@ -5,10 +5,10 @@
 // that moves these numbers must regenerate the committed results.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "optim/design_samples.hpp"
+#include "tests/cli/case_metrics.hpp"
 #include "tests/cli/run_command.hpp"
 
 namespace sptune::test {
@@ -55,9 +55,7 @@ TEST_F(CommittedDesigns, ReSimulatedOnTheirScenarioEachCaseGivesTheRecordedObjec
     for (const auto& c : metrics["cases"]) {
       const std::string name = c["name"].get<std::string>();
       const json& recorded = gains["objectives_per_case"][name];
-      const json& e = c["metrics"]["rms_error"];
-      const double worst_xyz = std::max({e["x"].get<double>(), e["y"].get<double>(), e["z"].get<double>()});
-      EXPECT_EQ(worst_xyz, recorded["worst rms_error[x,y,z]"].get<double>()) << design << ", " << name;
+      EXPECT_EQ(worst_translation_rms(c), recorded["worst rms_error[x,y,z]"].get<double>()) << design << ", " << name;
       EXPECT_EQ(c["metrics"]["effort"]["chattering"].get<double>(), recorded["worst chattering"].get<double>())
           << design << ", " << name;
       EXPECT_EQ(c["status"], recorded["status"]) << design << ", " << name;

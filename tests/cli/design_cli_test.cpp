@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "tests/cli/case_metrics.hpp"
 #include "tests/cli/run_command.hpp"
 #include "tests/cli/small_design.hpp"
 
@@ -101,9 +102,7 @@ TEST_F(DesignCli, SmallDesignWritesValidOutputsThatResimulate) {
   ASSERT_EQ(s.exit_status, 0) << s.err;
   const json m = json::parse(slurp(dir_ / "s/metrics.json"));
   for (const auto& c : m["cases"]) {
-    const auto& e = c["metrics"]["rms_error"];
-    const double worst_xyz = std::max({e["x"].get<double>(), e["y"].get<double>(), e["z"].get<double>()});
-    EXPECT_EQ(worst_xyz, gains["objectives_per_case"][c["name"].get<std::string>()]["worst rms_error[x,y,z]"].get<double>())
+    EXPECT_EQ(worst_translation_rms(c), gains["objectives_per_case"][c["name"].get<std::string>()]["worst rms_error[x,y,z]"].get<double>())
         << c["name"];
   }
 

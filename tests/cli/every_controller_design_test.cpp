@@ -5,11 +5,11 @@
 // the registry without an entry here fails the first test.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <map>
 #include <nlohmann/json.hpp>
 
 #include "lib/control/controller_registry.hpp"
+#include "tests/cli/case_metrics.hpp"
 #include "tests/cli/run_command.hpp"
 
 namespace sptune::test {
@@ -105,9 +105,7 @@ TEST(EveryControllerDesign, EachTypeDesignsAndItsGainsReproduceTheirObjectives) 
                                 " --out " + (dir / (type + "-sim")).string());
     ASSERT_EQ(sim.exit_status, 0) << type << ": " << sim.err;
     const json m = json::parse(read_file(dir / (type + "-sim") / "metrics.json"));
-    const json& e = m["cases"][0]["metrics"]["rms_error"];
-    const double worst_xyz = std::max({e["x"].get<double>(), e["y"].get<double>(), e["z"].get<double>()});
-    EXPECT_EQ(worst_xyz, gains["objectives_per_case"]["no_load"]["worst rms_error[x,y,z]"].get<double>()) << type;
+    EXPECT_EQ(worst_translation_rms(m["cases"][0]), gains["objectives_per_case"]["no_load"]["worst rms_error[x,y,z]"].get<double>()) << type;
     EXPECT_EQ(m["cases"][0]["metrics"]["effort"]["chattering"].get<double>(),
               gains["objectives_per_case"]["no_load"]["worst chattering"].get<double>())
         << type;

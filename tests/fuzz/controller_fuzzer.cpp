@@ -9,9 +9,8 @@
 #include "lib/control/controller_registry.hpp"
 #include "lib/model/leg_kinematics.hpp"
 #include "lib/model/platform.hpp"
-#include "lib/model/random_stream.hpp"
 #include "lib/scenario/scenario_file.hpp"
-#include "optim/gains_file.hpp"
+#include "tests/fuzz/input_stream.hpp"
 #include "tests/fuzz/only_input_errors.hpp"
 #include "tests/fuzz/thesis_platform.hpp"
 
@@ -22,20 +21,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   return fuzz::only_input_errors([&] {
     const std::string source = "fuzz-controller.json";
     const nlohmann::json doc = parse_json_text(fuzz::as_text(data, size), source);
-    if (is_gains_document(doc)) (void)load_gains(doc, source);  // the export path
-    JsonPath at;
+    JsonPath at;  // a gains file goes through load_gains, the export path
     const ControllerSpec spec = cli::load_controller_document(doc, source, at);
     (void)normalized_parameters(spec, at);
     auto controller = make_controller(spec, platform, at);
-    std::uint64_t state = 0x84222325cbf29ce4ULL;
-    for (std::size_t k = 0; k < size; ++k) state = (state ^ data[k]) * 0x100000001b3ULL;
-    const auto draw = [&](double half_width) {
-      return half_width * (static_cast<double>(RandomStream::splitmix64(state) >> 11) * 0x1.0p-52 - 1.0);
-    };
+    RandomStream stream = fuzz::input_stream(data, size);
+    const auto draw = [&](double half_width) { return half_width * (2.0 * stream.uniform() - 1.0); };
     LegKinematics k;
     ControllerInput in;
     in.ts = 1e-3;
-    in.seed = state;
+    in.seed = stream.next_u64();
     for (int sample = 0; sample < 4; ++sample) {
       in.t = sample * in.ts;
       in.ref.pose = platform.home_pose();

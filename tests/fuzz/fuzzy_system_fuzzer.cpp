@@ -11,7 +11,7 @@
 
 #include "lib/fuzzy/compiled_fuzzy.hpp"
 #include "lib/fuzzy/fuzzy_system.hpp"
-#include "lib/model/random_stream.hpp"
+#include "tests/fuzz/input_stream.hpp"
 #include "tests/fuzz/only_input_errors.hpp"
 
 using namespace sptune;
@@ -25,13 +25,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     auto ws = compiled.workspace();
     FuzzyReference reference(system);
     std::vector<double> in(compiled.input_count()), out(compiled.output_count()), expected(out.size());
-    std::uint64_t state = 0xcbf29ce484222325ULL;  // FNV-1a of the bytes: the inputs follow the file
-    for (std::size_t k = 0; k < size; ++k) state = (state ^ data[k]) * 0x100000001b3ULL;
+    RandomStream stream = fuzz::input_stream(data, size);
     for (int point = 0; point < 8; ++point) {
       for (std::size_t i = 0; i < in.size(); ++i) {
         const FuzzyRange r = system.input_range(i);
-        const double u = static_cast<double>(RandomStream::splitmix64(state) >> 11) * 0x1.0p-53;  // [0, 1)
-        in[i] = point == 0 ? 0.5 * (r.min + r.max) : r.min + (1.2 * u - 0.1) * (r.max - r.min);
+        in[i] = point == 0 ? 0.5 * (r.min + r.max) : r.min + (1.2 * stream.uniform() - 0.1) * (r.max - r.min);
       }
       compiled.evaluate(in, out, ws);
       reference.process(in, expected);
