@@ -33,6 +33,7 @@ option(SPTUNE_SANITIZE_THREAD "Build with ThreadSanitizer (clang and libomp; the
 
 include(GNUInstallDirs)
 include(cmake/Warnings.cmake)
+include(cmake/PrecompiledHeaders.cmake)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -56,6 +57,10 @@ add_compile_definitions(EIGEN_DONT_PARALLELIZE)
 
 if(SPTUNE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    # No UBSan checks inside Eigen's headers (the file says why; docs/building.md).
+    add_compile_options(-fsanitize-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/tests/sanitizers/ubsan-ignorelist.txt)
+  endif()
   add_link_options(-fsanitize=address,undefined)
 endif()
 

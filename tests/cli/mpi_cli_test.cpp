@@ -3,8 +3,8 @@
 // a small design and for ga-bench; a worker that dies or throws ends the job
 // naming its rank, and --resume from the checkpoint (with or without MPI)
 // finishes with the uninterrupted front; the launcher misuses are refused or
-// stated. Release suite only: Open MPI's own allocations are not ours to
-// leak-check under AddressSanitizer.
+// stated. In the sanitizer tree too, with Open MPI's own leaks suppressed
+// (tests/sanitizers/lsan-openmpi.supp).
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -16,19 +16,11 @@
 namespace sptune::test {
 namespace {
 
-std::string mpirun(int ranks, const std::string& env = "") {
-  return "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 " + env +
-         " mpirun --oversubscribe -n " + std::to_string(ranks);
-}
-
 const std::string kDesign = std::string(SPTUNE_SOURCE_DIR) + "/tests/schema/small_design.json";
 
 class MpiCli : public ::testing::Test {
  protected:
   void SetUp() override {
-#ifdef SPTUNE_SANITIZED
-    GTEST_SKIP() << "MPI runs are in the Release suite";
-#endif
     dir_ = make_temp_dir("mpi-cli");
   }
   void TearDown() override {

@@ -71,4 +71,15 @@ CommandResult run_sptune_under(const std::string& launcher, const std::string& a
   return r;
 }
 
+std::string mpirun(int ranks, const std::string& env) {
+  std::string words = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 ";
+#ifdef SPTUNE_SANITIZED
+  // Open MPI is built without frame pointers: only the slow unwinder reaches
+  // its frames, and only components kept mapped keep their names.
+  words += "OMPI_MCA_mca_base_component_disable_dlclose=1 LSAN_OPTIONS=suppressions=" + std::string(SPTUNE_SOURCE_DIR) +
+           "/tests/sanitizers/lsan-openmpi.supp:fast_unwind_on_malloc=0 ";
+#endif
+  return words + env + (env.empty() ? "" : " ") + "mpirun --oversubscribe -n " + std::to_string(ranks);
+}
+
 }  // namespace sptune::test

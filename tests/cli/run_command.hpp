@@ -17,6 +17,10 @@ struct CommandResult {
 CommandResult run_sptune(const std::string& args, const std::string& input = "");
 // The same started by `launcher` (shell words before the binary, e.g. "mpirun -n 3").
 CommandResult run_sptune_under(const std::string& launcher, const std::string& args, const std::string& input = "");
+// The launcher for `ranks` MPI ranks on this machine (as root, oversubscribed),
+// `env` (VAR=value words) before it. In the sanitizer tree the ranks' leak
+// check also reads tests/sanitizers/lsan-openmpi.supp, for Open MPI's own.
+std::string mpirun(int ranks, const std::string& env = "");
 
 // `sptune args...` started in the background, stdout and stderr to `log`;
 // the caller waits for (or kills) the returned process.

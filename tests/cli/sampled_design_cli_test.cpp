@@ -33,11 +33,6 @@ json sampled_design() {
   return s;
 }
 
-std::string mpirun(int ranks) {
-  return "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 "
-         "mpirun --oversubscribe -n " + std::to_string(ranks);
-}
-
 class SampledDesignCli : public ::testing::Test {
  protected:
   void SetUp() override { dir_ = make_temp_dir("sampled-design"); }
@@ -81,7 +76,6 @@ TEST_F(SampledDesignCli, ThreadsAndRanksDoNotChangeTheFrontAndTheProofIsRecorded
   // The first objective's label says its aggregate.
   EXPECT_NE(read_file(dir_ / "t1/pareto.csv").find("cvar(0.5) rms_error[x,y,z]"), std::string::npos);
 
-#ifndef SPTUNE_SANITIZED  // Open MPI's own allocations are not ours to leak-check
   for (int ranks : {2, 3}) {
     const std::string o = out("ranks" + std::to_string(ranks));
     const CommandResult r = run_sptune_under(mpirun(ranks), "design " + file + " --no-refine --threads 1 -q --mpi --out " + o);
@@ -89,7 +83,6 @@ TEST_F(SampledDesignCli, ThreadsAndRanksDoNotChangeTheFrontAndTheProofIsRecorded
     for (const char* f : {"pareto.csv", "pareto.json", "gains.json"})
       EXPECT_EQ(read_file(dir_ / "t1" / f), read_file(std::filesystem::path(o) / f)) << f << ", " << ranks << " ranks";
   }
-#endif
 }
 
 TEST_F(SampledDesignCli, BadInputFailsBeforeAnythingRunsNamingTheKey) {

@@ -43,8 +43,24 @@ endfunction()
 sptune_fuzzer(scenario JSON LIBS sptune_cli_input sptune_optim sptune_core)
 sptune_fuzzer(controller JSON LIBS sptune_cli_input sptune_optim sptune_core)
 sptune_fuzzer(uncertainty JSON LIBS sptune_cli_input sptune_optim sptune_core)
-sptune_fuzzer(checkpoint JSON LIBS sptune_ga)
+sptune_fuzzer(checkpoint JSON LIBS sptune_optim sptune_core)
+target_compile_definitions(fuzz_checkpoint PRIVATE SPTUNE_EXAMPLE_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios/examples")
 sptune_fuzzer(model_request JSON LIBS sptune_cli_input sptune_core)
 sptune_fuzzer(fk_request JSON LIBS sptune_cli_input sptune_core)
 sptune_fuzzer(fk_network JSON LIBS sptune_core)
 sptune_fuzzer(fuzzy_system LIBS sptune_core)
+
+# The leak suppression is narrow: fuzzylite's leaks on the regression inputs
+# (given to it directly) are suppressed, a forgotten engine is reported.
+add_executable(fuzzylite_leak_probe fuzzylite_leak_probe.cpp)
+target_link_libraries(fuzzylite_leak_probe PRIVATE PkgConfig::fuzzylite)
+sptune_warnings(fuzzylite_leak_probe)
+file(GLOB regressions CONFIGURE_DEPENDS ${SPTUNE_FUZZ_CORPUS}/fuzzy_system/regression-*)
+file(GLOB fll_seed CONFIGURE_DEPENDS ${SPTUNE_FUZZ_CORPUS}/fuzzy_system/seed-*)
+add_test(NAME fuzz.lsan.FuzzyliteRefusalLeaksAreSuppressed COMMAND fuzzylite_leak_probe ${regressions})
+add_test(NAME fuzz.lsan.AForgottenEngineIsStillReported COMMAND fuzzylite_leak_probe --forget-engine ${fll_seed})
+set(lsan_env "ASAN_OPTIONS=detect_leaks=1;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=1")
+set_tests_properties(fuzz.lsan.FuzzyliteRefusalLeaksAreSuppressed PROPERTIES LABELS fuzz ENVIRONMENT "${lsan_env}"
+                     PASS_REGULAR_EXPRESSION "6 refused by fuzzylite.*Suppressions used")
+set_tests_properties(fuzz.lsan.AForgottenEngineIsStillReported PROPERTIES LABELS fuzz ENVIRONMENT "${lsan_env}"
+                     PASS_REGULAR_EXPRESSION "Direct leak of")
