@@ -35,7 +35,9 @@ void append(std::vector<char>& buf, const T* data, std::size_t n) {
 
 template <class T>
 const char* take(const char* p, T* out, std::size_t n) {
-  std::memcpy(out, p, n * sizeof(T));
+  // An empty span (a problem without constraints) may have a null data():
+  // memcpy's pointers must not be null even for zero bytes.
+  if (n > 0) std::memcpy(out, p, n * sizeof(T));
   return p + n * sizeof(T);
 }
 

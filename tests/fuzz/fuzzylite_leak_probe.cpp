@@ -33,6 +33,6 @@ int main(int argc, char** argv) {
       ++refused;
     }
   }
-  std::cout << refused << " refused by fuzzylite\n";
+  std::cout << refused << " refused by fuzzylite" << std::endl;  // before the leak report at exit
   return 0;
 }
