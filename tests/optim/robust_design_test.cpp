@@ -18,6 +18,7 @@
 #include "optim/design_run.hpp"
 #include "optim/objective_aggregate.hpp"
 #include "optim/verify/verification_problem.hpp"
+#include "tests/optim/design_scenario.hpp"
 
 namespace sptune {
 namespace {
@@ -79,34 +80,12 @@ TEST(ObjectiveAggregate, QuantileAndCvarAgreeWithABruteForceOnRandomData) {
   }
 }
 
-struct SampledScenario {
-  ScenarioSpec spec;
-  std::string path;
-  DesignSpec design;
-  PreparedScenario prepared;
-  std::vector<std::size_t> cases;
-};
-
-SampledScenario load(const std::string& file, double horizon) {
-  const std::string path = std::string(SPTUNE_SOURCE_DIR) + "/scenarios/" + file;
-  ScenarioSpec spec = load_scenario_file(path);
-  spec.simulation.horizon = horizon;
-  for (CaseSpec& c : spec.cases) c.horizon.reset();
-  DesignSpec design = load_from_json<DesignSpec>(*spec.design, JsonPath{path, "/design"});
-  PreparedScenario prepared = prepare_scenario(spec, path);
-  std::vector<std::size_t> cases;
-  for (std::size_t i = 0; i < prepared.cases.size(); ++i) cases.push_back(i);
-  return {std::move(spec), path, std::move(design), std::move(prepared), std::move(cases)};
-}
-
-bool same_bits(std::span<const double> a, std::span<const double> b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
-}
+using test::same_bits;
 
 TEST(RobustDesign, PointDistributionsGiveThePlainTwoCaseDesignExactly) {
   // Every uncertain parameter fixed at what both cases have: no delay, the
   // plant's masses as the model's.
-  SampledScenario s = load("examples/robust_task_ismc.json", 0.2);
+  test::DesignScenario s = test::load_design_scenario("examples/robust_task_ismc.json", 0.2);
   s.design.ga.population = 8;
   s.design.ga.generations = 2;
   const DesignProblem plain(s.design, s.prepared, s.cases, 4, s.spec.name);
@@ -142,7 +121,7 @@ TEST(RobustDesign, PointDistributionsGiveThePlainTwoCaseDesignExactly) {
 }
 
 TEST(RobustDesign, DesignSamplesAndTheOutOfSampleProofShareNoDraw) {
-  const SampledScenario s = load("examples/sampled_task_ismc.json", 0.1);
+  const test::DesignScenario s = test::load_design_scenario("examples/sampled_task_ismc.json", 0.1);
   DesignSpec design = s.design;
   design.uncertainty->samples = 200;
   for (std::uint64_t seed : {1u, 2u, 77u}) {
@@ -165,7 +144,7 @@ TEST(RobustDesign, AFailureRateConstraintLeadsFromAnInfeasiblePopulationToFeasib
   // A 0.2 mm limit over 0-250 kg of payload with a one-sample delay, in the
   // first 0.6 s of ch5_fast: no member of the initial population meets it on
   // three of four samples; at most one of four may fail.
-  SampledScenario s = load("examples/sampled_task_ismc.json", 0.6);
+  test::DesignScenario s = test::load_design_scenario("examples/sampled_task_ismc.json", 0.6);
   s.design.ga.population = 12;
   s.design.ga.generations = 6;
   s.design.uncertainty->samples = 4;

@@ -7,8 +7,6 @@
 // also equal its one-thread result bit for bit.
 #include <gtest/gtest.h>
 
-#include <cstring>
-#include <span>
 #include <string>
 #include <vector>
 
@@ -20,43 +18,24 @@
 #include "optim/design_proof.hpp"
 #include "optim/design_run.hpp"
 #include "optim/verify/verification_run.hpp"
+#include "tests/optim/design_scenario.hpp"
 
 namespace sptune {
 namespace {
 
-struct Loaded {
-  ScenarioSpec spec;
-  std::string path;
-  DesignSpec design;
-  PreparedScenario prepared;
-  std::vector<std::size_t> cases;
-};
+using test::same_bits;
 
-// A small version of a committed design scenario: 0.2 s, population 8, two generations.
-Loaded load(const std::string& file) {
-  const std::string path = std::string(SPTUNE_SOURCE_DIR) + "/scenarios/" + file;
-  ScenarioSpec spec = load_scenario_file(path);
-  spec.simulation.horizon = 0.2;
-  for (CaseSpec& c : spec.cases) c.horizon.reset();
-  DesignSpec design;
-  if (spec.design) {
-    design = load_from_json<DesignSpec>(*spec.design, JsonPath{path, "/design"});
-    design.ga.population = 8;
-    design.ga.generations = 2;
-    design.refine.max_evaluations = 6;
-    if (design.uncertainty) {
-      design.uncertainty->samples = 2;
-      design.uncertainty->verify_samples = 4;
-    }
+// A small version of a committed scenario: 0.2 s; a design of population 8 over two generations.
+test::DesignScenario load(const std::string& file) {
+  test::DesignScenario s = test::load_design_scenario(file, 0.2);
+  s.design.ga.population = 8;
+  s.design.ga.generations = 2;
+  s.design.refine.max_evaluations = 6;
+  if (s.design.uncertainty) {
+    s.design.uncertainty->samples = 2;
+    s.design.uncertainty->verify_samples = 4;
   }
-  PreparedScenario prepared = prepare_scenario(spec, path);
-  std::vector<std::size_t> cases;
-  for (std::size_t i = 0; i < prepared.cases.size(); ++i) cases.push_back(i);
-  return {std::move(spec), path, std::move(design), std::move(prepared), std::move(cases)};
-}
-
-bool same_bits(std::span<const double> a, std::span<const double> b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+  return s;
 }
 
 void expect_same_population(const DesignResult& a, const DesignResult& b) {
@@ -69,7 +48,7 @@ void expect_same_population(const DesignResult& a, const DesignResult& b) {
 }
 
 TEST(ParallelRegions, SampledTaskIsmcDesignWithItsCertificateAndProof) {
-  const Loaded s = load("examples/sampled_task_ismc.json");
+  const test::DesignScenario s = load("examples/sampled_task_ismc.json");
   const DesignProblem problem(s.design, s.prepared, s.cases, 1, s.spec.name,
                               draw_design_samples(s.spec, s.path, s.design, s.cases, 1), s.path);
   const DesignResult two = run_design(problem, {.seed = 1, .threads = 2});
@@ -85,14 +64,14 @@ TEST(ParallelRegions, SampledTaskIsmcDesignWithItsCertificateAndProof) {
 }
 
 TEST(ParallelRegions, FuzzyPidDesignWithRefinement) {
-  const Loaded s = load("examples/robust_fuzzy_pid.json");
+  const test::DesignScenario s = load("examples/robust_fuzzy_pid.json");
   const DesignProblem problem(s.design, s.prepared, s.cases, 1, s.spec.name);
   const DesignResult two = run_design(problem, {.seed = 3, .threads = 2});
   expect_same_population(run_design(problem, {.seed = 3, .threads = 1}), two);
 }
 
 TEST(ParallelRegions, VerificationAndItsSensitivities) {
-  const Loaded s = load("thesis/verify_task_ismc.json");
+  const test::DesignScenario s = load("thesis/verify_task_ismc.json");
   const auto u = load_from_json<UncertaintySpec>(*s.spec.uncertainty, JsonPath{s.path, "/uncertainty"});
   const VerificationProblem problem(s.spec, s.path, u, s.cases, *s.spec.controller);
   const VerifyOptions base{.samples = 6, .seed = 5, .threads = 2, .batch = 3, .sensitivity = true};
