@@ -266,8 +266,9 @@ StudyDefinition ch7_nfsmc_study() {
                   "The FSMC has appreciable chattering at some points; the NFSMC, with the same fuzzy system, "
                   "suppresses it.",
                   "Sampled at 1 ms, the preset fuzzy switching (ZERO spanning the boundary layer) does not chatter, "
-                  "so there is nothing to suppress; made ten times steeper it chatters, and the network removes the "
-                  "chatter entirely: trained on s', it damps the changes of s that a chatter is made of.",
+                  "so there is nothing to suppress; made ten times steeper it chatters, and the network brings the "
+                  "index back to that of a loop that does not chatter (the SMC's): trained on s', it damps the "
+                  "changes of s that a chatter is made of.",
                   {{.what = "the NFSMC suppresses the FSMC's chattering: below a tenth of it (steep switching)", .lhs = "chattering_nfsmc_steep", .relation = Relation::less, .rhs = "chattering_fsmc_steep", .factor = 0.1, .main = true},
                    {.what = "the FSMC has appreciable chattering (preset switching): above ten times the SMC's", .lhs = "chattering_fsmc", .relation = Relation::greater, .rhs = "chattering_smc", .factor = 10.0, .main = false},
                    {.what = "the NFSMC suppresses it with the preset switching too", .lhs = "chattering_nfsmc", .relation = Relation::less, .rhs = "chattering_fsmc", .factor = 0.1, .main = false}}},
