@@ -30,5 +30,7 @@ add_executable(sptune
 target_link_libraries(sptune PRIVATE sptune_ga_mpi sptune_cli_input sptune_studies sptune_optim sptune_core sptune_ga_openmp CLI11::CLI11
                       ${CMAKE_DL_LIBS})
 sptune_warnings(sptune)
-sptune_precompile(sptune <CLI/CLI.hpp> <nlohmann/json.hpp> <Eigen/Dense> <string> <vector>)
+if(SPTUNE_PCH)
+  sptune_precompile(sptune <CLI/CLI.hpp> <nlohmann/json.hpp> <Eigen/Dense> <string> <vector>)
+endif()
 install(TARGETS sptune RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -44,7 +44,11 @@ find_package(Boost 1.74 REQUIRED)  # header-only Boost.Math: beta and normal qua
 set_target_properties(sptune_optim PROPERTIES EXPORT_NAME optim)
 target_link_libraries(sptune_optim PUBLIC sptune_core sptune_ga sptune_ga_openmp PRIVATE Boost::headers NLopt::nlopt SLICOT::slicot SDPA::sdpa OpenMP::OpenMP_CXX)
 sptune_warnings(sptune_optim)
-sptune_precompile(sptune_optim <nlohmann/json.hpp> <Eigen/Dense> <string> <vector>)
+# The headers every design source includes (cmake/PrecompiledHeaders.cmake).
+set(SPTUNE_OPTIM_PCH_HEADERS <nlohmann/json.hpp> <Eigen/Dense> <string> <vector>)
+if(SPTUNE_PCH)
+  sptune_precompile(sptune_optim ${SPTUNE_OPTIM_PCH_HEADERS})
+endif()
 install(TARGETS sptune_optim EXPORT sptuneTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
@@ -80,6 +84,8 @@ add_library(sptune::studies ALIAS sptune_studies)
 set_target_properties(sptune_studies PROPERTIES EXPORT_NAME studies)
 target_link_libraries(sptune_studies PUBLIC sptune_optim PRIVATE OpenMP::OpenMP_CXX)
 sptune_warnings(sptune_studies)
-sptune_precompile(sptune_studies <nlohmann/json.hpp> <Eigen/Dense> <string> <vector>)
+if(SPTUNE_PCH)
+  sptune_precompile(sptune_studies ${SPTUNE_OPTIM_PCH_HEADERS})
+endif()
 install(TARGETS sptune_studies EXPORT sptuneTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -16,20 +16,12 @@
 #include "lib/nn/fk_training.hpp"
 #include "lib/nn/network_forward_kinematics.hpp"
 #include "lib/scenario/scenario_file.hpp"
+#include "tests/nn/tiny_fk_training.hpp"
 
 namespace sptune {
 namespace {
 
 Platform thesis_platform() { return Platform::from_spec(default_scenario().platform); }
-
-FkTrainingOptions tiny() {
-  FkTrainingOptions o;
-  o.hidden = {8};
-  o.samples = 300;
-  o.test_samples = 100;
-  o.max_evaluations = 80;
-  return o;
-}
 
 // Trained once for the tests that need a usable network (about a second).
 const FkNetwork& small_network() {
@@ -51,7 +43,7 @@ std::filesystem::path temp_file(const std::string& name) {
 
 TEST(FkNetwork, TrainingTwiceWithOneSeedGivesTheSameNetworkForAnyThreadCount) {
   const Platform p = thesis_platform();
-  FkTrainingOptions o = tiny();
+  FkTrainingOptions o = test::tiny_fk_training();
   const FkNetwork a = train_fk_network(p, o);
   o.threads = 2;
   const FkNetwork b = train_fk_network(p, o);
@@ -183,13 +175,13 @@ TEST(FkNetwork, HybridReachesTheTruePoseFromAColdStart) {
 }
 
 TEST(FkNetwork, TrainingOptionsOutOfRangeAreRefusedByName) {
-  FkTrainingOptions o = tiny();
+  FkTrainingOptions o = test::tiny_fk_training();
   o.hidden = {0};
   EXPECT_THROW(o.validate(), InputError);
-  o = tiny();
+  o = test::tiny_fk_training();
   o.sampling = "sobol";
   EXPECT_THROW(o.validate(), InputError);
-  o = tiny();
+  o = test::tiny_fk_training();
   o.samples = 3;
   EXPECT_THROW(train_fk_network(thesis_platform(), o), InputError);
 }

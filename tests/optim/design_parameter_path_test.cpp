@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <random>
 
 #include "lib/config/json_loader.hpp"
@@ -16,13 +15,12 @@
 #include "lib/scenario/scenario_file.hpp"
 #include "optim/design_problem.hpp"
 #include "optim/objective_catalogue.hpp"
+#include "tests/optim/same_bits.hpp"
 
 namespace sptune {
 namespace {
 
-bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
-}
+using test::same_bits;
 
 struct Design {
   ScenarioSpec spec;

@@ -2,8 +2,6 @@
 // A committed scenario loaded for a test: its horizon shortened, every case
 // selected, its design section (when it has one) read. The test target
 // defines SPTUNE_SOURCE_DIR.
-#include <cstring>
-#include <span>
 #include <string>
 #include <vector>
 
@@ -33,11 +31,6 @@ inline DesignScenario load_design_scenario(const std::string& file, double horiz
   std::vector<std::size_t> cases;
   for (std::size_t i = 0; i < prepared.cases.size(); ++i) cases.push_back(i);
   return {std::move(spec), path, std::move(design), std::move(prepared), std::move(cases)};
-}
-
-inline bool same_bits(std::span<const double> a, std::span<const double> b) {
-  // memcmp's pointers must not be null, even for no bytes (an empty span's may be).
-  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
 }
 
 }  // namespace sptune::test

@@ -6,10 +6,9 @@
 #include <cmath>
 #include <iostream>
 
-#include "lib/config/json_loader.hpp"
-#include "lib/scenario/scenario_file.hpp"
 #include "optim/front_choice.hpp"
 #include "optim/refinement.hpp"
+#include "tests/optim/design_scenario.hpp"
 
 namespace sptune {
 namespace {
@@ -59,14 +58,9 @@ TEST(FrontChoice, TwoDecadesOrLessStayLinear) {
 }
 
 TEST(Refinement, AKeptPointWorsensNoWeightedObjective) {
-  const std::string path = std::string(SPTUNE_SOURCE_DIR) + "/scenarios/examples/robust_task_ismc.json";
-  ScenarioSpec spec = load_scenario_file(path);
-  spec.simulation.horizon = 0.2;
-  for (CaseSpec& c : spec.cases) c.horizon.reset();
-  DesignSpec design = load_from_json<DesignSpec>(*spec.design, JsonPath{path, "/design"});
-  design.refine.max_evaluations = 30;
-  const PreparedScenario prepared = prepare_scenario(spec, path);
-  const DesignProblem problem(design, prepared, {0, 1}, 3, spec.name);
+  test::DesignScenario s = test::load_design_scenario("examples/robust_task_ismc.json", 0.2);
+  s.design.refine.max_evaluations = 30;
+  const DesignProblem problem(s.design, s.prepared, s.cases, 3, s.spec.name);
   ClosedLoopSimulator sim;
   std::vector<double> start;  // the search box's centre (geometric for log genes)
   for (const auto& g : problem.genes())

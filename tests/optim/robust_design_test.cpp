@@ -19,6 +19,7 @@
 #include "optim/objective_aggregate.hpp"
 #include "optim/verify/verification_problem.hpp"
 #include "tests/optim/design_scenario.hpp"
+#include "tests/optim/same_bits.hpp"
 
 namespace sptune {
 namespace {

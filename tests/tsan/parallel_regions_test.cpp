@@ -12,13 +12,14 @@
 
 #include "lib/config/json_loader.hpp"
 #include "lib/model/platform.hpp"
-#include "lib/nn/fk_training.hpp"
 #include "lib/scenario/scenario_file.hpp"
 #include "optim/design_certificate.hpp"
 #include "optim/design_proof.hpp"
 #include "optim/design_run.hpp"
 #include "optim/verify/verification_run.hpp"
 #include "tests/optim/design_scenario.hpp"
+#include "tests/nn/tiny_fk_training.hpp"
+#include "tests/optim/same_bits.hpp"
 
 namespace sptune {
 namespace {
@@ -88,11 +89,7 @@ TEST(ParallelRegions, VerificationAndItsSensitivities) {
 
 TEST(ParallelRegions, ForwardKinematicsNetworkTraining) {
   const Platform platform = Platform::from_spec(default_scenario().platform);
-  FkTrainingOptions o;
-  o.hidden = {8};
-  o.samples = 300;
-  o.test_samples = 100;
-  o.max_evaluations = 40;
+  FkTrainingOptions o = test::tiny_fk_training();
   o.threads = 2;
   const FkNetwork two = train_fk_network(platform, o);
   o.threads = 1;
