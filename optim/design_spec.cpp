@@ -1,5 +1,6 @@
 #include "optim/design_spec.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "lib/config/name_choice.hpp"
@@ -73,9 +74,12 @@ void DesignSpec::check(const FieldChecker& c) const {
       FieldChecker(c.path().key("constraints")).fail(std::to_string(i),
                                                      "max_failure_rate counts failed design samples: add "
                                                      "design.uncertainty {\"samples\": N}");
-  if (prefer)
+  if (prefer) {
     for (double w : *prefer)
       if (!(w >= 0.0) || !std::isfinite(w)) c.fail("prefer", "weights must be finite and >= 0");
+    if (std::none_of(prefer->begin(), prefer->end(), [](double w) { return w > 0.0; }))
+      c.fail("prefer", "give at least one weight > 0 (all zero leaves nothing to prefer)");
+  }
 }
 
 }  // namespace sptune

@@ -102,8 +102,13 @@ const std::vector<std::string>& constraint_types();
 // design case under each of `samples` draws from the scenario's
 // `uncertainty` section, drawn once before the run; the chosen design is then
 // verified on `verify_samples` fresh draws from a disjoint seed stream.
+//
+// `extra_samples` follow the N draws: each pins some parameters (the lightest
+// platform, say, where a delayed loop is least stable) and draws the rest, so
+// a corner that N uniform draws would rarely reach is always in the design.
 struct DesignUncertaintySpec {
   int samples = 0;
+  std::vector<std::map<std::string, double>> extra_samples;
   int verify_samples = 1000;
 
   template <class V>
@@ -111,6 +116,10 @@ struct DesignUncertaintySpec {
     v.field("samples", samples,
             {.description = "draws of the scenario's uncertainty section every candidate is simulated on",
              .bounds = Bounds::closed(1, 100000)});
+    v.field("extra_samples", extra_samples,
+            {.description = "more design samples, each {parameter: value} pinning some uncertain parameters "
+                            "within their distributions; the others are drawn",
+             .required = false});
     v.field("verify_samples", verify_samples,
             {.description = "fresh draws the chosen design (and the knee) is verified on after the run",
              .bounds = Bounds::closed(1, 10000000), .required = false});

@@ -120,6 +120,17 @@ TEST_F(SampledDesignCli, BadInputFailsBeforeAnythingRunsNamingTheKey) {
   s = sampled_design();
   s["design"]["constraints"][0]["limit"] = 1.0;
   expect_error(s, "a failure rate limit lies in [0, 1)");
+  s = sampled_design();
+  s["design"]["uncertainty"]["extra_samples"] = json::parse(R"([{"payload_mas": 0}])");
+  expect_error(s, "/design/uncertainty/extra_samples/0/payload_mas: unknown parameter");
+  expect_error(s, "did you mean \"payload_mass\"");
+  s["design"]["uncertainty"]["extra_samples"] = json::parse(R"([{"payload_mass": 300}])");
+  expect_error(s, "/design/uncertainty/extra_samples/0/payload_mass: pinned at 300, which its distribution cannot draw ([0, 250])");
+  s["design"]["uncertainty"]["extra_samples"] = json::parse(R"([{}, {"computation_delay": 2}])");
+  expect_error(s, "/design/uncertainty/extra_samples/1/computation_delay: pinned at 2");
+  s = sampled_design();
+  s["design"]["prefer"] = json::array({0, 0});
+  expect_error(s, "/design/prefer");
 }
 
 }  // namespace

@@ -141,6 +141,34 @@ TEST(RobustDesign, DesignSamplesAndTheOutOfSampleProofShareNoDraw) {
   }
 }
 
+TEST(RobustDesign, ExtraSamplesPinTheirParametersAndDrawTheRestAfterTheRandomOnes) {
+  const test::DesignScenario s = test::load_design_scenario("examples/sampled_task_ismc.json", 0.1);
+  DesignSpec plain = s.design;
+  plain.uncertainty->samples = 5;
+  plain.uncertainty->extra_samples.clear();
+  DesignSpec pinned = plain;
+  pinned.uncertainty->extra_samples = {{{"payload_mass", 0.0}, {"leg_mass_scale", 0.9}}, {{"payload_mass", 250.0}}};
+  const auto a = draw_design_samples(s.spec, s.path, plain, s.cases, 3);
+  const auto b = draw_design_samples(s.spec, s.path, pinned, s.cases, 3);
+  ASSERT_TRUE(a && b);
+  ASSERT_EQ(b->count(), 7u);
+  ASSERT_EQ(b->cases.size(), 7u * s.cases.size());
+  for (std::size_t j = 0; j < 5; ++j) EXPECT_EQ(a->values[j], b->values[j]) << j;  // the random draws unchanged
+  const auto column = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(b->names.begin(), b->names.end(), name) - b->names.begin());
+  };
+  for (std::size_t e = 0; e < 2; ++e) {
+    const std::vector<double> drawn = b->uncertainty.draw(design_sample_seed(3, 5 + e));
+    for (std::size_t i = 0; i < b->names.size(); ++i) {
+      const auto& pins = pinned.uncertainty->extra_samples[e];
+      const auto pin = pins.find(b->names[i]);
+      EXPECT_EQ(b->values[5 + e][i], pin == pins.end() ? drawn[i] : pin->second) << e << " " << b->names[i];
+    }
+  }
+  EXPECT_EQ(b->values[5][column("payload_mass")], 0.0);
+  EXPECT_EQ(b->values[6][column("payload_mass")], 250.0);
+}
+
 TEST(RobustDesign, AFailureRateConstraintLeadsFromAnInfeasiblePopulationToFeasibleDesigns) {
   // A 0.2 mm limit over 0-250 kg of payload with a one-sample delay, in the
   // first 0.6 s of ch5_fast: no member of the initial population meets it on
