@@ -4,7 +4,8 @@
 # with a one-sample computation delay: the thesis gains ((6.59)-(6.62), the
 # scenario's controller), the design tuned on two fixed cases
 # (results/two-case-design/gains.json) and the default design, tuned over 12
-# draws of this uncertainty with the delay (results/default-design/gains.json).
+# draws of this uncertainty and its lightest-platform corner with the delay
+# (results/default-design/gains.json).
 # None of these 1000 samples is among the default design's draws (another
 # seed stream). Then summary.md from the six verify.json files. Run from the
 # repository root:

@@ -128,11 +128,12 @@ TEST(RobustDesign, DesignSamplesAndTheOutOfSampleProofShareNoDraw) {
   for (std::uint64_t seed : {1u, 2u, 77u}) {
     const auto samples = draw_design_samples(s.spec, s.path, design, s.cases, seed);
     ASSERT_TRUE(samples);
-    ASSERT_EQ(samples->count(), 200u);
+    const std::size_t n = 200 + design.uncertainty->extra_samples.size();  // the corners draw too
+    ASSERT_EQ(samples->count(), n);
     std::set<std::vector<double>> design_draws(samples->values.begin(), samples->values.end());
-    EXPECT_EQ(design_draws.size(), 200u);  // and they vary
+    EXPECT_EQ(design_draws.size(), n);  // and they vary
     std::set<std::uint64_t> design_seeds;
-    for (std::size_t j = 0; j < 200; ++j) design_seeds.insert(design_sample_seed(seed, j));
+    for (std::size_t j = 0; j < n; ++j) design_seeds.insert(design_sample_seed(seed, j));
     for (std::size_t i = 0; i < 1000; ++i) {
       const std::uint64_t proof = sample_seed(proof_seed(seed), i);  // what the proof's verify draws with
       EXPECT_FALSE(design_seeds.count(proof)) << "seed " << seed << ", sample " << i;

@@ -49,7 +49,10 @@ void expect_same_population(const DesignResult& a, const DesignResult& b) {
 }
 
 TEST(ParallelRegions, SampledTaskIsmcDesignWithItsCertificateAndProof) {
-  const test::DesignScenario s = load("examples/sampled_task_ismc.json");
+  test::DesignScenario s = load("examples/sampled_task_ismc.json");
+  // Eight candidates over two generations rarely meet the chattering limit,
+  // and the certificate and proof need a front.
+  std::erase_if(s.design.constraints, [](const ConstraintSpec& c) { return c.type == "max_chattering"; });
   const DesignProblem problem(s.design, s.prepared, s.cases, 1, s.spec.name,
                               draw_design_samples(s.spec, s.path, s.design, s.cases, 1), s.path);
   const DesignResult two = run_design(problem, {.seed = 1, .threads = 2});
