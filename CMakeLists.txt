@@ -30,6 +30,7 @@ option(SPTUNE_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(SPTUNE_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(SPTUNE_FUZZ "Also build the libFuzzer harnesses of tests/fuzz (clang only; with SPTUNE_SANITIZE: preset asan)" OFF)
 option(SPTUNE_SANITIZE_THREAD "Build with ThreadSanitizer (clang and libomp; the OpenMP evaluator's tests)" OFF)
+option(SPTUNE_BUILD_PYTHON "Build the Python module sptune (pybind11) and its pytest suite" ON)
 
 include(GNUInstallDirs)
 include(cmake/Warnings.cmake)
@@ -46,6 +47,15 @@ find_package(SLICOT REQUIRED)  # Riccati equations (LQR)
 find_package(SDPA REQUIRED)    # semidefinite programs (LMI designs)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(fuzzylite REQUIRED IMPORTED_TARGET fuzzylite)  # fuzzy inference, .fis/.fll
+if(SPTUNE_BUILD_PYTHON)
+  # The Debian interpreter, whose python3-numpy and pybind11 packages the
+  # module builds and runs against (another python3 may come first on PATH).
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.10 REQUIRED CONFIG)
+endif()
 
 # Eigen must not thread its own products: OpenMP is on in several targets,
 # and Eigen's threaded products split their sums by thread count, so results
@@ -109,6 +119,9 @@ add_subdirectory(lib)
 add_subdirectory(ga)
 add_subdirectory(optim)
 add_subdirectory(cli)
+if(SPTUNE_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(SPTUNE_BUILD_TESTS)
   enable_testing()

@@ -15,20 +15,6 @@
 
 namespace sptune::cli {
 
-ControllerSpec load_controller_document(const nlohmann::json& doc, const std::string& source, JsonPath& at,
-                                        std::optional<GainsFile>* gains) {
-  // A gains.json of sptune design carries its controller under "controller".
-  if (is_gains_document(doc)) {
-    at = JsonPath{source, "/controller"};
-    GainsFile g = load_gains(doc, source);
-    ControllerSpec controller = g.controller;
-    if (gains) *gains = std::move(g);
-    return controller;
-  }
-  at = JsonPath{source, ""};
-  return load_from_json<ControllerSpec>(doc, at);
-}
-
 void check_gains_against_scenario(const GainsFile& gains, const std::string& gains_source, const ScenarioSpec& s,
                                   const std::string& source, const GainsCheck& check) {
   const GainsScenarioComparison c = compare_gains_to_scenario(gains, s);

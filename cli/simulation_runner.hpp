@@ -13,12 +13,6 @@
 
 namespace sptune::cli {
 
-// A controller file's document, or a gains.json of `sptune design` (its
-// controller, and the whole file in `gains` when asked); `at` is set to
-// where the controller spec lies in `source`.
-ControllerSpec load_controller_document(const nlohmann::json& doc, const std::string& source, JsonPath& at,
-                                        std::optional<GainsFile>* gains = nullptr);
-
 // --controller FILE if given, else the scenario's controller. A gains file
 // designed on another scenario is checked against `s` as loaded (call this
 // before any command-line override changes it): another platform geometry

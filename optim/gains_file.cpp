@@ -66,4 +66,17 @@ std::string gains_mismatch_message(const GainsFile& gains, const GainsScenarioCo
   return text;
 }
 
+ControllerSpec load_controller_document(const nlohmann::json& doc, const std::string& source, JsonPath& at,
+                                        std::optional<GainsFile>* gains) {
+  if (is_gains_document(doc)) {
+    at = JsonPath{source, "/controller"};
+    GainsFile g = load_gains(doc, source);
+    ControllerSpec controller = g.controller;
+    if (gains) *gains = std::move(g);
+    return controller;
+  }
+  at = JsonPath{source, ""};
+  return load_from_json<ControllerSpec>(doc, at);
+}
+
 }  // namespace sptune

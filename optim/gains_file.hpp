@@ -5,6 +5,7 @@
 // is a record for people and is not checked here.
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "lib/control/controller_registry.hpp"
@@ -48,5 +49,11 @@ bool is_gains_document(const nlohmann::json& doc);
 // Throws InputError naming `source` and the JSON path: not an object, another
 // schema_version, a controller that does not load, a wrongly typed record.
 GainsFile load_gains(const nlohmann::json& doc, const std::string& source);
+
+// The controller of a controller document ({"type", "params"}) or of a gains
+// file (its controller, and the whole file in `gains` when asked); `at` is
+// set to where the controller spec lies in `source`.
+ControllerSpec load_controller_document(const nlohmann::json& doc, const std::string& source, JsonPath& at,
+                                        std::optional<GainsFile>* gains = nullptr);
 
 }  // namespace sptune

@@ -97,6 +97,10 @@ foreach(area fuzzy nn sim control schema siso optim csv tools tsan)
   endif()
 endforeach()
 
+if(SPTUNE_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+
 # The libFuzzer harnesses (SPTUNE_FUZZ, clang) in the same tree as the suite:
 # the coverage counters of -fsanitize=fuzzer-no-link cost the GoogleTest
 # binaries nothing but a little speed, and the libraries are compiled once.

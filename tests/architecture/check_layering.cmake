@@ -1,5 +1,5 @@
 # Fails when a source file includes a header from a layer it must not see.
-#   top level:  cli -> optim -> {lib, ga} -> base
+#   top level:  {cli, python} -> optim -> {lib, ga} -> base
 #               lib and ga never include each other; base includes none of them.
 #   inside lib, bottom up:  config, model, {fuzzy, nn}, control, sim, {scenario, siso}
 #               a folder includes itself and the folders below it, never a
@@ -15,12 +15,13 @@ if(NOT ROOT)
   message(FATAL_ERROR "usage: cmake -DROOT=<tree> -P check_layering.cmake")
 endif()
 
-set(forbidden_base lib/ ga/ optim/ cli/)
-set(forbidden_lib ga/ optim/ cli/)
-set(forbidden_ga lib/ optim/ cli/)
-set(forbidden_optim cli/)
-set(forbidden_cli)
-set(layers base lib ga optim cli)
+set(forbidden_base lib/ ga/ optim/ cli/ python/)
+set(forbidden_lib ga/ optim/ cli/ python/)
+set(forbidden_ga lib/ optim/ cli/ python/)
+set(forbidden_optim cli/ python/)
+set(forbidden_cli python/)
+set(forbidden_python cli/)
+set(layers base lib ga optim cli python)
 
 # The lib/ folders, one level per entry, bottom up; siblings share a level.
 set(lib_levels "config" "model" "fuzzy nn" "control" "sim" "scenario siso")
@@ -54,7 +55,7 @@ foreach(layer IN LISTS layers)
     endif()
     file(STRINGS "${f}" lines REGEX "^[ \t]*#[ \t]*include[ \t]*[\"<]")
     foreach(line IN LISTS lines)
-      if(line MATCHES "^[ \t]*#[ \t]*include[ \t]*\"" AND NOT line MATCHES "\"(base|lib|ga|optim|cli)/")
+      if(line MATCHES "^[ \t]*#[ \t]*include[ \t]*\"" AND NOT line MATCHES "\"(base|lib|ga|optim|cli|python)/")
         string(APPEND violations "\n  ${rel}: ${line}  (a project include names its layer from the root)")
         continue()
       endif()
