@@ -48,7 +48,8 @@ ScenarioHandle embedded_scenario_handle(const std::string& name) {
 void bind_scenario(py::module_& m) {
   py::class_<ScenarioHandle>(m, "Scenario", R"(A scenario: platform, controller, cases, design and uncertainty sections.
 
-Scenario(path) loads a JSON scenario file; Scenario.preset(name) one compiled into sptune
+Scenario(path) loads a JSON scenario file, Scenario.from_dict(doc) a dict of the same layout, and
+Scenario.preset(name) one compiled into sptune
 ("design" is the default design, "simulate" the default simulation, "examples/robust_task_ismc"
 the two-case design). Both run every check `sptune validate` runs and raise InputError naming
 the file and key; plausibility warnings are issued as UserWarning.)")
@@ -66,6 +67,16 @@ the file and key; plausibility warnings are issued as UserWarning.)")
             return s;
           },
           py::arg("name"), "An embedded scenario by name (see Scenario.presets()).")
+      .def_static(
+          "from_dict",
+          [](const py::dict& doc, const std::string& source) {
+            ScenarioHandle h = checked(load_scenario(to_json(doc, source), source), source);
+            warn(h);
+            return h;
+          },
+          py::arg("doc"), py::arg("source") = "<dict>",
+          "A scenario from a dict with the layout of a scenario file (e.g. another's to_dict(), changed); "
+          "`source` names it in errors.")
       .def_static("presets", &embedded_scenario_names, "The names of the embedded scenarios.")
       .def_property_readonly("name", [](const ScenarioHandle& s) { return s.spec.name; })
       .def_property_readonly("description", [](const ScenarioHandle& s) { return s.spec.description; })
