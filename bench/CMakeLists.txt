@@ -42,6 +42,9 @@ sptune_add_bench(sim_bench SOURCES sim_bench.cpp LIBS sptune_core
 sptune_add_bench(design_bench SOURCES design_bench.cpp LIBS sptune_optim
                  SMOKE ${SPTUNE_BENCH_SMOKE} "--benchmark_filter=(TaskIsmc|DefaultDesign).*/threads:2/")
 target_compile_definitions(design_bench PRIVATE SPTUNE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+# The C++ side of bench/python/evaluate_overhead.py (docs/python.md).
+sptune_add_bench(design_batch_bench SOURCES design_batch_bench.cpp LIBS sptune_optim
+                 SMOKE ${SPTUNE_BENCH_SMOKE} --benchmark_filter=Short --benchmark_repetitions=1)
 sptune_add_bench(siso_bench SOURCES siso_bench.cpp LIBS sptune_optim
                  SMOKE ${SPTUNE_BENCH_SMOKE} --benchmark_filter=-BM_WholeComparison)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ga/CMakeLists.txt)
