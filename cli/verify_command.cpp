@@ -26,6 +26,7 @@
 #include "optim/design_report.hpp"
 #include "optim/objective_catalogue.hpp"
 #include "optim/verify/verification_report.hpp"
+#include "optim/verify/verification_settings.hpp"
 
 namespace sptune::cli {
 namespace {
@@ -185,34 +186,15 @@ void plot_verification(const std::filesystem::path& dir, const VerificationProbl
 }
 
 void run_verify(const VerifyArgs& a, GlobalOptions& global) {
-  if (a.samples && *a.samples < 1) throw InputError("--samples", "must be at least 1 (got " + std::to_string(*a.samples) + ")");
   VerifyInput in = load_input(a, global.quiet);
   // "auto" is decided once, on the nominal scenario, for every sample.
   const std::optional<IntegratorChoice> auto_choice =
       resolve_auto_integrator(in.spec, in.source, in.controller, a.seed, a.threads);
   if (auto_choice && !global.quiet) std::cerr << "sptune: " << integrator_choice_summary(*auto_choice) << "\n";
-  UncertaintySpec u;
+  VerificationOverrides overrides{a.samples, a.delay, std::nullopt, a.uncertainty};
+  if (!a.uncertainty.empty()) overrides.uncertainty = read_json_file(a.uncertainty);
   JsonPath u_at;
-  if (!a.uncertainty.empty()) {
-    u_at = JsonPath{a.uncertainty, ""};
-    u = load_from_json<UncertaintySpec>(read_json_file(a.uncertainty), u_at);
-  } else if (in.spec.uncertainty) {
-    u_at = JsonPath{in.source, "/uncertainty"};
-    u = load_from_json<UncertaintySpec>(*in.spec.uncertainty, u_at);
-  } else {
-    throw InputError(JsonPath{in.source, ""}.where(),
-                     "the scenario has no \"uncertainty\" section: add one or give it with --uncertainty FILE "
-                     "(docs/verify.md)");
-  }
-  if (a.samples) u.samples = static_cast<int>(std::min<long>(*a.samples, 10000000));
-  if (a.delay) {
-    // The scenario's own delay: the nominal run and the sensitivity see it too.
-    if (*a.delay < 0 || *a.delay > kMaxComputationDelay)
-      throw InputError("--delay", "must lie in [0, " + std::to_string(kMaxComputationDelay) + "] samples");
-    in.spec.simulation.computation_delay = *a.delay;
-    for (CaseSpec& c : in.spec.cases) c.computation_delay.reset();
-    u.parameters.erase("computation_delay");
-  }
+  const UncertaintySpec u = verification_uncertainty(in.spec, in.source, overrides, u_at);
   const auto cases = case_indices(in.spec, u.cases, u_at.key("cases"), "the scenario has no cases to verify");
   const VerificationProblem problem(in.spec, in.source, u, cases, in.controller);
   const MpiRun mpi(a.mpi, a.threads, global.quiet);

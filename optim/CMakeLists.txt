@@ -37,6 +37,7 @@ add_library(sptune_optim
   verify/sample_statistics.cpp
   verify/verification_problem.cpp
   verify/verification_run.cpp
+  verify/verification_settings.cpp
   verify/verification_report.cpp
 )
 add_library(sptune::optim ALIAS sptune_optim)

@@ -10,8 +10,12 @@ pybind11_add_module(sptune_python MODULE
   json_objects.cpp
   errors_binding.cpp
   scenario_binding.cpp
+  controller_argument.cpp
   simulation_binding.cpp
+  design_problem_handle.cpp
   design_problem_binding.cpp
+  design_run_binding.cpp
+  verification_binding.cpp
 )
 set_target_properties(sptune_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${SPTUNE_PYTHON_PACKAGE})
 target_include_directories(sptune_python PRIVATE ${SPTUNE_INCLUDE_ROOT})

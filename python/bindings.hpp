@@ -9,5 +9,7 @@ void bind_errors(pybind11::module_& m);          // InputError and the translati
 void bind_scenario(pybind11::module_& m);        // Scenario
 void bind_simulation(pybind11::module_& m);      // simulate, Simulation, Trace
 void bind_design_problem(pybind11::module_& m);  // DesignProblem
+void bind_design_run(pybind11::module_& m);      // design, DesignRun
+void bind_verification(pybind11::module_& m);    // verify, Verification
 
 }  // namespace sptune::python

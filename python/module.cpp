@@ -12,4 +12,6 @@ PYBIND11_MODULE(_core, m) {
   sptune::python::bind_scenario(m);
   sptune::python::bind_simulation(m);
   sptune::python::bind_design_problem(m);
+  sptune::python::bind_design_run(m);
+  sptune::python::bind_verification(m);
 }

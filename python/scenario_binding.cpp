@@ -26,7 +26,8 @@ ScenarioHandle checked(ScenarioSpec spec, std::string source) {
 
 // Python warnings, as the CLI prints them on stderr.
 void warn(const ScenarioHandle& s) {
-  for (const std::string& w : s.warnings) PyErr_WarnEx(PyExc_UserWarning, w.c_str(), 2);
+  for (const std::string& w : s.warnings)
+    if (PyErr_WarnEx(PyExc_UserWarning, w.c_str(), 2) < 0) throw py::error_already_set();
 }
 
 py::object optional_section(const std::optional<nlohmann::json>& section) {

@@ -20,6 +20,7 @@
 #include "optim/gains_file.hpp"
 #include "optim/integrator_choice.hpp"
 #include "python/bindings.hpp"
+#include "python/controller_argument.hpp"
 #include "python/json_objects.hpp"
 #include "python/scenario_handle.hpp"
 
@@ -73,35 +74,6 @@ py::object trace_arrays(const Simulation& s) {
   out["sliding"] = sliding ? py::object(rows_view(t, first.sliding.data(), 6)) : py::none();
   out["pose_estimate"] = estimate ? py::object(rows_view(t, first.estimate.data(), 6)) : py::none();
   return out;
-}
-
-// None: the scenario's controller; a dict: a controller ({"type", "params"})
-// or a gains.json document; a path: a file holding either.
-ControllerSpec controller_of(const ScenarioHandle& s, const py::object& controller, JsonPath& at) {
-  if (controller.is_none()) {
-    if (!s.spec.controller)
-      throw InputError(JsonPath{s.source, ""}.where(), "the scenario has no \"controller\"; pass controller=...");
-    at = JsonPath{s.source, "/controller"};
-    return *s.spec.controller;
-  }
-  std::string source = "controller";
-  nlohmann::json doc;
-  if (py::isinstance<py::dict>(controller)) {
-    doc = to_json(controller, source);
-  } else {
-    source = controller.cast<std::filesystem::path>().string();
-    doc = read_json_file(source);
-  }
-  std::optional<GainsFile> gains;
-  ControllerSpec spec = load_controller_document(doc, source, at, &gains);
-  if (gains) {
-    const GainsScenarioComparison c = compare_gains_to_scenario(*gains, s.spec);
-    if (c.match == GainsScenarioMatch::other_platform)
-      throw InputError(source, gains_mismatch_message(*gains, c, s.spec, s.source));
-    if (c.match == GainsScenarioMatch::other_scenario)
-      PyErr_WarnEx(PyExc_UserWarning, (source + ": " + gains_mismatch_message(*gains, c, s.spec, s.source)).c_str(), 2);
-  }
-  return spec;
 }
 
 Simulation simulate(const ScenarioHandle& s, const std::optional<std::string>& case_name, const py::object& controller,

@@ -11,6 +11,12 @@ package is a thin layer over its extension module ``sptune._core``::
     problem = sptune.DesignProblem(sptune.Scenario.preset("design"))
     F, G = problem.evaluate(X)        # X: (n, problem.dimension) genes
 
+    run = sptune.design(sptune.Scenario.preset("examples/robust_task_ismc"))
+    run.gains, run.front_objectives, run.out_of_sample
+    check = sptune.verify(sptune.Scenario("scenarios/thesis/verify_task_ismc.json"),
+                          controller=run.gains, delay=1)
+    check.failure_probability, check.failure_interval
+
 Bad input raises :class:`sptune.InputError` (a ``ValueError``) with the
 message the command line prints.
 """
@@ -23,11 +29,16 @@ _os.environ.setdefault("OMP_WAIT_POLICY", "passive")
 
 from sptune._core import (  # noqa: F401  (the public API)
     DesignProblem,
+    DesignRun,
     InputError,
     Scenario,
     Simulation,
+    Verification,
     __version__,
+    design,
     simulate,
+    verify,
 )
 
-__all__ = ["DesignProblem", "InputError", "Scenario", "Simulation", "simulate", "__version__"]
+__all__ = ["DesignProblem", "DesignRun", "InputError", "Scenario", "Simulation", "Verification", "__version__",
+           "design", "simulate", "verify"]
