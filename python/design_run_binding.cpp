@@ -41,7 +41,8 @@ py::array_t<double> matrix(const std::vector<std::vector<double>>& rows, std::si
 }
 
 DesignOutcome design(const ScenarioHandle& s, std::uint64_t seed, int threads, std::optional<bool> refine,
-                     std::optional<std::vector<double>> prefer, bool certify, bool prove) {
+                     std::optional<std::vector<double>> prefer, bool certify, bool prove,
+                     std::optional<std::uint64_t> ga_seed) {
   const DesignProblemHandle handle(s, seed, threads, [&](DesignSpec& d) {
     if (refine) d.refine.enabled = *refine;
     if (prefer) {
@@ -54,7 +55,7 @@ DesignOutcome design(const ScenarioHandle& s, std::uint64_t seed, int threads, s
   DesignResult r;
   {
     py::gil_scoped_release free;
-    r = run_design(problem, {.seed = seed, .threads = threads});
+    r = run_design(problem, {.seed = ga_seed.value_or(seed), .threads = threads});
   }
   out.pareto = pareto_json(problem, r);
   out.evaluations = static_cast<long>(r.ga.summary.evaluations);
@@ -102,10 +103,12 @@ void bind_design_run(py::module_& m) {
       .def_property_readonly("wall_seconds", [](const DesignOutcome& o) { return o.wall_seconds; });
   m.def("design", &design, py::arg("scenario"), py::arg("seed") = 1, py::arg("threads") = 0,
         py::arg("refine") = py::none(), py::arg("prefer") = py::none(), py::arg("certify") = true,
-        py::arg("prove") = true,
+        py::arg("prove") = true, py::arg("ga_seed") = py::none(),
         R"(Run the scenario's design as `sptune design` does and return a DesignRun.
 
 seed, threads: as --seed and --threads (results do not depend on threads).
+ga_seed: another seed for the GA alone, the problem (design samples, case seeds) keeping `seed`'s:
+  several GA runs on one problem, as a comparison of optimisers needs.
 refine: None keeps the design section's setting; False is --no-refine.
 prefer: objective weights for the chosen point, as --prefer.
 certify, prove: the fixed-step certificate and, for a design over sampled uncertainty, the

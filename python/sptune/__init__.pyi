@@ -133,6 +133,7 @@ def design(
     prefer: Optional[list[float]] = None,
     certify: bool = True,
     prove: bool = True,
+    ga_seed: Optional[int] = None,
 ) -> DesignRun: ...
 
 class Verification:
