@@ -24,7 +24,8 @@ PATH="$work/bin:$PATH" bash "$work/repo/tools/quickstart" run > /dev/null
 builds="$(grep '^cmake --build' "$log" || true)"
 [[ -n "$builds" ]] || fail "run: no cmake --build"
 while read -r line; do
-  [[ "$line" == *"--preset release"*"--target sptune"* ]] || fail "run: builds more than the sptune target: $line"
+  [[ "$line" == *"--preset release"*"--target sptune sptune_python" ]] ||
+    fail "run: builds other than the sptune and sptune_python targets: $line"
 done <<< "$builds"
 grep -q '^sptune design' "$log" || fail "run: sptune design was not started"
 
