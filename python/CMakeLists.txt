@@ -16,10 +16,11 @@ pybind11_add_module(sptune_python MODULE
   design_problem_binding.cpp
   design_run_binding.cpp
   verification_binding.cpp
+  study_binding.cpp
 )
 set_target_properties(sptune_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${SPTUNE_PYTHON_PACKAGE})
 target_include_directories(sptune_python PRIVATE ${SPTUNE_INCLUDE_ROOT})
-target_link_libraries(sptune_python PRIVATE sptune_optim)
+target_link_libraries(sptune_python PRIVATE sptune_studies)
 sptune_warnings(sptune_python)
 foreach(file __init__.py __init__.pyi py.typed)
   configure_file(sptune/${file} ${SPTUNE_PYTHON_PACKAGE}/${file} COPYONLY)

@@ -11,5 +11,6 @@ void bind_simulation(pybind11::module_& m);      // simulate, Simulation, Trace
 void bind_design_problem(pybind11::module_& m);  // DesignProblem
 void bind_design_run(pybind11::module_& m);      // design, DesignRun
 void bind_verification(pybind11::module_& m);    // verify, Verification
+void bind_study(pybind11::module_& m);           // studies, reproduce
 
 }  // namespace sptune::python

@@ -14,4 +14,5 @@ PYBIND11_MODULE(_core, m) {
   sptune::python::bind_design_problem(m);
   sptune::python::bind_design_run(m);
   sptune::python::bind_verification(m);
+  sptune::python::bind_study(m);
 }

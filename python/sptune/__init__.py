@@ -36,9 +36,11 @@ from sptune._core import (  # noqa: F401  (the public API)
     Verification,
     __version__,
     design,
+    reproduce,
     simulate,
+    studies,
     verify,
 )
 
 __all__ = ["DesignProblem", "DesignRun", "InputError", "Scenario", "Simulation", "Verification", "__version__",
-           "design", "simulate", "verify"]
+           "design", "reproduce", "simulate", "studies", "verify"]

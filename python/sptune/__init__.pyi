@@ -173,3 +173,13 @@ def verify(
     delay: Optional[int] = None,
     sensitivity: bool = False,
 ) -> Verification: ...
+
+def studies() -> list[tuple[str, str, str]]: ...
+def reproduce(
+    study: str,
+    out: Union[str, os.PathLike[str]],
+    quick: bool = False,
+    seed: int = 1,
+    threads: int = 0,
+    certify: bool = False,
+) -> dict[str, Any]: ...

@@ -60,3 +60,19 @@ def test_verify_returns_what_sptune_verify_writes(cli, tmp_path):
     expected = np.array([[float(r[k]) if r[k] else np.nan for k in v.metric_names] for r in rows])
     np.testing.assert_array_equal(v.metrics, expected)
     assert v.failed == [r["failed"] == "1" for r in rows]
+
+
+def test_a_study_returns_the_record_sptune_reproduce_writes(cli, tmp_path):
+    cli("reproduce", "ch5-step", "--quick", "--no-plots", "--out", tmp_path / "cli")
+    record = sptune.reproduce("ch5-step", tmp_path / "python", quick=True)
+    assert record == json.loads((tmp_path / "cli" / "ch5-step" / "study.json").read_text())
+    assert json.loads((tmp_path / "python" / "study.json").read_text()) == record
+    names = [name for name, _, _ in sptune.studies()]
+    assert "ch5-step" in names and "ch6-moga" in names
+
+
+def test_an_unknown_study_is_an_input_error_with_a_suggestion(tmp_path):
+    import pytest
+
+    with pytest.raises(sptune.InputError, match='did you mean "ch5-step"'):
+        sptune.reproduce("ch5-stp", tmp_path)
