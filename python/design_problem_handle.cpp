@@ -29,7 +29,7 @@ DesignProblemHandle::DesignProblemHandle(const ScenarioHandle& s, std::uint64_t 
 py::tuple DesignProblemHandle::evaluate(const py::array_t<double, py::array::c_style | py::array::forcecast>& x) const {
   const std::size_t d = problem_->genes().size();
   const bool single = x.ndim() == 1;
-  if (x.ndim() > 2 || x.shape(x.ndim() - 1) != static_cast<py::ssize_t>(d))
+  if (x.ndim() < 1 || x.ndim() > 2 || x.shape(x.ndim() - 1) != static_cast<py::ssize_t>(d))
     throw InputError("X", "give an array of shape (n, " + std::to_string(d) + ") or (" + std::to_string(d) +
                               "): one row of " + std::to_string(d) + " genes per candidate");
   ga::EvaluationBatch batch;

@@ -7,6 +7,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include "ga/openmp_evaluator.hpp"
 #include "lib/config/field_checker.hpp"
 #include "lib/scenario/scenario_file.hpp"
 #include "lib/version.hpp"
@@ -24,10 +25,33 @@ namespace py = pybind11;
 namespace sptune::python {
 namespace {
 
+// Keeps every candidate the GA evaluates, in order: an archive, for
+// comparisons that judge an optimiser on everything it evaluated.
+class RecordingEvaluator final : public ga::Evaluator {
+ public:
+  explicit RecordingEvaluator(int threads) : inner_(threads) {}
+  std::string name() const override { return inner_.name(); }
+  void evaluate(const ga::Problem& problem, const ga::EvaluationBatch& batch, ga::EvaluationResults& results) override {
+    inner_.evaluate(problem, batch, results);
+    for (std::size_t i = 0; i < batch.size(); ++i) {
+      const auto x = batch.x(i);
+      const auto f = results.f(i), g = results.g(i);
+      genes.emplace_back(x.begin(), x.end());
+      objectives.emplace_back(f.begin(), f.end());
+      constraints.emplace_back(g.begin(), g.end());
+    }
+  }
+  std::vector<std::vector<double>> genes, objectives, constraints;
+
+ private:
+  ga::OpenMpEvaluator inner_;
+};
+
 struct DesignOutcome {
   nlohmann::json pareto, gains, certificate, proofs = nlohmann::json::array();
   std::vector<double> final_x, final_objectives;
   std::vector<std::vector<double>> front_x, front_f;
+  std::vector<std::vector<double>> evaluated_x, evaluated_f, evaluated_g;
   bool refined = false;
   long evaluations = 0;
   double wall_seconds = 0.0;
@@ -39,6 +63,8 @@ py::array_t<double> matrix(const std::vector<std::vector<double>>& rows, std::si
   for (const auto& r : rows) p = std::copy(r.begin(), r.end(), p);
   return out;
 }
+
+std::size_t width(const std::vector<std::vector<double>>& rows) { return rows.empty() ? 0 : rows.front().size(); }
 
 DesignOutcome design(const ScenarioHandle& s, std::uint64_t seed, int threads, std::optional<bool> refine,
                      std::optional<std::vector<double>> prefer, bool certify, bool prove,
@@ -53,10 +79,14 @@ DesignOutcome design(const ScenarioHandle& s, std::uint64_t seed, int threads, s
   const DesignProblem& problem = handle.problem();
   DesignOutcome out;
   DesignResult r;
+  RecordingEvaluator evaluator(threads);
   {
     py::gil_scoped_release free;
-    r = run_design(problem, {.seed = ga_seed.value_or(seed), .threads = threads});
+    r = run_design(problem, {.seed = ga_seed.value_or(seed), .threads = threads, .evaluator = &evaluator});
   }
+  out.evaluated_x = std::move(evaluator.genes);
+  out.evaluated_f = std::move(evaluator.objectives);
+  out.evaluated_g = std::move(evaluator.constraints);
   out.pareto = pareto_json(problem, r);
   out.evaluations = static_cast<long>(r.ga.summary.evaluations);
   out.wall_seconds = r.ga.summary.wall_seconds;
@@ -85,9 +115,9 @@ DesignOutcome design(const ScenarioHandle& s, std::uint64_t seed, int threads, s
 void bind_design_run(py::module_& m) {
   py::class_<DesignOutcome>(m, "DesignRun", "The results of sptune.design, as its output files would hold them.")
       .def_property_readonly("feasible", [](const DesignOutcome& o) { return !o.front_x.empty(); })
-      .def_property_readonly("front_genes", [](const DesignOutcome& o) { return matrix(o.front_x, o.front_x.empty() ? 0 : o.front_x[0].size()); },
+      .def_property_readonly("front_genes", [](const DesignOutcome& o) { return matrix(o.front_x, width(o.front_x)); },
                              "Genes of the final feasible first front, one row per point.")
-      .def_property_readonly("front_objectives", [](const DesignOutcome& o) { return matrix(o.front_f, o.front_f.empty() ? 0 : o.front_f[0].size()); })
+      .def_property_readonly("front_objectives", [](const DesignOutcome& o) { return matrix(o.front_f, width(o.front_f)); })
       .def_property_readonly("genes", [](const DesignOutcome& o) { return o.final_x; },
                              "The chosen design's genes (refined when the refinement was kept).")
       .def_property_readonly("objectives", [](const DesignOutcome& o) { return o.final_objectives; })
@@ -100,6 +130,13 @@ void bind_design_run(py::module_& m) {
       .def_property_readonly("out_of_sample", [](const DesignOutcome& o) { return to_python(o.proofs); },
                              "The out-of-sample proofs (final design, and the knee when another), as in run.json.")
       .def_property_readonly("evaluations", [](const DesignOutcome& o) { return o.evaluations; })
+      .def_property_readonly(
+          "evaluated_genes", [](const DesignOutcome& o) { return matrix(o.evaluated_x, width(o.evaluated_x)); },
+          "Every candidate the GA evaluated, in order (the initial population first), one row each.")
+      .def_property_readonly("evaluated_objectives",
+                             [](const DesignOutcome& o) { return matrix(o.evaluated_f, width(o.evaluated_f)); })
+      .def_property_readonly("evaluated_constraints",
+                             [](const DesignOutcome& o) { return matrix(o.evaluated_g, width(o.evaluated_g)); })
       .def_property_readonly("wall_seconds", [](const DesignOutcome& o) { return o.wall_seconds; });
   m.def("design", &design, py::arg("scenario"), py::arg("seed") = 1, py::arg("threads") = 0,
         py::arg("refine") = py::none(), py::arg("prefer") = py::none(), py::arg("certify") = true,

@@ -9,10 +9,10 @@ set (one reference point, one hypervolume code, below) and wall time.
 Every optimiser meets the same problem: the scenario's design problem with its
 design samples drawn for seed 1; only the optimiser's seed changes. Budgets are
 candidate evaluations; populations are the scenario's (40 for the default
-design). sptune runs once per budget (its generations = budget / population -
-1, the initial population counted) and is judged on its final population;
-the peers run once to the largest budget and are judged on everything they
-evaluated up to each budget (an archive, which can only help them).
+design). Every optimiser runs once to the largest budget and is judged at each
+budget on everything it evaluated up to it (an archive; sptune's comes from
+DesignRun.evaluated_*). sptune's wall time at a smaller budget is its run's,
+prorated by evaluations.
 Writes OUT/runs.csv (one row per optimiser, seed and budget) and
 OUT/summary.md (median and spread per budget, and who wins).
 """
@@ -57,18 +57,17 @@ def hypervolume(F, G, reference):
 
 
 # --- sptune -----------------------------------------------------------------------------------
-def run_sptune(doc, budget, seed):
+def run_sptune(doc, budgets, seed):
     population = doc["design"]["ga"]["population"]
     d = json.loads(json.dumps(doc))
-    d["design"]["ga"]["generations"] = max(1, budget // population - 1)
+    d["design"]["ga"]["generations"] = max(1, -(-max(budgets) // population) - 1)  # the initial population counts
     d["design"]["refine"] = {"enabled": False}
     start = time.perf_counter()
     run = sptune.design(sptune.Scenario.from_dict(d, source="race"), seed=1, ga_seed=seed, certify=False, prove=False)
     wall = time.perf_counter() - start
-    rows = run.pareto["population"]
-    F = np.array([r["objectives"] for r in rows])
-    G = np.array([r["constraints"] for r in rows])
-    return {budget: (F, G, wall, run.evaluations)}
+    F, G = run.evaluated_objectives, run.evaluated_constraints
+    # Wall time at a smaller budget: the run's, prorated by evaluations.
+    return {b: (F[:b], G[:b], wall * min(b, len(F)) / len(F), min(b, len(F))) for b in budgets}
 
 
 # --- Optuna -----------------------------------------------------------------------------------
@@ -157,7 +156,12 @@ def main():
     ap.add_argument("--seeds", type=int, default=5)
     ap.add_argument("--out", default="results/python-peers")
     a = ap.parse_args()
+    import warnings
+
     import optuna
+
+    # constraints_func and the multivariate TPE are marked experimental in Optuna 3.1.
+    warnings.filterwarnings("ignore", category=optuna.exceptions.ExperimentalWarning)
 
     scenario = sptune.Scenario(a.scenario) if a.scenario else sptune.Scenario.preset("design")
     doc = scenario.to_dict()
@@ -171,9 +175,7 @@ def main():
     out.mkdir(parents=True, exist_ok=True)
     rows = []
     for seed in range(1, a.seeds + 1):
-        results = {"sptune NSGA-II": {}}
-        for b in budgets:
-            results["sptune NSGA-II"].update(run_sptune(doc, b, seed))
+        results = {"sptune NSGA-II": run_sptune(doc, budgets, seed)}
         results["Optuna NSGA-II"] = run_optuna(problem, optuna.samplers.NSGAIISampler(
             population_size=population, seed=seed, constraints_func=lambda t: t.user_attrs["constraints"]),
             budgets, population)

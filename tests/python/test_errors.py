@@ -57,3 +57,7 @@ def test_a_bad_controller_and_a_badly_shaped_batch(short_simulation, small_desig
     problem = sptune.DesignProblem(sptune.Scenario(small_design))
     with pytest.raises(sptune.InputError, match=f"one row of {problem.dimension} genes"):
         problem.evaluate(np.zeros((2, problem.dimension + 1)))
+    with pytest.raises(sptune.InputError, match="one row of"):
+        problem.evaluate(np.float64(1.0))  # a scalar
+    with pytest.raises(sptune.InputError, match="one row of"):
+        problem.evaluate(np.zeros((1, 1, problem.dimension)))

@@ -25,6 +25,12 @@ def test_design_returns_what_sptune_design_writes(cli, small_design, tmp_path):
     assert certificate == expected
     assert run.front_objectives.shape == (len(run.front_genes), 2)
     assert run.out_of_sample == []  # no design samples, no proof
+    # The archive: every candidate the GA evaluated, with the values the problem gives it.
+    assert len(run.evaluated_genes) == run.evaluations == 8 * 3
+    F, G = sptune.DesignProblem(sptune.Scenario(small_design), seed=3).evaluate(run.evaluated_genes)
+    assert F.tolist() == run.evaluated_objectives.tolist() and G.tolist() == run.evaluated_constraints.tolist()
+    evaluated = {tuple(x) for x in run.evaluated_genes.tolist()}
+    assert all(tuple(row["genes"]) in evaluated for row in run.pareto["population"])
 
 
 def test_a_sampled_design_is_proved_out_of_sample(tmp_path):
