@@ -175,13 +175,20 @@ def main():
     out.mkdir(parents=True, exist_ok=True)
     rows = []
     for seed in range(1, a.seeds + 1):
-        results = {"sptune NSGA-II": run_sptune(doc, budgets, seed)}
-        results["Optuna NSGA-II"] = run_optuna(problem, optuna.samplers.NSGAIISampler(
-            population_size=population, seed=seed, constraints_func=lambda t: t.user_attrs["constraints"]),
-            budgets, population)
-        results["Optuna TPE"] = run_optuna(problem, optuna.samplers.TPESampler(
-            seed=seed, multivariate=True, constraints_func=lambda t: t.user_attrs["constraints"]), budgets, population)
-        results["DEAP NSGA-II"] = run_deap(problem, budgets, population, seed)
+        constraints = lambda t: t.user_attrs["constraints"]  # noqa: E731
+        runs = {
+            "sptune NSGA-II": lambda: run_sptune(doc, budgets, seed),
+            "Optuna NSGA-II": lambda: run_optuna(problem, optuna.samplers.NSGAIISampler(
+                population_size=population, seed=seed, constraints_func=constraints), budgets, population),
+            "Optuna TPE": lambda: run_optuna(problem, optuna.samplers.TPESampler(
+                seed=seed, multivariate=True, constraints_func=constraints), budgets, population),
+            "DEAP NSGA-II": lambda: run_deap(problem, budgets, population, seed),
+        }
+        results = {}
+        for name in OPTIMISERS:
+            start = time.perf_counter()
+            results[name] = runs[name]()
+            print(f"seed {seed}: {name} done in {time.perf_counter() - start:.0f} s", flush=True)
         for name in OPTIMISERS:
             for b in budgets:
                 F, G, wall, evaluations = results[name][b]
