@@ -41,7 +41,7 @@ function(sptune_fuzzer name)
 endfunction()
 
 sptune_fuzzer(scenario JSON LIBS sptune_cli_input sptune_optim sptune_core)
-sptune_fuzzer(controller JSON LIBS sptune_cli_input sptune_optim sptune_core)
+sptune_fuzzer(controller JSON LIBS sptune_optim sptune_core)
 sptune_fuzzer(uncertainty JSON LIBS sptune_cli_input sptune_optim sptune_core)
 sptune_fuzzer(checkpoint JSON LIBS sptune_optim sptune_core)
 target_compile_definitions(fuzz_checkpoint PRIVATE SPTUNE_EXAMPLE_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios/examples")

@@ -4,7 +4,7 @@
 // a few samples of compute on a measurement drawn from the file's bytes
 // (a pose near home, its rates, the leg lengths of a nearby pose), which
 // must return a status, never crash.
-#include "cli/simulation_runner.hpp"
+#include "optim/gains_file.hpp"
 #include "lib/config/json_file.hpp"
 #include "lib/control/controller_registry.hpp"
 #include "lib/model/leg_kinematics.hpp"
@@ -22,7 +22,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string source = "fuzz-controller.json";
     const nlohmann::json doc = parse_json_text(fuzz::as_text(data, size), source);
     JsonPath at;  // a gains file goes through load_gains, the export path
-    const ControllerSpec spec = cli::load_controller_document(doc, source, at);
+    const ControllerSpec spec = load_controller_document(doc, source, at);
     (void)normalized_parameters(spec, at);
     auto controller = make_controller(spec, platform, at);
     RandomStream stream = fuzz::input_stream(data, size);
