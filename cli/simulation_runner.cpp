@@ -53,10 +53,7 @@ std::vector<const PreparedCase*> choose_cases(const PreparedScenario& p, const s
     for (const auto& c : p.cases) out.push_back(&c);
     return out;
   }
-  if (const PreparedCase* c = p.find(name)) return {c};
-  std::vector<std::string> names;
-  for (const auto& c : p.cases) names.push_back(c.name);
-  throw InputError("--case", unknown_name_message("case", name, names));
+  return {&p.at(name, "--case")};
 }
 
 nlohmann::json summary_json(const std::string& case_name, const SimSummary& r) {

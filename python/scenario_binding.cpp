@@ -36,16 +36,6 @@ py::object optional_section(const std::optional<nlohmann::json>& section) {
 
 }  // namespace
 
-ScenarioHandle load_scenario_handle(const std::string& path) {
-  ScenarioSpec spec = load_scenario_file(path);
-  return checked(std::move(spec), path);
-}
-
-ScenarioHandle embedded_scenario_handle(const std::string& name) {
-  ScenarioSpec spec = embedded_scenario(name);
-  return checked(std::move(spec), embedded_scenario_source(name));
-}
-
 void bind_scenario(py::module_& m) {
   py::class_<ScenarioHandle>(m, "Scenario", R"(A scenario: platform, controller, cases, design and uncertainty sections.
 
@@ -55,7 +45,7 @@ Scenario.preset(name) one compiled into sptune
 the two-case design). Both run every check `sptune validate` runs and raise InputError naming
 the file and key; plausibility warnings are issued as UserWarning.)")
       .def(py::init([](const std::filesystem::path& path) {
-             ScenarioHandle s = load_scenario_handle(path.string());
+             ScenarioHandle s = checked(load_scenario_file(path), path.string());
              warn(s);
              return s;
            }),
@@ -63,7 +53,7 @@ the file and key; plausibility warnings are issued as UserWarning.)")
       .def_static(
           "preset",
           [](const std::string& name) {
-            ScenarioHandle s = embedded_scenario_handle(name);
+            ScenarioHandle s = checked(embedded_scenario(name), embedded_scenario_source(name));
             warn(s);
             return s;
           },

@@ -14,8 +14,4 @@ struct ScenarioHandle {
   std::vector<std::string> checked, warnings;  // what `sptune validate` reports
 };
 
-// Loads and runs every check `sptune validate` runs; InputError on bad input.
-ScenarioHandle load_scenario_handle(const std::string& path);
-ScenarioHandle embedded_scenario_handle(const std::string& name);
-
 }  // namespace sptune::python

@@ -11,7 +11,6 @@
 #include <memory>
 #include <variant>
 
-#include "lib/config/did_you_mean.hpp"
 #include "lib/config/input_error.hpp"
 #include "lib/config/json_file.hpp"
 #include "lib/config/json_saver.hpp"
@@ -84,13 +83,7 @@ Simulation simulate(const ScenarioHandle& s, const std::optional<std::string>& c
   if (prepared.cases.empty()) throw InputError(JsonPath{s.source, ""}.where(), "the scenario has no \"cases\" to simulate");
   std::size_t index = 0;
   if (case_name) {
-    const PreparedCase* c = prepared.find(*case_name);
-    if (!c) {
-      std::vector<std::string> names;
-      for (const auto& pc : prepared.cases) names.push_back(pc.name);
-      throw InputError("case", unknown_name_message("case", *case_name, names));
-    }
-    index = static_cast<std::size_t>(c - prepared.cases.data());
+    index = static_cast<std::size_t>(&prepared.at(*case_name, "case") - prepared.cases.data());
   } else if (prepared.cases.size() > 1) {
     throw InputError("case", "the scenario has " + std::to_string(prepared.cases.size()) +
                                  " cases: name one (Scenario.cases lists them)");

@@ -1,5 +1,6 @@
 #include "lib/scenario/prepared_scenario.hpp"
 
+#include "lib/config/did_you_mean.hpp"
 #include "lib/config/input_error.hpp"
 #include "lib/model/random_stream.hpp"
 
@@ -22,6 +23,13 @@ const PreparedCase* PreparedScenario::find(const std::string& name) const {
   for (const auto& c : cases)
     if (c.name == name) return &c;
   return nullptr;
+}
+
+const PreparedCase& PreparedScenario::at(const std::string& name, const std::string& where) const {
+  if (const PreparedCase* c = find(name)) return *c;
+  std::vector<std::string> names;
+  for (const auto& c : cases) names.push_back(c.name);
+  throw InputError(where, unknown_name_message("case", name, names));
 }
 
 namespace {

@@ -32,6 +32,8 @@ struct PreparedScenario {
   Platform nominal;
   std::vector<PreparedCase> cases;
   const PreparedCase* find(const std::string& name) const;
+  // The case named `name`; unknown: InputError at `where` with a suggestion.
+  const PreparedCase& at(const std::string& name, const std::string& where) const;
 };
 
 // Throws InputError (naming `source` and the case path) on a bad case.
