@@ -19,6 +19,7 @@ OUT/summary.md (median and spread per budget, and who wins).
 
 import argparse
 import csv
+import io
 import json
 import math
 import pathlib
@@ -174,8 +175,8 @@ def main():
     out = pathlib.Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
     rows = []
+    constraints = lambda t: t.user_attrs["constraints"]  # noqa: E731
     for seed in range(1, a.seeds + 1):
-        constraints = lambda t: t.user_attrs["constraints"]  # noqa: E731
         runs = {
             "sptune NSGA-II": lambda: run_sptune(doc, budgets, seed),
             "Optuna NSGA-II": lambda: run_optuna(problem, optuna.samplers.NSGAIISampler(
@@ -201,13 +202,19 @@ def main():
         write_summary(out, rows, budgets, reference, a, seed)
 
 
+def write_atomically(path, text):
+    """Write `text` beside `path` and rename it over `path`: a stopped race leaves no half file."""
+    partial = path.with_name(path.name + ".partial")
+    partial.write_text(text, newline="")
+    partial.replace(path)
+
+
 def write_runs(out, rows):
-    partial = out / "runs.csv.partial"
-    with open(partial, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
-    partial.replace(out / "runs.csv")
+    text = io.StringIO()
+    w = csv.DictWriter(text, fieldnames=list(rows[0]))
+    w.writeheader()
+    w.writerows(rows)
+    write_atomically(out / "runs.csv", text.getvalue())
 
 
 def write_summary(out, rows, budgets, reference, a, seeds_done):
@@ -226,9 +233,7 @@ def write_summary(out, rows, budgets, reference, a, seeds_done):
             medians[name] = statistics.median(hv)
             cells.append(f"{medians[name]:.4f} [{min(hv):.4f}, {max(hv):.4f}], {statistics.median(wall):.0f} s")
         lines.append(f"| {b} | " + " | ".join(cells) + f" | {max(medians, key=medians.get)} |")
-    partial = out / "summary.md.partial"
-    partial.write_text("\n".join(lines) + "\n")
-    partial.replace(out / "summary.md")
+    write_atomically(out / "summary.md", "\n".join(lines) + "\n")
 
 
 if __name__ == "__main__":
