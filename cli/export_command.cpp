@@ -15,7 +15,7 @@
 #include "lib/control/controller_registry.hpp"
 #include "lib/fuzzy/fuzzy_system_spec.hpp"
 #include "lib/scenario/scenario_file.hpp"
-#include "optim/gains_file.hpp"
+#include "lib/scenario/gains_file.hpp"
 
 namespace sptune::cli {
 namespace {

@@ -11,7 +11,7 @@
 #include "lib/control/controller_registry.hpp"
 #include "lib/control/switching_margin.hpp"
 #include "lib/scenario/scenario_file.hpp"
-#include "optim/gains_file.hpp"
+#include "lib/scenario/gains_file.hpp"
 
 namespace sptune::cli {
 

@@ -9,7 +9,7 @@
 
 #include "lib/scenario/case_selection.hpp"
 #include "lib/scenario/prepared_scenario.hpp"
-#include "optim/gains_file.hpp"
+#include "lib/scenario/gains_file.hpp"
 
 namespace sptune::cli {
 

@@ -16,7 +16,6 @@ add_library(sptune_optim
   refinement.cpp
   design_run.cpp
   design_report.cpp
-  gains_file.cpp
   fixed_step_certificate.cpp
   integrator_choice.cpp
   design_certificate.cpp

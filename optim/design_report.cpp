@@ -8,6 +8,7 @@
 #include "lib/config/csv_field.hpp"
 #include "lib/config/number_text.hpp"
 #include "lib/control/controller_registry.hpp"
+#include "lib/scenario/gains_file.hpp"
 #include "optim/front_choice.hpp"
 
 namespace sptune {
@@ -22,17 +23,6 @@ nlohmann::json objectives_json(const DesignProblem& problem, const std::vector<d
 }
 
 }  // namespace
-
-std::string fnv1a_hex(std::string_view text) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ULL;
-  }
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
-}
 
 void write_pareto_csv(const std::filesystem::path& path, const DesignProblem& problem, const DesignResult& r) {
   std::vector<std::string> header = problem.layout().gene_names();

@@ -11,8 +11,6 @@
 
 namespace sptune {
 
-inline constexpr int kGainsSchemaVersion = 1;
-
 struct GainsContext {
   std::string scenario_name;
   std::string scenario_hash;  // FNV-1a of the scenario as loaded (canonical JSON)
@@ -27,8 +25,5 @@ nlohmann::json pareto_json(const DesignProblem& problem, const DesignResult& r);
 nlohmann::json gains_json(const DesignProblem& problem, const DesignResult& r, const PreparedScenario& scenario,
                           const GainsContext& context);
 void write_history_csv(const std::filesystem::path& path, const DesignResult& r);
-
-// 16 hex digits of FNV-1a 64 over `text`.
-std::string fnv1a_hex(std::string_view text);
 
 }  // namespace sptune

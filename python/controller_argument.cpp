@@ -6,7 +6,7 @@
 
 #include "lib/config/input_error.hpp"
 #include "lib/config/json_file.hpp"
-#include "optim/gains_file.hpp"
+#include "lib/scenario/gains_file.hpp"
 #include "python/json_objects.hpp"
 
 namespace py = pybind11;

@@ -15,7 +15,7 @@
 #include "optim/design_proof.hpp"
 #include "optim/design_report.hpp"
 #include "optim/design_run.hpp"
-#include "optim/gains_file.hpp"
+#include "lib/scenario/gains_file.hpp"
 #include "python/bindings.hpp"
 #include "python/design_problem_handle.hpp"
 #include "python/json_objects.hpp"

@@ -16,7 +16,7 @@
 #include "lib/config/json_saver.hpp"
 #include "lib/control/controller_registry.hpp"
 #include "lib/scenario/prepared_scenario.hpp"
-#include "optim/gains_file.hpp"
+#include "lib/scenario/gains_file.hpp"
 #include "optim/integrator_choice.hpp"
 #include "python/bindings.hpp"
 #include "python/controller_argument.hpp"

@@ -11,6 +11,7 @@ sptune_lib_folder(config
   csv_field.cpp
   json_file.cpp
   referenced_file.cpp
+  text_hash.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_documents.cpp
 )
 target_include_directories(sptune_config PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)

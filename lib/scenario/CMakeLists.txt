@@ -7,6 +7,7 @@ sptune_lib_folder(scenario
   prepared_scenario.cpp
   case_selection.cpp
   plausibility.cpp
+  gains_file.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenarios.cpp
 )
 target_link_libraries(sptune_scenario PUBLIC sptune_sim)

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "lib/scenario/scenario_file.hpp"
-#include "optim/gains_file.hpp"
+#include "lib/scenario/gains_file.hpp"
 #include "tests/cli/run_command.hpp"
 
 namespace sptune::test {

@@ -4,7 +4,7 @@
 // a few samples of compute on a measurement drawn from the file's bytes
 // (a pose near home, its rates, the leg lengths of a nearby pose), which
 // must return a status, never crash.
-#include "optim/gains_file.hpp"
+#include "lib/scenario/gains_file.hpp"
 #include "lib/config/json_file.hpp"
 #include "lib/control/controller_registry.hpp"
 #include "lib/model/leg_kinematics.hpp"

@@ -1,9 +1,9 @@
-#include "optim/gains_file.hpp"
+#include "lib/scenario/gains_file.hpp"
 
 #include "lib/config/input_error.hpp"
 #include "lib/config/json_loader.hpp"
 #include "lib/config/json_saver.hpp"
-#include "optim/design_report.hpp"
+#include "lib/config/text_hash.hpp"
 
 namespace sptune {
 namespace {

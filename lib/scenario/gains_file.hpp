@@ -13,6 +13,9 @@
 
 namespace sptune {
 
+// The gains.json format this reader and `sptune design`'s writer share.
+inline constexpr int kGainsSchemaVersion = 1;
+
 struct GainsFile {
   ControllerSpec controller;  // loaded and resolved like a controller file
   std::string scenario;       // "" when absent
