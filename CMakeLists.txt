@@ -1,7 +1,13 @@
 cmake_minimum_required(VERSION 3.25)
 project(sptune VERSION 0.1.0
         DESCRIPTION "Robust controller design for Stewart platforms by multi-objective evolutionary optimisation"
-        LANGUAGES CXX)
+        LANGUAGES C CXX)  # C: the controller runtime's header is C99, and its tests and example are C programs
+
+# The controller runtime's C ABI version (runtime/include/sptune/control.h):
+# the shared library's SONAME, raised on any incompatible change.
+set(SPTUNE_CONTROL_ABI 1)
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_C_STANDARD_REQUIRED ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -119,6 +125,7 @@ add_subdirectory(lib)
 add_subdirectory(ga)
 add_subdirectory(optim)
 add_subdirectory(cli)
+add_subdirectory(runtime)
 if(SPTUNE_BUILD_PYTHON)
   add_subdirectory(python)
 endif()

@@ -1,6 +1,7 @@
 // `sptune simulate [SCENARIO] [--controller FILE] [--case NAME] --out DIR`:
 // closed-loop simulation of a scenario's cases. Writes metrics.json, the
-// trace CSV and SVG plots (with gnuplot); exit 1 when a case did not finish.
+// trace CSV and SVG plots (with gnuplot), and with --control-log each
+// sample's controller input and output; exit 1 when a case did not finish.
 #include <iostream>
 
 #include "cli/cli_input.hpp"
@@ -25,6 +26,7 @@ struct SimulateArgs {
   std::string integrator;
   bool certify = false;
   bool allow_other_scenario = false;
+  bool control_log = false;
 };
 
 void run_simulate(const SimulateArgs& a, GlobalOptions& global) {
@@ -69,7 +71,9 @@ void run_simulate(const SimulateArgs& a, GlobalOptions& global) {
     const std::size_t index = static_cast<std::size_t>(c - prepared.cases.data());
     auto ctrl = make_controller(controller, prepared.nominal, controller_at);
     TraceRecorder trace(plot_trace_options(c->options.horizon, c->options.sample_period));
-    const SimSummary r = sim.run(c->setup(prepared.nominal), *ctrl, case_seed(a.seed, index), &trace);
+    ControlLog control_log;
+    const SimSummary r = sim.run(c->setup(prepared.nominal), *ctrl, case_seed(a.seed, index), &trace,
+                                 a.control_log ? &control_log : nullptr);
     all_ok = all_ok && r.ok();
     metrics.push_back(r.metrics);
     const std::string trace_name = cases.size() == 1 ? "trace.csv" : "trace-" + c->name + ".csv";
@@ -77,6 +81,15 @@ void run_simulate(const SimulateArgs& a, GlobalOptions& global) {
     nlohmann::json entry = summary_json(c->name, r);
     entry["trace"] = trace_name;
     entry["case_seed"] = case_seed(a.seed, index);
+    if (a.control_log) {
+      const std::string log_name = cases.size() == 1 ? "control.csv" : "control-" + c->name + ".csv";
+      control_log.write_csv(dir / log_name, {"sptune control log: the controller's inputs and outputs per sample",
+                                             "scenario " + spec.name + ", case " + c->name + ", controller " +
+                                                 controller.type + ", measurement " +
+                                                 std::string(enum_name(c->options.measurement.mode))});
+      entry["control_log"] = log_name;
+      entry["controller_seed"] = control_log.controller_seed();
+    }
     print_summary_line(c->name, r);
     if (const auto hint = stability_hint(controller, *c, r, controller_at)) {
       std::cout << "                 " << *hint << "\n";
@@ -122,6 +135,9 @@ void add_simulate_command(CLI::App& app, GlobalOptions& global) {
   cmd->add_option("--horizon", a->horizon, "simulated time, s (overrides the scenario)");
   cmd->add_option("--integrator", a->integrator, "rk4 | cvode_adams | cvode_bdf | auto (overrides the scenario)");
   cmd->add_flag("--certify", a->certify, "re-simulate with tight CVODE and report how far the RK4 metrics are");
+  cmd->add_flag("--control-log", a->control_log,
+                "also write every sample's controller input and output (control.csv), to replay through the "
+                "controller runtime (docs/deployment.md)");
   cmd->add_flag("--allow-other-scenario", a->allow_other_scenario,
                 "no warning when a gains file was designed on another scenario (another platform is still refused)");
   cmd->callback([a, &global] { run_simulate(*a, global); });

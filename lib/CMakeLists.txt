@@ -10,7 +10,8 @@
 function(sptune_lib_folder name)
   add_library(sptune_${name} ${ARGN})
   add_library(sptune::${name} ALIAS sptune_${name})
-  set_target_properties(sptune_${name} PROPERTIES EXPORT_NAME ${name})
+  # libsptune_lib_NAME.a: libsptune_control is the controller runtime's name.
+  set_target_properties(sptune_${name} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME sptune_lib_${name})
   target_include_directories(sptune_${name} PUBLIC
     $<BUILD_INTERFACE:${SPTUNE_INCLUDE_ROOT}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sptune>)
   sptune_warnings(sptune_${name})

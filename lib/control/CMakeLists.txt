@@ -2,6 +2,7 @@
 # model/, fuzzy/ and nn/; never the simulation that runs them (sim/).
 sptune_lib_folder(control
   controller.cpp
+  joint_reference.cpp
   task_space_law.cpp
   controller_registry.cpp
   independent_pid.cpp

@@ -8,6 +8,8 @@ sptune_lib_folder(sim
   plant_ode.cpp
   sim_options.cpp
   leg_sensor.cpp
+  state_estimator.cpp
+  control_log.cpp
   closed_loop.cpp
   # trajectories, metrics and traces
   ch5_trajectory.cpp

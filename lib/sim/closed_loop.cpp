@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "lib/config/input_error.hpp"
+#include "lib/control/joint_reference.hpp"
 #include "lib/model/backlash.hpp"
 #include "lib/model/disturbance.hpp"
 #include "lib/model/saturation.hpp"
@@ -61,18 +62,10 @@ bool inside_box(const Platform& p, double margin, const Vec6& x) {
          (x.array() <= (p.workspace().upper + margin * span).array()).all();
 }
 
-// Reference in joint space: q_d = q(X_d), qdot_d = J Xdot_d, qdd_d = J Xdd_d + Jdot Xdot_d.
-void joint_reference(const Platform& geometry, const Reference& ref, LegKinematics& k, ControllerInput& in) {
-  compute_leg_kinematics(geometry, ref.pose, k);
-  in.legs_ref = k.lengths;
-  in.leg_rates_ref = k.jacobian * ref.rate;
-  in.leg_acc_ref = k.jacobian * ref.acc + leg_bias_accelerations(k, ref.pose, ref.rate);
-}
-
 }  // namespace
 
 SimSummary ClosedLoopSimulator::run(const SimulationSetup& setup, Controller& controller, std::uint64_t seed,
-                                    TraceRecorder* trace) {
+                                    TraceRecorder* trace, ControlLog* control_log) {
   if (!setup.plant || !setup.geometry || !setup.trajectory)
     throw InputError("simulation setup", "plant, geometry and trajectory are required");
   const SimOptions& opt = setup.options;
@@ -91,6 +84,7 @@ SimSummary ClosedLoopSimulator::run(const SimulationSetup& setup, Controller& co
   metrics.reset(setup.geometry->home_pose(), ts);
   metrics.reserve(static_cast<std::size_t>(n_samples));
   if (trace) trace->reset(static_cast<std::size_t>(n_samples));
+  if (control_log) control_log->reset(controller_seed, static_cast<std::size_t>(n_samples));
   PlantOde plant(*setup.plant, setup.friction);
   PlantIntegrator& integrator = integrator_for(override_ ? *override_ : opt.integrator);
   integrator.begin_run();
@@ -145,7 +139,7 @@ SimSummary ClosedLoopSimulator::run(const SimulationSetup& setup, Controller& co
     }
     in.t = t;
     in.ref = setup.trajectory->at(t);
-    if (joint_ref) joint_reference(*setup.geometry, in.ref, ref_kin, in);
+    if (joint_ref) set_joint_reference(*setup.geometry, in.ref, ref_kin, in);
     if (!sensor.measure(pose, rate, k == 0, in)) {
       stop(SimStatus::fk_failure, sensor.error(), t);
       break;
@@ -157,6 +151,7 @@ SimSummary ClosedLoopSimulator::run(const SimulationSetup& setup, Controller& co
            "controller: " + std::string(to_string(cs)), t);
       break;
     }
+    if (control_log) control_log->add(in, pose, rate, cmd.forces);
     const std::size_t slots = static_cast<std::size_t>(delay) + 1;
     if (k == 0) in_flight.fill(cmd.forces);
     in_flight[static_cast<std::size_t>(k) % slots] = cmd.forces;

@@ -18,6 +18,7 @@
 #include "lib/control/controller.hpp"
 #include "lib/model/actuator_spec.hpp"
 #include "lib/model/platform.hpp"
+#include "lib/sim/control_log.hpp"
 #include "lib/sim/plant_integrator.hpp"
 #include "lib/sim/sim_metrics.hpp"
 #include "lib/sim/sim_options.hpp"
@@ -67,8 +68,10 @@ class ClosedLoopSimulator {
   ~ClosedLoopSimulator();
 
   // Throws InputError for an invalid setup (missing models, bad options).
+  // `trace` keeps samples for plots, `control_log` every controller input
+  // and output (for replay against the controller runtime).
   SimSummary run(const SimulationSetup& setup, Controller& controller, std::uint64_t seed,
-                 TraceRecorder* trace = nullptr);
+                 TraceRecorder* trace = nullptr, ControlLog* control_log = nullptr);
 
   // Integrate every following run with `spec` instead of the setup's own
   // (the fixed-step certificate re-simulates designs with tight CVODE);

@@ -1,4 +1,4 @@
-# Pins the layering: {cli, python} -> optim -> {lib, ga} -> base; ga and lib never
+# Pins the layering: {cli, python} -> optim -> {lib, ga} -> base, runtime -> lib; ga and lib never
 # include each other; inside lib, config <- model <- {fuzzy, nn} <- control
 # <- sim <- {scenario, siso} (check_layering.cmake).
 add_test(NAME architecture.layering

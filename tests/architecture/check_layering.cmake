@@ -1,6 +1,7 @@
 # Fails when a source file includes a header from a layer it must not see.
-#   top level:  {cli, python} -> optim -> {lib, ga} -> base
-#               lib and ga never include each other; base includes none of them.
+#   top level:  {cli, python} -> optim -> {lib, ga} -> base; runtime -> lib
+#               lib and ga never include each other; base includes none of them;
+#               nothing includes the runtime, and the runtime sees lib/ alone.
 #   inside lib, bottom up:  config, model, {fuzzy, nn}, control, sim, {scenario, siso}
 #               a folder includes itself and the folders below it, never a
 #               sibling (the ones in braces) or a folder above it.
@@ -15,13 +16,14 @@ if(NOT ROOT)
   message(FATAL_ERROR "usage: cmake -DROOT=<tree> -P check_layering.cmake")
 endif()
 
-set(forbidden_base lib/ ga/ optim/ cli/ python/)
-set(forbidden_lib ga/ optim/ cli/ python/)
-set(forbidden_ga lib/ optim/ cli/ python/)
-set(forbidden_optim cli/ python/)
-set(forbidden_cli python/)
-set(forbidden_python cli/)
-set(layers base lib ga optim cli python)
+set(forbidden_base lib/ ga/ optim/ cli/ python/ runtime/)
+set(forbidden_lib ga/ optim/ cli/ python/ runtime/)
+set(forbidden_ga lib/ optim/ cli/ python/ runtime/)
+set(forbidden_optim cli/ python/ runtime/)
+set(forbidden_cli python/ runtime/)
+set(forbidden_python cli/ runtime/)
+set(forbidden_runtime ga/ optim/ cli/ python/)
+set(layers base lib ga optim cli python runtime)
 
 # The lib/ folders, one level per entry, bottom up; siblings share a level.
 set(lib_levels "config" "model" "fuzzy nn" "control" "sim" "scenario siso")
@@ -41,7 +43,7 @@ set(level_ 0)
 set(violations "")
 set(checked 0)
 foreach(layer IN LISTS layers)
-  file(GLOB_RECURSE files "${ROOT}/${layer}/*.hpp" "${ROOT}/${layer}/*.cpp" "${ROOT}/${layer}/*.in")
+  file(GLOB_RECURSE files "${ROOT}/${layer}/*.h" "${ROOT}/${layer}/*.hpp" "${ROOT}/${layer}/*.cpp" "${ROOT}/${layer}/*.in")
   foreach(f IN LISTS files)
     math(EXPR checked "${checked} + 1")
     file(RELATIVE_PATH rel "${ROOT}" "${f}")
@@ -55,7 +57,7 @@ foreach(layer IN LISTS layers)
     endif()
     file(STRINGS "${f}" lines REGEX "^[ \t]*#[ \t]*include[ \t]*[\"<]")
     foreach(line IN LISTS lines)
-      if(line MATCHES "^[ \t]*#[ \t]*include[ \t]*\"" AND NOT line MATCHES "\"(base|lib|ga|optim|cli|python)/")
+      if(line MATCHES "^[ \t]*#[ \t]*include[ \t]*\"" AND NOT line MATCHES "\"(base|lib|ga|optim|cli|python|runtime)/")
         string(APPEND violations "\n  ${rel}: ${line}  (a project include names its layer from the root)")
         continue()
       endif()

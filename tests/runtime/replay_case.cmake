@@ -1,0 +1,80 @@
+# One bit-identity check of the controller runtime: `sptune simulate
+# --control-log` runs a scenario case with a controller, and sptune_replay
+# (examples/runtime/replay.c, a C program over libsptune_control) feeds the
+# logged controller inputs through the runtime and compares its leg forces
+# with the simulator's, bit for bit, at every sample.
+#
+# cmake -DSPTUNE=<exe> -DREPLAY=<exe> -DSCENARIO=<json> -DCONTROLLER=<json|-> -DOUT=<dir>
+#       [-DCASE=<name>] [-DHORIZON=<s>] [-DMODE=legs|legs_nn] [-DSEED=<n>] -P replay_case.cmake
+# SEED replays with another controller seed than the simulator's: the check
+# must then find differing forces (for a law with a seeded initial state).
+# MODE rewrites the scenario's measurement mode (a copy in OUT, its network
+# path made absolute): the leg modes without a committed scenario of their own.
+cmake_minimum_required(VERSION 3.25)
+foreach(var SPTUNE REPLAY SCENARIO CONTROLLER OUT)
+  if(NOT DEFINED ${var})
+    message(FATAL_ERROR "replay_case.cmake: ${var} is required")
+  endif()
+endforeach()
+file(REMOVE_RECURSE ${OUT})
+file(MAKE_DIRECTORY ${OUT})
+set(scenario ${SCENARIO})
+if(DEFINED MODE)
+  file(READ ${SCENARIO} text)
+  file(REAL_PATH ${SCENARIO} absolute)
+  get_filename_component(dir ${absolute} DIRECTORY)
+  string(REGEX REPLACE "\"mode\": *\"[a-z_]+\"" "\"mode\": \"${MODE}\"" text "${text}")
+  if(MODE STREQUAL "legs")  # Newton-Raphson alone: no network
+    string(REGEX REPLACE "\"network\": *\"[^\"]+\", *" "" text "${text}")
+  else()
+    string(REGEX REPLACE "\"network\": *\"([^\"]+)\"" "\"network\": \"${dir}/\\1\"" text "${text}")
+  endif()
+  set(scenario ${OUT}/scenario-${MODE}.json)
+  file(WRITE ${scenario} "${text}")
+endif()
+set(simulate ${SPTUNE} -q simulate ${scenario} --control-log --out ${OUT}/run)
+if(NOT CONTROLLER STREQUAL "-")
+  list(APPEND simulate -c ${CONTROLLER} --allow-other-scenario)
+endif()
+if(DEFINED CASE)
+  list(APPEND simulate --case ${CASE})
+endif()
+if(DEFINED HORIZON)
+  list(APPEND simulate --horizon ${HORIZON})
+endif()
+execute_process(COMMAND ${simulate} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "simulate failed (${rc}):\n${out}\n${err}")
+endif()
+# One log per case: control.csv, or control-<case>.csv when there are several.
+file(GLOB logs ${OUT}/run/control*.csv)
+if(NOT logs)
+  message(FATAL_ERROR "simulate --control-log wrote no control log")
+endif()
+foreach(log IN LISTS logs)
+  get_filename_component(log_name ${log} NAME_WE)
+  set(replay ${REPLAY} ${CONTROLLER} ${log} --scenario ${scenario})
+  if(log_name MATCHES "^control-(.+)$")
+    list(APPEND replay --case ${CMAKE_MATCH_1})
+  elseif(DEFINED CASE)
+    list(APPEND replay --case ${CASE})
+  endif()
+  if(DEFINED SEED)
+    list(APPEND replay --seed ${SEED})
+    execute_process(COMMAND ${replay} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+    message("${log_name} with seed ${SEED}: ${out}${err}")
+    if(NOT rc EQUAL 1 OR out MATCHES "\n0 of ")
+      message(FATAL_ERROR "replay with another seed than the simulator's found no difference (exit ${rc})")
+    endif()
+    continue()
+  endif()
+  execute_process(COMMAND ${replay} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  message("${log_name}: ${out}${err}")
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "replay of ${log_name} through the runtime: exit ${rc}")
+  endif()
+  if(NOT out MATCHES "\n0 of ([0-9]+) samples with forces not bit-identical")
+    message(FATAL_ERROR "replay of ${log_name} did not report its comparison")
+  endif()
+endforeach()
+file(REMOVE_RECURSE ${OUT})  # the logs are tens of MB
