@@ -15,6 +15,18 @@ std::string optional_text(const nlohmann::json& doc, const char* key, const std:
   return it->get<std::string>();
 }
 
+// A fuzzy system saved inline keeps the path it was read from, for messages:
+// that path changes with the folder a scenario is read from, its content
+// does not. What identifies a scenario is its content.
+void drop_fuzzy_sources(nlohmann::json& j) {
+  if (j.is_object()) {
+    if (j.contains("source") && (j.contains("fll") || j.contains("fis"))) j.erase("source");
+    for (auto& [key, value] : j.items()) drop_fuzzy_sources(value);
+  } else if (j.is_array()) {
+    for (auto& value : j) drop_fuzzy_sources(value);
+  }
+}
+
 }  // namespace
 
 bool is_gains_document(const nlohmann::json& doc) {
@@ -43,7 +55,11 @@ GainsFile load_gains(const nlohmann::json& doc, const std::string& source) {
   return g;
 }
 
-std::string scenario_hash(const ScenarioSpec& spec) { return fnv1a_hex(save_value(spec).dump()); }
+std::string scenario_hash(const ScenarioSpec& spec) {
+  nlohmann::json saved = save_value(spec);
+  drop_fuzzy_sources(saved);
+  return fnv1a_hex(saved.dump());
+}
 std::string platform_hash(const ScenarioSpec& spec) { return fnv1a_hex(save_value(spec.platform).dump()); }
 
 GainsScenarioComparison compare_gains_to_scenario(const GainsFile& gains, const ScenarioSpec& spec) {

@@ -62,6 +62,30 @@ TEST_F(GainsScenario, TheScenarioItWasDesignedOnRunsWithoutAWord) {
   EXPECT_EQ(r.err.find("designed on"), std::string::npos) << r.err;
 }
 
+// The hash covers a scenario's content, not the path it was read by: a fuzzy
+// system keeps the path it came from (for messages) beside its inline text.
+TEST_F(GainsScenario, AFuzzyDesignsScenarioReadByAnotherPathIsTheSameScenario) {
+  const std::filesystem::path root(SPTUNE_SOURCE_DIR);
+  const ScenarioSpec by_absolute_path = load_scenario_file(root / "scenarios/examples/robust_fsmc_pi.json");
+  const ScenarioSpec via_other_folder =
+      load_scenario_file(root / "scenarios/thesis/../examples/robust_fsmc_pi.json");
+  EXPECT_EQ(scenario_hash(by_absolute_path), scenario_hash(via_other_folder));
+  // ... and the committed design (run by a relative path) matches it.
+  const json gains = json::parse(read_file(root / "results/fsmc-pi-design/gains.json"));
+  EXPECT_EQ(gains["scenario_hash"].get<std::string>(), scenario_hash(by_absolute_path));
+  // Where a system says it came from does not count; what it is does.
+  json doc = json::parse(read_file(root / "scenarios/examples/robust_fsmc_pi.json"));
+  const std::string fll = read_file(root / "scenarios/thesis/controllers/task_fsmc_switching.fll");
+  auto hash_with = [&](const json& system) {
+    doc["controller"]["params"]["switching"] = system;
+    return scenario_hash(load_scenario(doc, "x.json"));
+  };
+  std::string edited = fll;
+  edited.replace(edited.find("defuzzifier: Centroid 101"), 25, "defuzzifier: Centroid 201");
+  EXPECT_EQ(hash_with({{"fll", fll}, {"source", "a.fll"}}), hash_with({{"fll", fll}, {"source", "/b/c.fll"}}));
+  EXPECT_NE(hash_with({{"fll", fll}}), hash_with({{"fll", edited}}));
+}
+
 TEST_F(GainsScenario, AnotherScenarioOnTheSamePlatformWarnsNamingBothUnlessAllowed) {
   const json designed = scenario_doc("alpha");
   json other = scenario_doc("beta");

@@ -7,10 +7,9 @@ target_link_libraries(sptune_replay PRIVATE sptune_runtime)
 add_executable(sptune_replay_static ${PROJECT_SOURCE_DIR}/examples/runtime/replay.c)
 target_link_libraries(sptune_replay_static PRIVATE sptune_runtime_static)
 
-# Paths relative to the source tree, as the committed designs were run: a
-# scenario's hash covers the paths its fuzzy systems were read from
-# (docs/deployment.md).
-set(scenarios scenarios)
+# Absolute paths, where the committed designs were run by relative ones: the
+# scenario a gains file names is the same by any path (docs/reliability.md).
+set(scenarios ${PROJECT_SOURCE_DIR}/scenarios)
 set(presets ${scenarios}/thesis/controllers)
 # sptune_runtime_replay(NAME SCENARIO CONTROLLER [CASE c] [HORIZON s] [MODE m] [SEED n] [REPLAY target])
 function(sptune_runtime_replay name scenario controller)
@@ -31,12 +30,12 @@ function(sptune_runtime_replay name scenario controller)
 endfunction()
 
 # The committed designs, on their own scenarios, whole horizon, every case.
-sptune_runtime_replay(default_design ${scenarios}/examples/sampled_task_ismc.json results/default-design/gains.json)
-sptune_runtime_replay(two_case_design ${scenarios}/examples/robust_task_ismc.json results/two-case-design/gains.json)
-sptune_runtime_replay(fsmc_pi_design ${scenarios}/examples/robust_fsmc_pi.json results/fsmc-pi-design/gains.json)
-sptune_runtime_replay(fuzzy_pid_design ${scenarios}/examples/robust_fuzzy_pid.json results/fuzzy-pid-design/gains.json)
-sptune_runtime_replay(hybrid_design ${scenarios}/examples/robust_hybrid_sync_smc.json results/hybrid-design/gains.json)
-sptune_runtime_replay(nfsmc_design ${scenarios}/examples/robust_nfsmc.json results/nfsmc-design/gains.json)
+sptune_runtime_replay(default_design ${scenarios}/examples/sampled_task_ismc.json ${PROJECT_SOURCE_DIR}/results/default-design/gains.json)
+sptune_runtime_replay(two_case_design ${scenarios}/examples/robust_task_ismc.json ${PROJECT_SOURCE_DIR}/results/two-case-design/gains.json)
+sptune_runtime_replay(fsmc_pi_design ${scenarios}/examples/robust_fsmc_pi.json ${PROJECT_SOURCE_DIR}/results/fsmc-pi-design/gains.json)
+sptune_runtime_replay(fuzzy_pid_design ${scenarios}/examples/robust_fuzzy_pid.json ${PROJECT_SOURCE_DIR}/results/fuzzy-pid-design/gains.json)
+sptune_runtime_replay(hybrid_design ${scenarios}/examples/robust_hybrid_sync_smc.json ${PROJECT_SOURCE_DIR}/results/hybrid-design/gains.json)
+sptune_runtime_replay(nfsmc_design ${scenarios}/examples/robust_nfsmc.json ${PROJECT_SOURCE_DIR}/results/nfsmc-design/gains.json)
 # Every controller type's thesis preset (and a computed-torque PD, which has
 # none) on the loaded ch5 case, the first second.
 set(loaded ${scenarios}/thesis/ch5_fast_loaded.json)
@@ -47,7 +46,7 @@ endforeach()
 foreach(preset pid_ch4 fuzzy_pid)
   sptune_runtime_replay(preset_${preset} ${scenarios}/thesis/ch4_fuzzy_pid.json ${presets}/${preset}.json HORIZON 0.2)
 endforeach()
-sptune_runtime_replay(computed_torque_pd ${loaded} tests/runtime/computed_torque_pd.json HORIZON 1)
+sptune_runtime_replay(computed_torque_pd ${loaded} ${CMAKE_CURRENT_SOURCE_DIR}/computed_torque_pd.json HORIZON 1)
 # The pose from leg lengths: Newton-Raphson, the network, the network + Newton-Raphson.
 set(legs_scenario ${scenarios}/examples/ch5_fast_legs_hybrid.json)
 sptune_runtime_replay(legs_hybrid ${legs_scenario} - HORIZON 1)
