@@ -1,5 +1,6 @@
 #include "runtime/src/controller_runtime.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -59,6 +60,22 @@ bool finite(const double* v, int n) {
 
 Vec6 vec6(const double* v) { return Eigen::Map<const Vec6>(v); }
 
+// The largest computation delay a design covered: the case's own, or the
+// largest its uncertainty draws (a robust design over delays).
+int covered_computation_delay(const ScenarioSpec& spec, int case_delay) {
+  int delay = case_delay;
+  if (!spec.uncertainty || !spec.uncertainty->is_object()) return delay;
+  const nlohmann::json& u = *spec.uncertainty;
+  if (!u.contains("parameters") || !u["parameters"].is_object() || !u["parameters"].contains("computation_delay"))
+    return delay;
+  const nlohmann::json& d = u["parameters"]["computation_delay"];
+  if (d.contains("values") && d["values"].is_array())
+    for (const auto& v : d["values"])
+      if (v.is_number()) delay = std::max(delay, static_cast<int>(v.get<double>()));
+  if (d.contains("max") && d["max"].is_number()) delay = std::max(delay, static_cast<int>(d["max"].get<double>()));
+  return delay;
+}
+
 }  // namespace
 
 ControllerRuntime::ControllerRuntime(const OpenRequest& r) {
@@ -94,9 +111,11 @@ ControllerRuntime::ControllerRuntime(const OpenRequest& r) {
     if (gains) {
       const GainsScenarioComparison cmp = compare_gains_to_scenario(*gains, spec);
       if (cmp.match == GainsScenarioMatch::other_platform)
-        throw OpenError(SPTUNE_ERROR_OTHER_PLATFORM, gains_mismatch_message(*gains, cmp, spec, scenario_source));
+        throw OpenError(SPTUNE_ERROR_OTHER_PLATFORM,
+                        gains_source + ": " + gains_mismatch_message(*gains, cmp, spec, scenario_source));
       if (cmp.match == GainsScenarioMatch::other_scenario && !r.allow_other_scenario)
-        throw OpenError(SPTUNE_ERROR_OTHER_SCENARIO, gains_mismatch_message(*gains, cmp, spec, scenario_source) +
+        throw OpenError(SPTUNE_ERROR_OTHER_SCENARIO, gains_source + ": " +
+                                                         gains_mismatch_message(*gains, cmp, spec, scenario_source) +
                                                          " (allow_other_scenario accepts it)");
     }
     PreparedScenario prepared = prepare_scenario(spec, scenario_source);
@@ -110,7 +129,7 @@ ControllerRuntime::ControllerRuntime(const OpenRequest& r) {
     type_ = controller.type;
     mode_ = std::string(enum_name(options.measurement.mode));
     sample_period_ = options.sample_period;
-    computation_delay_ = options.computation_delay;
+    computation_delay_ = covered_computation_delay(spec, options.computation_delay);
     kind_ = estimator_->ideal() ? SPTUNE_MEASURE_POSE : SPTUNE_MEASURE_LEGS;
     in_.ts = sample_period_;
     in_.seed = r.seed;

@@ -58,3 +58,7 @@ sptune_runtime_replay(static_library ${loaded} ${presets}/task_ismc.json HORIZON
 # The check can fail: the NFSMC's network weights from another seed give
 # other forces, and the replay must say so (exit 1).
 sptune_runtime_replay(catches_other_seed ${loaded} ${presets}/task_nfsmc.json HORIZON 0.05 SEED 12345)
+
+# The C ABI on bad input (through the shared library, as a program uses it).
+sptune_add_test(runtime_tests SOURCES runtime_errors_test.cpp LIBS sptune_runtime nlohmann_json::nlohmann_json)
+target_compile_definitions(runtime_tests PRIVATE SPTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

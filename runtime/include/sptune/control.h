@@ -138,7 +138,8 @@ SPTUNE_CONTROL_API const char* sptune_controller_last_error(const sptune_control
 SPTUNE_CONTROL_API void sptune_controller_close(sptune_controller* controller);
 
 /* What the loop must match: the controller type, the sample period it was
- * designed for (s), the computation delay the design assumed (samples), and
+ * designed for (s), the computation delay the design assumed (samples: the
+ * case's, or the largest the scenario's uncertainty draws), and
  * the measurement kind step() expects. */
 SPTUNE_CONTROL_API const char* sptune_controller_type(const sptune_controller* controller);
 SPTUNE_CONTROL_API double sptune_controller_sample_period(const sptune_controller* controller);
