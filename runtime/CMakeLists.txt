@@ -27,8 +27,14 @@ target_link_options(sptune_runtime PRIVATE
   -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/sptune_control.map -Wl,--no-undefined)
 set_target_properties(sptune_runtime_static PROPERTIES EXPORT_NAME runtime_static)
 
-install(TARGETS sptune_runtime sptune_runtime_static EXPORT sptuneTargets
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# The shared library in an export set of its own: a program that uses only
+# the runtime (find_package(sptune COMPONENTS runtime)) needs a C compiler and
+# nothing of the core's build dependencies. The static one needs the core.
+install(TARGETS sptune_runtime EXPORT sptuneRuntimeTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS sptune_runtime_static EXPORT sptuneTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(EXPORT sptuneRuntimeTargets NAMESPACE sptune:: FILE sptuneRuntimeTargets.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sptune)
 install(FILES include/sptune/control.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sptune)
 configure_file(sptune-control.pc.in ${CMAKE_CURRENT_BINARY_DIR}/sptune-control.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sptune-control.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -62,3 +62,15 @@ sptune_runtime_replay(catches_other_seed ${loaded} ${presets}/task_nfsmc.json HO
 # The C ABI on bad input (through the shared library, as a program uses it).
 sptune_add_test(runtime_tests SOURCES runtime_errors_test.cpp LIBS sptune_runtime nlohmann_json::nlohmann_json)
 target_compile_definitions(runtime_tests PRIVATE SPTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The installed tree serves an out-of-tree program (CMake package and
+# pkg-config). Not in the sanitizer trees: a program built outside them
+# cannot load a sanitized library (the sanitizer runtime must come first);
+# what it checks is the packaging, the same in every tree.
+if(NOT SPTUNE_SANITIZE AND NOT SPTUNE_SANITIZE_THREAD)
+  add_test(NAME runtime.installed_example
+           COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/installed-example -DCC=${CMAKE_C_COMPILER}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/installed_example.cmake)
+  set_tests_properties(runtime.installed_example PROPERTIES TIMEOUT 600 LABELS runtime)
+endif()

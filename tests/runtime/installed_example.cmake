@@ -1,0 +1,47 @@
+# The installed runtime serves a program built outside the tree: install the
+# build into a staging folder (DESTDIR), configure and build examples/runtime
+# against it with find_package(sptune COMPONENTS runtime), and build the same
+# program with pkg-config alone; both replay a control log of the installed
+# sptune bit for bit.
+#
+# cmake -DBUILD=<build dir> -DSOURCE=<source dir> -DOUT=<dir> -DCC=<c compiler> -P installed_example.cmake
+cmake_minimum_required(VERSION 3.25)
+file(REMOVE_RECURSE ${OUT})
+set(stage ${OUT}/stage)
+set(prefix ${stage}/usr/local)
+function(run what)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${what} failed (${rc}):\n${out}\n${err}")
+  endif()
+  set(last_output "${out}" PARENT_SCOPE)
+endfunction()
+run("install" ${CMAKE_COMMAND} -E env DESTDIR=${stage} ${CMAKE_COMMAND} --install ${BUILD} --prefix /usr/local)
+foreach(f include/sptune/control.h lib/libsptune_control.so.1 lib/libsptune_control.a
+          lib/cmake/sptune/sptuneConfig.cmake lib/cmake/sptune/sptuneRuntimeTargets.cmake
+          lib/pkgconfig/sptune-control.pc bin/sptune)
+  if(NOT EXISTS ${prefix}/${f})
+    message(FATAL_ERROR "not installed: ${f}")
+  endif()
+endforeach()
+run("configure the example" ${CMAKE_COMMAND} -S ${SOURCE}/examples/runtime -B ${OUT}/example -G Ninja
+    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_C_COMPILER=${CC} -DCMAKE_BUILD_TYPE=Release)
+run("build the example" ${CMAKE_COMMAND} --build ${OUT}/example)
+run("pkg-config" ${CMAKE_COMMAND} -E env PKG_CONFIG_PATH=${prefix}/lib/pkgconfig
+    pkg-config --define-prefix --cflags --libs sptune-control)
+string(STRIP "${last_output}" flags)
+separate_arguments(flags UNIX_COMMAND "${flags}")
+run("cc with pkg-config" ${CC} -std=c99 -O2 -o ${OUT}/replay_pkgconfig ${SOURCE}/examples/runtime/replay.c ${flags})
+
+set(gains ${SOURCE}/results/default-design/gains.json)
+set(scenario ${SOURCE}/scenarios/examples/sampled_task_ismc.json)
+run("installed sptune simulate --control-log" ${prefix}/bin/sptune -q simulate ${scenario} -c ${gains}
+    --control-log --out ${OUT}/run)
+foreach(program ${OUT}/example/sptune_replay ${OUT}/replay_pkgconfig)
+  run("${program}" ${CMAKE_COMMAND} -E env LD_LIBRARY_PATH=${prefix}/lib ${program} ${gains} ${OUT}/run/control.csv)
+  message("${program}: ${last_output}")
+  if(NOT last_output MATCHES "\n0 of ([0-9]+) samples with forces not bit-identical")
+    message(FATAL_ERROR "${program} did not reproduce the simulator's forces")
+  endif()
+endforeach()
+file(REMOVE_RECURSE ${OUT})
