@@ -68,3 +68,12 @@ sptune_add_bench(mpi_bench SOURCES mpi_bench.cpp LIBS sptune_ga_mpi sptune_optim
                  SMOKE_LAUNCHER ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 2)
 set_tests_properties(bench_smoke.mpi_bench PROPERTIES
                      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+# The controller runtime's step time (median, p99.9, worst of 10^6 steps) and
+# allocations per controller type (docs/deployment.md). Not a Google
+# Benchmark: percentiles over a fixed count of steps. Its smoke run (fewer
+# steps) fails when a step allocates.
+add_executable(runtime_step_bench runtime_step_bench.cpp counting_allocator.cpp)
+target_link_libraries(runtime_step_bench PRIVATE sptune_runtime sptune_core)
+target_compile_definitions(runtime_step_bench PRIVATE SPTUNE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+sptune_warnings(runtime_step_bench)
+sptune_bench_smoke(runtime_step_bench $<TARGET_FILE:runtime_step_bench> --steps 20000)
