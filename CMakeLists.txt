@@ -159,3 +159,24 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sptuneConfig.cmake
               cmake/FindSDPA.cmake cmake/FindSLICOT.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sptune)
 install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/sptune OPTIONAL)
+
+# --- Debian package (CPack): `cpack --config build/release/CPackConfig.cmake` --
+# sptune_<version>_<arch>.deb: the CLI, the controller runtime (header, shared
+# and static library, CMake package, pkg-config) and the core's headers and
+# libraries, under /usr. Its Depends come from the binaries (dpkg-shlibdeps).
+# The Python module is left out: Debian keeps modules under
+# /usr/lib/python3/dist-packages, which its install rule does not choose
+# (docs/deployment.md).
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME sptune)
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+set(CPACK_PACKAGE_CONTACT "sptune developers")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_INSTALL_CMAKE_PROJECTS "${CMAKE_CURRENT_BINARY_DIR};sptune;Unspecified;/")
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_LICENSE GPL-3.0-or-later)
+set(CPACK_RESOURCE_FILE_LICENSE ${CMAKE_CURRENT_SOURCE_DIR}/LICENSE)
+include(CPack)

@@ -39,5 +39,6 @@ print(next((d for d in site.getsitepackages() if d.startswith(p + '/')),
     OUTPUT_VARIABLE SPTUNE_PYTHON_SITE_DIR OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
 endif()
 message(STATUS "Python module sptune installs into ${SPTUNE_PYTHON_SITE_DIR}")
-install(TARGETS sptune_python LIBRARY DESTINATION ${SPTUNE_PYTHON_SITE_DIR}/sptune)
-install(FILES sptune/__init__.py sptune/__init__.pyi sptune/py.typed DESTINATION ${SPTUNE_PYTHON_SITE_DIR}/sptune)
+install(TARGETS sptune_python LIBRARY DESTINATION ${SPTUNE_PYTHON_SITE_DIR}/sptune COMPONENT python)
+install(FILES sptune/__init__.py sptune/__init__.pyi sptune/py.typed DESTINATION ${SPTUNE_PYTHON_SITE_DIR}/sptune
+        COMPONENT python)

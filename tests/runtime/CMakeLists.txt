@@ -67,10 +67,20 @@ target_compile_definitions(runtime_tests PRIVATE SPTUNE_SOURCE_DIR="${PROJECT_SO
 # pkg-config). Not in the sanitizer trees: a program built outside them
 # cannot load a sanitized library (the sanitizer runtime must come first);
 # what it checks is the packaging, the same in every tree.
+# The Debian package too (runtime.debian_package): CPack's .deb, its
+# dependencies resolved by apt (simulated: nothing is installed), unpacked,
+# and the example built and run against it.
 if(NOT SPTUNE_SANITIZE AND NOT SPTUNE_SANITIZE_THREAD)
-  add_test(NAME runtime.installed_example
-           COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
-                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/installed-example -DCC=${CMAKE_C_COMPILER}
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/installed_example.cmake)
-  set_tests_properties(runtime.installed_example PROPERTIES TIMEOUT 600 LABELS runtime)
+  foreach(from install package)
+    set(name installed_example)
+    if(from STREQUAL "package")
+      set(name debian_package)
+    endif()
+    add_test(NAME runtime.${name}
+             COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
+                     -DOUT=${CMAKE_CURRENT_BINARY_DIR}/${name} -DCC=${CMAKE_C_COMPILER} -DFROM=${from}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/installed_example.cmake)
+    # Both install the same build tree (its install manifest): one at a time.
+    set_tests_properties(runtime.${name} PROPERTIES TIMEOUT 600 LABELS runtime RESOURCE_LOCK sptune_install)
+  endforeach()
 endif()

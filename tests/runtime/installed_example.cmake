@@ -1,14 +1,16 @@
 # The installed runtime serves a program built outside the tree: install the
-# build into a staging folder (DESTDIR), configure and build examples/runtime
-# against it with find_package(sptune COMPONENTS runtime), and build the same
-# program with pkg-config alone; both replay a control log of the installed
-# sptune bit for bit.
+# build into a staging folder (FROM=install: cmake --install with DESTDIR;
+# FROM=package: the Debian package CPack builds, its dependencies resolved by
+# apt on this system and its files unpacked), configure and build
+# examples/runtime against it with find_package(sptune COMPONENTS runtime),
+# and build the same program with pkg-config alone; both replay a control log
+# of the installed sptune bit for bit.
 #
-# cmake -DBUILD=<build dir> -DSOURCE=<source dir> -DOUT=<dir> -DCC=<c compiler> -P installed_example.cmake
+# cmake -DBUILD=<build dir> -DSOURCE=<source dir> -DOUT=<dir> -DCC=<c compiler> -DFROM=install|package
+#       -P installed_example.cmake
 cmake_minimum_required(VERSION 3.25)
 file(REMOVE_RECURSE ${OUT})
 set(stage ${OUT}/stage)
-set(prefix ${stage}/usr/local)
 function(run what)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
@@ -16,7 +18,31 @@ function(run what)
   endif()
   set(last_output "${out}" PARENT_SCOPE)
 endfunction()
-run("install" ${CMAKE_COMMAND} -E env DESTDIR=${stage} ${CMAKE_COMMAND} --install ${BUILD} --prefix /usr/local)
+if(FROM STREQUAL "package")
+  set(prefix ${stage}/usr)
+  run("cpack" cpack --config ${BUILD}/CPackConfig.cmake -B ${OUT}/package)
+  file(GLOB deb ${OUT}/package/sptune_*.deb)
+  if(NOT deb)
+    message(FATAL_ERROR "cpack made no .deb")
+  endif()
+  run("dpkg-deb --field" dpkg-deb --field ${deb} Depends)
+  message("Depends: ${last_output}")
+  foreach(dependency libfuzzylite libsundials-cvode libnlopt libstdc)
+    if(NOT last_output MATCHES "${dependency}")
+      message(FATAL_ERROR "the package does not depend on ${dependency}")
+    endif()
+  endforeach()
+  run("dpkg-deb --contents" dpkg-deb --contents ${deb})
+  if(last_output MATCHES "python|/usr/local")
+    message(FATAL_ERROR "the package holds files outside /usr or the Python module")
+  endif()
+  # Every dependency can be installed from this system's apt sources.
+  run("apt-get install --simulate" apt-get install --simulate ${deb})
+  run("dpkg-deb -x" dpkg-deb -x ${deb} ${stage})
+else()
+  set(prefix ${stage}/usr/local)
+  run("install" ${CMAKE_COMMAND} -E env DESTDIR=${stage} ${CMAKE_COMMAND} --install ${BUILD} --prefix /usr/local)
+endif()
 foreach(f include/sptune/control.h lib/libsptune_control.so.1 lib/libsptune_control.a
           lib/cmake/sptune/sptuneConfig.cmake lib/cmake/sptune/sptuneRuntimeTargets.cmake
           lib/pkgconfig/sptune-control.pc bin/sptune)
