@@ -49,6 +49,7 @@ sptune_fuzzer(model_request JSON LIBS sptune_cli_input sptune_core)
 sptune_fuzzer(fk_request JSON LIBS sptune_cli_input sptune_core)
 sptune_fuzzer(fk_network JSON LIBS sptune_core)
 sptune_fuzzer(fuzzy_system LIBS sptune_core)
+sptune_fuzzer(runtime_open JSON LIBS sptune_runtime_static sptune_core)
 
 # The leak suppression is narrow: fuzzylite's leaks on the regression inputs
 # (given to it directly) are suppressed, a forgotten engine is reported.

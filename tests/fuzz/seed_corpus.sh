@@ -18,7 +18,7 @@ seed() { # harness file [prefix-byte]
     cp "$2" "$dir/$name"
   fi
 }
-for h in scenario controller uncertainty checkpoint model_request fk_request fk_network fuzzy_system; do
+for h in scenario controller uncertainty checkpoint model_request fk_request fk_network fuzzy_system runtime_open; do
   mkdir -p "$corpus/$h"
   find "$corpus/$h" -name 'seed-*' -delete
 done
@@ -33,3 +33,8 @@ done
 for f in scenarios/thesis/fk/fk_network_25_35.json tests/fuzz/seeds/*network*.json; do seed fk_network "$f"; done
 for f in scenarios/thesis/controllers/*.fll; do seed fuzzy_system "$f" 0; done
 for f in scenarios/thesis/controllers/*.fis; do seed fuzzy_system "$f" 1; done
+for f in results/*/gains.json; do
+  for m in 0 1; do seed runtime_open "$f" "$m"; done
+done
+for f in scenarios/thesis/controllers/*.json; do seed runtime_open "$f" 1; done
+seed runtime_open tests/runtime/computed_torque_pd.json 2
