@@ -119,8 +119,14 @@ ControllerRuntime::ControllerRuntime(const OpenRequest& r) {
                                                          " (allow_other_scenario accepts it)");
     }
     PreparedScenario prepared = prepare_scenario(spec, scenario_source);
-    const PreparedCase& c = r.case_name ? prepared.at(*r.case_name, scenario_source + ": case_name")
-                                        : prepared.cases.front();
+    if (r.case_name && !prepared.find(*r.case_name)) {
+      try {
+        (void)prepared.at(*r.case_name, "case_name");  // the message, with a suggestion
+      } catch (const InputError& e) {
+        throw OpenError(SPTUNE_ERROR_ARGUMENT, e.what());
+      }
+    }
+    const PreparedCase& c = r.case_name ? *prepared.find(*r.case_name) : prepared.cases.front();
     const SimOptions& options = c.options;
     nominal_ = std::make_unique<const Platform>(prepared.nominal);
     law_ = make_controller(controller, *nominal_, at);

@@ -163,6 +163,18 @@ TEST(RuntimeOpen, WrongDocumentsAndMissingInputsAreRefused) {
     EXPECT_EQ(o.status, c.status) << c.what << ": " << o.error();
     EXPECT_NE(o.error().find(c.message), std::string::npos) << c.what << ": " << o.error();
   }
+  {  // a case the scenario does not have
+    const Request d = default_design();
+    sptune_open_options options;
+    sptune_open_options_init(&options);
+    options.gains_json = d.gains.c_str();
+    options.case_name = "uncertian";
+    Opened o;
+    o.status = sptune_controller_open(&options, &o.c);
+    EXPECT_EQ(o.status, SPTUNE_ERROR_ARGUMENT) << o.error();
+    EXPECT_NE(o.error().find("case_name"), std::string::npos) << o.error();
+    EXPECT_NE(o.error().find("uncertain"), std::string::npos) << o.error();  // the suggestion
+  }
   sptune_controller* c = nullptr;
   EXPECT_EQ(sptune_controller_open(nullptr, &c), SPTUNE_ERROR_ARGUMENT);
   EXPECT_NE(c, nullptr);
