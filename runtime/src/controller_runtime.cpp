@@ -41,11 +41,11 @@ void check_controller_type(const nlohmann::json& spec, const JsonPath& at) {
 ScenarioSpec embedded_scenario_named(const std::string& name, std::string& source) {
   for (const std::string& key : embedded_scenario_names()) {
     if (key.ends_with(".fis") || key.ends_with(".fll")) continue;  // fuzzy systems, not scenarios
-    ScenarioSpec spec = embedded_scenario(key);
-    if (spec.name == name) {
-      source = embedded_scenario_source(key);
-      return spec;
-    }
+    const nlohmann::json doc = nlohmann::json::parse(embedded_scenario_text(key), nullptr, false);
+    // Controller presets and networks are built in too: only scenarios have cases.
+    if (!doc.is_object() || !doc.contains("cases") || doc.value("name", "") != name) continue;
+    source = embedded_scenario_source(key);
+    return load_scenario(doc, source);
   }
   throw OpenError(SPTUNE_ERROR_ARGUMENT, "the gains were designed on scenario \"" + name +
                                               "\", which is not one of the scenarios built into sptune: pass "

@@ -154,7 +154,10 @@ TEST(RuntimeOpen, WrongDocumentsAndMissingInputsAreRefused) {
   g.erase("scenario");
   unnamed.gains = g.dump();
   unnamed.has_scenario = false;
-  for (const Case& c : {Case{"schema_version 99", version, SPTUNE_ERROR_FORMAT, "/schema_version"},
+  Request not_built_in{read("results/nfsmc-design/gains.json"), "", "gains.json", "", true, false};
+  for (const Case& c : {Case{"a scenario not built in", not_built_in, SPTUNE_ERROR_ARGUMENT,
+                             "\"robust-nfsmc\", which is not one of the scenarios built into sptune"},
+                        Case{"schema_version 99", version, SPTUNE_ERROR_FORMAT, "/schema_version"},
                         Case{"a negative phi", params, SPTUNE_ERROR_FORMAT, "/controller/params/phi"},
                         Case{"no gains, no scenario", neither, SPTUNE_ERROR_ARGUMENT, "nothing names a controller"},
                         Case{"a gains file naming no scenario", unnamed, SPTUNE_ERROR_ARGUMENT, "names no scenario"}}) {
