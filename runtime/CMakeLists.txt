@@ -23,8 +23,13 @@ set_target_properties(sptune_runtime PROPERTIES
   EXPORT_NAME runtime VERSION ${SPTUNE_CONTROL_ABI}.0.0 SOVERSION ${SPTUNE_CONTROL_ABI}
   C_VISIBILITY_PRESET hidden CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
   LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sptune_control.map)
-target_link_options(sptune_runtime PRIVATE
-  -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/sptune_control.map -Wl,--no-undefined)
+target_link_options(sptune_runtime PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/sptune_control.map)
+# Every symbol resolved at link time, so a missing library fails the build,
+# not a machine's loop at load time. Not in the sanitizer trees: there the
+# sanitizer runtime comes with the executable that loads the library.
+if(NOT SPTUNE_SANITIZE AND NOT SPTUNE_SANITIZE_THREAD AND NOT SPTUNE_FUZZ)
+  target_link_options(sptune_runtime PRIVATE -Wl,--no-undefined)
+endif()
 set_target_properties(sptune_runtime_static PROPERTIES EXPORT_NAME runtime_static)
 
 # The shared library in an export set of its own: a program that uses only

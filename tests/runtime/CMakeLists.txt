@@ -6,6 +6,11 @@ add_executable(sptune_replay ${PROJECT_SOURCE_DIR}/examples/runtime/replay.c)
 target_link_libraries(sptune_replay PRIVATE sptune_runtime)
 add_executable(sptune_replay_static ${PROJECT_SOURCE_DIR}/examples/runtime/replay.c)
 target_link_libraries(sptune_replay_static PRIVATE sptune_runtime_static)
+if(SPTUNE_SANITIZE OR SPTUNE_SANITIZE_THREAD)
+  # The sanitizers' C++ runtime (UBSan's vptr checks in the library's C++)
+  # comes only with a C++ link; a C program links as C everywhere else.
+  set_target_properties(sptune_replay sptune_replay_static PROPERTIES LINKER_LANGUAGE CXX)
+endif()
 
 # Absolute paths, where the committed designs were run by relative ones: the
 # scenario a gains file names is the same by any path (docs/reliability.md).
