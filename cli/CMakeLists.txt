@@ -23,11 +23,13 @@ add_executable(sptune
   compare_lmi_command.cpp
   reproduce_command.cpp
   verify_command.cpp
+  report_command.cpp
+  progress_line.cpp
   mpi_run.cpp
   thread_environment.cpp
 )
 # MPI first: sequential MUMPS (through SDPA) exports MPI_ stubs (ga/mpi_evaluator.hpp).
-target_link_libraries(sptune PRIVATE sptune_ga_mpi sptune_cli_input sptune_studies sptune_optim sptune_core sptune_ga_openmp CLI11::CLI11
+target_link_libraries(sptune PRIVATE sptune_ga_mpi sptune_cli_input sptune_report sptune_studies sptune_optim sptune_core sptune_ga_openmp CLI11::CLI11
                       ${CMAKE_DL_LIBS})
 sptune_warnings(sptune)
 if(SPTUNE_PCH)

@@ -26,6 +26,7 @@ void add_ga_bench_command(CLI::App& app, GlobalOptions& global);
 void add_compare_lmi_command(CLI::App& app, GlobalOptions& global);
 void add_reproduce_command(CLI::App& app, GlobalOptions& global);
 void add_verify_command(CLI::App& app, GlobalOptions& global);
+void add_report_command(CLI::App& app, GlobalOptions& global);
 
 // The default action when no subcommand is given.
 void run_default(GlobalOptions& global);

@@ -11,6 +11,7 @@
 #include "cli/cli_input.hpp"
 #include "cli/commands.hpp"
 #include "cli/gnuplot_svg.hpp"
+#include "cli/progress_line.hpp"
 #include "cli/mpi_run.hpp"
 #include "ga/mpi_evaluator.hpp"
 #include "cli/run_folder.hpp"
@@ -171,9 +172,9 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
   const auto dir = prepare_run_folder(a.out, "design", spec.name);
   if (auto_choice) std::cout << integrator_choice_summary(*auto_choice) << "\n";
 
-  const bool show = !global.quiet && (a.progress || ::isatty(2));
+  // --progress is kept for scripts that pass it: progress shows unless -q.
+  ProgressLine progress(!global.quiet);
   const auto labels = problem.objective_labels();
-  const auto t0 = std::chrono::steady_clock::now();
   DesignRunOptions opt;
   opt.seed = a.seed;
   opt.threads = a.threads;
@@ -184,12 +185,13 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
   ga::SigintStop sigint(stop);
   opt.stop_flag = &stop;
   opt.on_generation = [&](const ga::GenerationRecord& g) {
-    if (!show) return;
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double eta = g.generation ? elapsed / g.generation * (design.ga.generations - g.generation) : 0.0;
-    std::fprintf(stderr, "\rgeneration %zu/%d  evaluations %zu  front %zu  HV %.4g  ETA %.0f s   ", g.generation,
-                 design.ga.generations, g.evaluations, g.front_size, g.hypervolume, eta);
-    std::fflush(stderr);
+    std::string best;
+    for (std::size_t k = 0; k < g.best_objectives.size() && k < labels.size(); ++k)
+      best += "  " + labels[k] + " " + sig(g.best_objectives[k], 4);
+    progress.update(static_cast<long>(g.generation), design.ga.generations,
+                    "generation " + std::to_string(g.generation) + "/" + std::to_string(design.ga.generations) +
+                        "  evaluations " + std::to_string(g.evaluations) + "  front " + std::to_string(g.front_size) +
+                        "  HV " + sig(g.hypervolume, 4) + (best.empty() ? "" : "  best:" + best));
   };
   DesignResult r;
   try {
@@ -200,14 +202,14 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
     if (!folder_existed && std::filesystem::is_empty(dir, ec)) std::filesystem::remove(dir, ec);
     throw;
   } catch (const ga::MpiTaskError& e) {
-    if (show) std::fprintf(stderr, "\n");
+    progress.finish();
     std::cerr << "sptune: error: the evaluation failed on " << e.what() << "\n"
               << "sptune: the last complete generation is in " << opt.checkpoint_path
               << "; resume with --resume (on any number of ranks)\n";
     global.exit_status = 1;
     return;
   }
-  if (show) std::fprintf(stderr, "\n");
+  progress.finish();
   if (r.reference_point.empty() && !global.quiet) std::cerr << "sptune: note: hypervolume: " << r.reference_source << "\n";
   // A resume runs on to this design's generation count; a checkpoint already past it runs nothing.
   if (!a.resume.empty() && !global.quiet) {
@@ -255,6 +257,7 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
     run["integrator_choice"] = integrator_choice_json(*auto_choice);
   if (r.front.empty()) {
     write_file_atomically(dir / "run.json", run.dump(2) + "\n");
+    write_run_report(dir, global.quiet);
     std::cout << "no feasible design found; see " << (dir / "pareto.json").string() << "\n";
     global.exit_status = 1;
     return;
@@ -299,11 +302,11 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
   }
   // Genes against a search bound: the optimum may lie outside the range.
   nlohmann::json contacts = nlohmann::json::array();
-  for (const BoundContact& b : bound_contacts(problem.layout(), r.final_x)) {
-    contacts.push_back({{"gene", b.gene}, {"bound", b.bound}, {"value", b.value}, {"limit", b.limit}});
+  for (const BoundContact& c : bound_contacts(problem.layout(), r.final_x)) {
+    contacts.push_back({{"gene", c.gene}, {"bound", c.bound}, {"value", c.value}, {"limit", c.limit}});
     if (!global.quiet)
-      std::cerr << "sptune: note: gene " << b.gene << " = " << sig(b.value, 6) << " lies at its " << b.bound
-                << " search bound " << sig(b.limit, 6) << ": the optimum may lie outside the range\n";
+      std::cerr << "sptune: note: gene " << c.gene << " = " << sig(c.value, 6) << " lies at its " << c.bound
+                << " search bound " << sig(c.limit, 6) << ": the optimum may lie outside the range\n";
   }
   run["bound_contacts"] = contacts;
   // The proof on samples the design never saw.
@@ -321,6 +324,7 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
   }
   write_file_atomically(dir / "run.json", run.dump(2) + "\n");
   plot_design(dir, problem, r.refinement_kept(), !r.reference_point.empty(), global.quiet);
+  write_run_report(dir, global.quiet);
   std::cout << "chosen design (" << choice_text(problem, r) << "): " << objectives_text(problem, r.chosen_result.objectives) << "\n";
   if (r.refined)
     std::cout << "after " << design.refine.algorithm << " refinement (" << r.refined->evaluations
@@ -338,7 +342,7 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
     print_warnings(p.warnings, global.quiet);
   }
   if (!global.quiet)
-    std::cerr << "sptune: wrote " << dir.string() << " (gains.json, pareto.csv, history.csv, run.json)\n";
+    std::cerr << "sptune: wrote " << dir.string() << " (gains.json, pareto.csv, history.csv, run.json, report.html)\n";
   if (interrupted) {
     std::cerr << "sptune: stopped by the user: these outputs are of generation " << r.ga.summary.generations
               << ", not refined, certified or proved; resume with --resume " << opt.checkpoint_path << "\n";
@@ -361,7 +365,8 @@ void add_design_command(CLI::App& app, GlobalOptions& global) {
                 "skip re-simulating the chosen, knee and extreme designs with tight CVODE (docs/simulation.md)");
   cmd->add_option("--prefer", a->prefer, "objective weights for the chosen point, e.g. 1,0.2 (default: the knee)")
       ->delimiter(',');
-  cmd->add_flag("--progress", a->progress, "show the progress line even when stderr is not a terminal");
+  cmd->add_flag("--progress", a->progress, "accepted for older scripts: progress shows unless -q (plain lines when "
+                                          "stderr is not a terminal)");
   cmd->add_flag("--mpi", a->mpi,
                 "under mpirun: rank 0 runs the design, the other ranks evaluate (--threads each); docs/cluster.md");
   cmd->callback([a, &global] { run_design_command(*a, global); });

@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
   sptune::cli::add_compare_lmi_command(app, global);
   sptune::cli::add_reproduce_command(app, global);
   sptune::cli::add_verify_command(app, global);
+  sptune::cli::add_report_command(app, global);
 
   try {
     app.parse(argc, argv);

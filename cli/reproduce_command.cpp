@@ -7,6 +7,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/gnuplot_svg.hpp"
+#include "cli/progress_line.hpp"
 #include "cli/run_folder.hpp"
 #include "lib/config/atomic_file.hpp"
 #include "lib/config/input_error.hpp"
@@ -73,7 +74,29 @@ void write_report(const std::filesystem::path& out, bool quiet) {
   write_file_atomically(out / "REPRODUCTION.md", reproduction_report(thesis_studies(), out));
   for (const auto& problem : unexplained_differences(thesis_studies(), out))
     std::cerr << "sptune: warning: " << problem << "\n";
-  if (!quiet) std::cerr << "sptune: wrote " << (out / "REPRODUCTION.md").string() << "\n";
+  write_run_report(out, quiet);
+  if (!quiet) std::cerr << "sptune: wrote " << (out / "REPRODUCTION.md").string() << " and report.html\n";
+}
+
+// Each study's expected share of the run: its wall time in the output root's
+// last run (timing.json), else the mean of those known; the time left weighs
+// the studies still to run by it.
+std::vector<double> expected_seconds(const std::vector<const StudyDefinition*>& chosen, const std::filesystem::path& root) {
+  std::vector<double> w(chosen.size(), 0.0);
+  double known = 0.0;
+  int n = 0;
+  for (std::size_t i = 0; i < chosen.size(); ++i) {
+    try {
+      const auto t = read_json_file(root / chosen[i]->name / "timing.json");
+      w[i] = t.at("wall_seconds").get<double>();
+      if (w[i] > 0) known += w[i], ++n;
+    } catch (const std::exception&) {
+      w[i] = 0.0;  // no earlier run: weighed by the mean below
+    }
+  }
+  for (double& x : w)
+    if (!(x > 0)) x = n ? known / n : 1.0;
+  return w;
 }
 
 void run_reproduce(const ReproduceArgs& a, GlobalOptions& global) {
@@ -104,6 +127,11 @@ void run_reproduce(const ReproduceArgs& a, GlobalOptions& global) {
   if (!a.no_plots && !plots && !global.quiet)
     std::cerr << "sptune: note: gnuplot not found, no SVG plots (apt-get install gnuplot-nox)\n";
   const auto t_all = std::chrono::steady_clock::now();
+  const std::vector<double> weight = expected_seconds(chosen, root);
+  double weight_total = 0.0, weight_done = 0.0;
+  for (double w : weight) weight_total += w;
+  ProgressLine progress(!global.quiet, 0.0);
+  std::size_t done = 0;
   for (const StudyDefinition* s : chosen) {
     const std::filesystem::path dir = prepare_run_folder((root / s->name).string(), "reproduce", s->name);
     const std::filesystem::path staging = staging_folder(dir);
@@ -132,7 +160,12 @@ void run_reproduce(const ReproduceArgs& a, GlobalOptions& global) {
                           nlohmann::json{{"wall_seconds", seconds}, {"threads", a.threads}, {"quick", a.quick}}.dump(2) +
                               "\n");
     move_staged_outputs(staging, dir);
-    if (!global.quiet) std::cerr << "sptune: " << name << ": done in " << std::lround(seconds * 10) / 10.0 << " s\n";
+    weight_done += weight[done++];
+    // Milliseconds of expected time as the steps, so the time left weighs the studies to come.
+    progress.update(std::lround(weight_done * 1e3), std::lround(weight_total * 1e3),
+                    "study " + std::to_string(done) + "/" + std::to_string(chosen.size()) + " done: " + name + " in " +
+                        duration_text(seconds));
+    progress.finish();
   }
   write_report(root, global.quiet);
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_all).count();

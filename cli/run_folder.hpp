@@ -10,4 +10,9 @@ namespace sptune::cli {
 // cannot be created or written.
 std::filesystem::path prepare_run_folder(const std::string& out, const std::string& command, const std::string& name);
 
+// report.html into a finished output folder (docs/report.md). A page that
+// cannot be built is a warning (the run's own files are written by then); a
+// page that cannot be written fails like any other output.
+void write_run_report(const std::filesystem::path& dir, bool quiet);
+
 }  // namespace sptune::cli

@@ -12,6 +12,7 @@
 #include "cli/cli_input.hpp"
 #include "cli/commands.hpp"
 #include "cli/gnuplot_svg.hpp"
+#include "cli/progress_line.hpp"
 #include "cli/mpi_run.hpp"
 #include "cli/run_folder.hpp"
 #include "cli/simulation_runner.hpp"
@@ -205,8 +206,7 @@ void run_verify(const VerifyArgs& a, GlobalOptions& global) {
   mpi.describe(std::min<std::size_t>(batch, static_cast<std::size_t>(u.samples)));
   const auto dir = prepare_run_folder(a.out, "verify", in.spec.name);
 
-  const bool show = !global.quiet && (a.progress || ::isatty(2));
-  const auto t0 = std::chrono::steady_clock::now();
+  ProgressLine progress(!global.quiet);  // --progress is kept for older scripts
   VerifyOptions opt;
   opt.samples = u.samples;
   opt.seed = a.seed;
@@ -215,14 +215,10 @@ void run_verify(const VerifyArgs& a, GlobalOptions& global) {
   opt.batch = batch;
   opt.sensitivity = !a.no_sensitivity;
   opt.on_progress = [&](long done, long total) {
-    if (!show) return;
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::fprintf(stderr, "\rsample %ld/%ld  %.0f s  ETA %.0f s   ", done, total, elapsed,
-                 elapsed / static_cast<double>(done) * static_cast<double>(total - done));
-    std::fflush(stderr);
+    progress.update(done, total, "sample " + std::to_string(done) + "/" + std::to_string(total));
   };
   const VerificationResult r = run_verification(problem, opt);
-  if (show) std::fprintf(stderr, "\n");
+  progress.finish();
 
   // The worst sample as a scenario, rerun here for its traces (and to check it reruns).
   const SampleRecord& worst = r.samples[r.worst];
@@ -274,6 +270,7 @@ void run_verify(const VerifyArgs& a, GlobalOptions& global) {
   }
   write_file_atomically(dir / "run.json", run.dump(2) + "\n");
   plot_verification(dir, problem, r, global.quiet);
+  write_run_report(dir, global.quiet);
 
   const auto labels = problem.metric_labels();
   // A percentile needs enough finished samples to lie between two of them:
@@ -306,7 +303,7 @@ void run_verify(const VerifyArgs& a, GlobalOptions& global) {
   if (u.target_failure_probability && r.failure_interval[1] > *u.target_failure_probability && !global.quiet)
     std::cerr << "sptune: warning: the failure probability's 95 % upper bound, " << r.failure_interval[1]
               << ", exceeds the scenario's target_failure_probability " << *u.target_failure_probability << "\n";
-  if (!global.quiet) std::cerr << "sptune: wrote " << dir.string() << " (verify.json, samples.csv, worst-sample.json)\n";
+  if (!global.quiet) std::cerr << "sptune: wrote " << dir.string() << " (verify.json, samples.csv, worst-sample.json, report.html)\n";
 }
 
 }  // namespace
@@ -330,7 +327,8 @@ void add_verify_command(CLI::App& app, GlobalOptions& global) {
                 "no warning when a gains file was designed on another scenario (another platform is still refused)");
   cmd->add_flag("--certify", a->certify,
                 "also re-simulate the nominal cases with tight CVODE and report the RK4 deviation in run.json");
-  cmd->add_flag("--progress", a->progress, "progress line even when stderr is not a terminal");
+  cmd->add_flag("--progress", a->progress, "accepted for older scripts: progress shows unless -q (plain lines when "
+                                          "stderr is not a terminal)");
   cmd->add_flag("--mpi", a->mpi, "under mpirun: rank 0 runs the verification, the other ranks evaluate samples");
   cmd->callback([a, &global] { run_verify(*a, global); });
 }

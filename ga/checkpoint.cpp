@@ -104,10 +104,14 @@ void save_checkpoint(const std::string& path, const Checkpoint& c) {
   json reference = json::array();
   for (double r : c.reference_point) reference.push_back(number(r));
   json history = json::array();
-  for (const GenerationRecord& r : c.history)
+  for (const GenerationRecord& r : c.history) {
+    json best = json::array();
+    for (double f : r.best_objectives) best.push_back(number(f));
     history.push_back({{"generation", r.generation}, {"evaluations", r.evaluations},
                        {"hypervolume", number(r.hypervolume)}, {"front_size", r.front_size},
-                       {"wall_seconds", number(r.wall_seconds)}, {"engine_seconds", number(r.engine_seconds)}});
+                       {"wall_seconds", number(r.wall_seconds)}, {"engine_seconds", number(r.engine_seconds)},
+                       {"best_objectives", best}});
+  }
   const Population& p = c.population;
   const json doc = {
       {"format", kFormat},
@@ -268,6 +272,13 @@ Checkpoint parse_checkpoint(std::string_view text, const std::string& path) {
     g.front_size = r.count(r.at(hist[i], "front_size", w), w + "/front_size");
     g.wall_seconds = r.real(r.at(hist[i], "wall_seconds", w), w + "/wall_seconds");
     g.engine_seconds = r.real(r.at(hist[i], "engine_seconds", w), w + "/engine_seconds");
+    // Optional: checkpoints written before it was recorded have none.
+    if (hist[i].is_object() && hist[i].contains("best_objectives")) {
+      const json& best = hist[i].at("best_objectives");
+      if (!best.is_array()) r.fail(w + "/best_objectives", "expected an array of numbers");
+      for (std::size_t k = 0; k < best.size(); ++k)
+        g.best_objectives.push_back(r.real(best[k], w + "/best_objectives/" + std::to_string(k)));
+    }
     c.history.push_back(g);
   }
   return c;

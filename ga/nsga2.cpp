@@ -122,6 +122,11 @@ class Run {
     r.hypervolume = options_.reference_point.empty()
                         ? std::numeric_limits<double>::quiet_NaN()
                         : hypervolume(parents_.front_objectives(), options_.reference_point);
+    for (std::size_t i : parents_.front()) {
+      const auto f = parents_.f(i);
+      if (r.best_objectives.empty()) r.best_objectives.assign(f.begin(), f.end());
+      for (std::size_t k = 0; k < f.size(); ++k) r.best_objectives[k] = std::min(r.best_objectives[k], f[k]);
+    }
     r.wall_seconds = wall_seconds();
     r.engine_seconds = r.wall_seconds - evaluation_seconds_;
     summary_.history.push_back(r);

@@ -19,6 +19,9 @@ struct GenerationRecord {
   std::size_t front_size = 0;   // feasible first-front individuals
   double wall_seconds = 0.0;    // cumulative, including evaluation
   double engine_seconds = 0.0;  // cumulative, wall minus evaluation
+  // Per objective, the least over the feasible first front (empty without one):
+  // what a progress line shows.
+  std::vector<double> best_objectives;
 
   bool operator==(const GenerationRecord&) const = default;
 };

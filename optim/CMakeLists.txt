@@ -89,3 +89,24 @@ if(SPTUNE_PCH)
 endif()
 install(TARGETS sptune_studies EXPORT sptuneTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+
+# sptune_report: report.html from the output folders of design, verify and
+# reproduce (optim/report/); it reads their files, not the problems.
+find_package(md4c REQUIRED CONFIG)  # Debian libmd4c-html0-dev: REPRODUCTION.md to HTML
+add_library(sptune_report
+  report/html_text.cpp
+  report/svg_chart.cpp
+  report/output_files.cpp
+  report/report_page.cpp
+  report/trace_charts.cpp
+  report/design_page.cpp
+  report/verify_page.cpp
+  report/reproduction_page.cpp
+  report/run_report.cpp
+)
+add_library(sptune::report ALIAS sptune_report)
+set_target_properties(sptune_report PROPERTIES EXPORT_NAME report)
+target_link_libraries(sptune_report PUBLIC sptune_optim PRIVATE md4c::md4c-html)
+sptune_warnings(sptune_report)
+install(TARGETS sptune_report EXPORT sptuneTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -1,4 +1,4 @@
-sptune_add_test(cli_tests SOURCES cli_test.cpp design_cli_test.cpp crash_safety_test.cpp bad_input_matrix_test.cpp compare_lmi_cli_test.cpp reproduce_cli_test.cpp fuzzy_cli_test.cpp nfsmc_cli_test.cpp fk_cli_test.cpp verify_cli_test.cpp mpi_cli_test.cpp sampled_design_cli_test.cpp validate_agreement_test.cpp gains_scenario_cli_test.cpp reproduce_interrupted_test.cpp export_readback_test.cpp committed_designs_test.cpp every_controller_design_test.cpp full_disk_test.cpp
+sptune_add_test(cli_tests SOURCES cli_test.cpp design_cli_test.cpp crash_safety_test.cpp bad_input_matrix_test.cpp compare_lmi_cli_test.cpp reproduce_cli_test.cpp fuzzy_cli_test.cpp nfsmc_cli_test.cpp fk_cli_test.cpp verify_cli_test.cpp mpi_cli_test.cpp sampled_design_cli_test.cpp validate_agreement_test.cpp gains_scenario_cli_test.cpp reproduce_interrupted_test.cpp export_readback_test.cpp committed_designs_test.cpp every_controller_design_test.cpp full_disk_test.cpp report_cli_test.cpp
                         run_command.cpp LIBS sptune_optim sptune_core
                 # whole-program runs (the quick studies) take minutes under AddressSanitizer
                 TIMEOUT 600)
