@@ -104,6 +104,13 @@ class DesignPage {
     if (std::filesystem::exists(dir_ / "gains.json")) {
       file_ = dir_ / "gains.json";
       gains_ = read_output_json(file_);
+      // What the page reads of it, checked here so that an error names this file.
+      for (const char* key : {"cases", "parameters", "objectives_per_case"})
+        if (!gains_.is_object() || !gains_.contains(key))
+          throw InputError(file_.string(), std::string("not as sptune design writes it: no \"") + key + "\"");
+      for (const json& p : gains_.at("parameters"))
+        if (!p.is_object() || !p.contains("name") || !p.contains("value"))
+          throw InputError(file_.string(), "not as sptune design writes it: a parameter without name or value");
     }
     try {
       file_ = dir_ / "run.json";

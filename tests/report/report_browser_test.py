@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""report.html in a real browser: the committed results/default-design, each
-results/verify-task-ismc/* folder and the reproduction report are rebuilt by
+"""report.html in a real browser: the committed results/default-design (and
+the other committed designs), each results/verify-task-ismc/* folder and the
+reproduction report are rebuilt by
 `sptune report`, loaded in headless Chromium with and without script, and
 checked: the figures and tables the files call for are in the DOM (their
 counts taken from the files, not from the page), no script error, no request
@@ -49,6 +50,7 @@ def design_expectations(folder):
     run = load(os.path.join(folder, "run.json"))
     cert = run["fixed_step_certificate"]
     oos = run.get("out_of_sample", [])
+    oos = [] if isinstance(oos, dict) else oos  # {"skipped": why}
     return {
         "#r0-front-0-1 circle.pop": len(pareto["population"]),
         "#r0-front-0-1 circle.point.knee": 1,
@@ -56,7 +58,7 @@ def design_expectations(folder):
         "#r0-front-0-1 circle.point.base": 1,
         "#r0-gains tbody tr": len(gains["parameters"]),
         "#r0-genes tbody tr": len(pareto["gene_names"]),
-        "#r0-certificate tbody tr": len(cert["candidates"]) * len(cert["quantities"]),
+        "#r0-certificate tbody tr": 0 if "skipped" in cert else len(cert["candidates"]) * len(cert["quantities"]),
         "#r0-cases tbody tr": len(gains["objectives_per_case"]) + 1,
         "#r0-hypervolume path.series": 1,
         'svg[id^="r0-trace-"]': 3 * len(gains["cases"]),
@@ -164,6 +166,13 @@ def main():
         check_page(browser, report([design_dir], os.path.join(a.out, "design.html")), "design",
                    design_expectations(design_dir), DESIGN_VERIFY_LIMIT, os.path.join(a.out, "report-design.png"),
                    click_pins_details)
+        # The other committed designs: every controller family's gains, fuzzy systems among them.
+        others = sorted(d for d in os.listdir(results) if d.endswith("-design") and d != "default-design")
+        check(len(others) >= 5, f"{len(others)} other committed designs in {results}")
+        for d in others:
+            folder = os.path.join(results, d)
+            check_page(browser, report([folder], os.path.join(a.out, d + ".html")), "design",
+                       design_expectations(folder), DESIGN_VERIFY_LIMIT, None, click_pins_details)
         for i, d in enumerate(verify_dirs):
             expected, v = verify_expectations(d)
             rerun = v["worst_sample"]["rerun"]
