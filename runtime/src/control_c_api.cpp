@@ -1,5 +1,6 @@
 // The C ABI of libsptune_control (runtime/include/sptune/control.h) over
 // ControllerRuntime: no C++ exception crosses it.
+#include <cstring>
 #include <new>
 #include <string>
 
@@ -102,7 +103,12 @@ sptune_measurement_kind sptune_controller_measurement_kind(const sptune_controll
 }
 
 const char* sptune_status_name(sptune_status status) {
-  switch (status) {
+  // A C caller may pass any int; in C++ a value outside the enumeration's
+  // range may not even be read as the enum, so the bytes are read as an int.
+  int value = 0;
+  static_assert(sizeof value == sizeof status);
+  std::memcpy(&value, &status, sizeof value);
+  switch (value) {
     case SPTUNE_OK: return "ok";
     case SPTUNE_ERROR_ARGUMENT: return "argument";
     case SPTUNE_ERROR_PARSE: return "parse";

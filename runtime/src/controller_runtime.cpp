@@ -171,11 +171,16 @@ sptune_status ControllerRuntime::step(double t, const sptune_reference& ref, con
   if (!std::isfinite(t)) return fail(SPTUNE_ERROR_ARGUMENT, "the sample time is not finite");
   if (!finite(ref.pose, 6) || !finite(ref.rate, 6) || !finite(ref.acc, 6))
     return fail(SPTUNE_ERROR_ARGUMENT, "the reference is not finite");
-  if (m.kind != kind_)
+  // A C caller may set any int: its bytes are read as one (a value outside
+  // the enumeration's range may not be read as the enum in C++).
+  int given = 0;
+  static_assert(sizeof given == sizeof m.kind);
+  std::memcpy(&given, &m.kind, sizeof given);
+  if (given != static_cast<int>(kind_))
     return fail(SPTUNE_ERROR_MEASUREMENT, "measurement mode \"%s\" takes %s, not %s", mode_.c_str(),
                 kind_ == SPTUNE_MEASURE_POSE ? "the pose and its rate (SPTUNE_MEASURE_POSE)"
                                              : "the leg lengths (SPTUNE_MEASURE_LEGS)",
-                m.kind == SPTUNE_MEASURE_POSE ? "a pose" : m.kind == SPTUNE_MEASURE_LEGS ? "leg lengths" : "an unknown kind");
+                given == SPTUNE_MEASURE_POSE ? "a pose" : given == SPTUNE_MEASURE_LEGS ? "leg lengths" : "an unknown kind");
   const bool pose_kind = kind_ == SPTUNE_MEASURE_POSE;
   if (pose_kind ? !(finite(m.pose, 6) && finite(m.rate, 6)) : !finite(m.legs, 6))
     return fail(SPTUNE_ERROR_MEASUREMENT, "the measured %s not finite", pose_kind ? "pose or rate is" : "leg lengths are");

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -199,6 +200,11 @@ TEST(RuntimeStep, AMeasurementOfTheWrongKindOrNotFiniteIsRefusedAndTheLoopGoesOn
   sptune_output out{};
   EXPECT_EQ(sptune_controller_step(o.c, 0.0, &ref, &m, &out), SPTUNE_ERROR_MEASUREMENT);
   EXPECT_NE(o.error().find("measurement mode \"ideal\" takes the pose"), std::string::npos) << o.error();
+  // A kind no enumerator names, as a C caller may write it (the bytes of an int).
+  const int garbage = 99;
+  std::memcpy(&m.kind, &garbage, sizeof garbage);
+  EXPECT_EQ(sptune_controller_step(o.c, 0.0, &ref, &m, &out), SPTUNE_ERROR_MEASUREMENT);
+  EXPECT_NE(o.error().find("not an unknown kind"), std::string::npos) << o.error();
   m.kind = SPTUNE_MEASURE_POSE;
   m.pose[2] = 1.0;
   m.rate[0] = std::numeric_limits<double>::quiet_NaN();
@@ -287,7 +293,8 @@ TEST(RuntimeStep, AHandleWhoseOpenFailedRefusesEveryCall) {
   EXPECT_EQ(sptune_controller_reset(o.c, nullptr), SPTUNE_ERROR_STATE);
   EXPECT_STREQ(sptune_controller_type(o.c), "");
   EXPECT_STREQ(sptune_status_name(SPTUNE_ERROR_STATE), "state");
-  EXPECT_STREQ(sptune_status_name(static_cast<sptune_status>(99)), "unknown status");
+  // 15: inside the enumeration's range in C++ (0..15), named by no status.
+  EXPECT_STREQ(sptune_status_name(static_cast<sptune_status>(15)), "unknown status");
 }
 
 }  // namespace
