@@ -21,14 +21,10 @@ ProgressLine::ProgressLine(bool enabled, double plain_interval)
     : enabled_(enabled), terminal_(::isatty(2) != 0), interval_(plain_interval), start_(std::chrono::steady_clock::now()),
       last_(start_) {}
 
-double ProgressLine::elapsed() const {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-}
-
 void ProgressLine::update(long done, long total, const std::string& text) {
   if (!enabled_) return;
   const auto now = std::chrono::steady_clock::now();
-  const double t = elapsed();
+  const double t = std::chrono::duration<double>(now - start_).count();
   const bool last = done >= total;
   if (!terminal_ && printed_ && !last && std::chrono::duration<double>(now - last_).count() < interval_) return;
   last_ = now;

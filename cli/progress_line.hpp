@@ -16,8 +16,6 @@ class ProgressLine {
   void update(long done, long total, const std::string& text);
   // Ends the rewritten line (a terminal) so the next output starts on its own.
   void finish();
-  double elapsed() const;
-  bool terminal() const { return terminal_; }
 
  private:
   bool enabled_, terminal_;

@@ -118,11 +118,12 @@ class Run {
     GenerationRecord r;
     r.generation = generation_;
     r.evaluations = summary_.evaluations;
-    r.front_size = parents_.front().size();
+    const std::vector<std::size_t> front = parents_.front();
+    r.front_size = front.size();
     r.hypervolume = options_.reference_point.empty()
                         ? std::numeric_limits<double>::quiet_NaN()
                         : hypervolume(parents_.front_objectives(), options_.reference_point);
-    for (std::size_t i : parents_.front()) {
+    for (std::size_t i : front) {
       const auto f = parents_.f(i);
       if (r.best_objectives.empty()) r.best_objectives.assign(f.begin(), f.end());
       for (std::size_t k = 0; k < f.size(); ++k) r.best_objectives[k] = std::min(r.best_objectives[k], f[k]);

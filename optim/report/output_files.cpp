@@ -7,11 +7,8 @@
 #include <sstream>
 
 #include "lib/config/input_error.hpp"
-#include "lib/config/json_file.hpp"
 
 namespace sptune::report {
-
-nlohmann::json read_output_json(const std::filesystem::path& file) { return read_json_file(file); }
 
 std::string json_text(const nlohmann::json& j, const char* key, const std::string& fallback) {
   if (!j.is_object() || !j.contains(key)) return fallback;

@@ -9,8 +9,6 @@
 
 namespace sptune::report {
 
-nlohmann::json read_output_json(const std::filesystem::path& file);
-
 // A CSV file as sptune writes it (RFC 4180, a header line).
 class CsvTable {
  public:

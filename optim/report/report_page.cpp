@@ -53,7 +53,7 @@ document.addEventListener("click", function (e) {
 
 }  // namespace
 
-std::string html_document(const std::string& title, const std::string& body) {
+std::string html_document(const std::string& title, const std::string& body, bool heading) {
   return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
          "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
          // Nothing outside this file: no fetch, font, frame or remote image can load.
@@ -61,8 +61,8 @@ std::string html_document(const std::string& title, const std::string& body) {
          "script-src 'unsafe-inline'; img-src data:\">\n"
          "<meta name=\"generator\" content=\"sptune report\">\n<title>" +
          escape(title) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n" +
-         // A body that opens with its own heading (REPRODUCTION.md's) keeps it alone.
-         (body.rfind("<h1", 0) == 0 || body.find("><h1>") < 80 ? "" : "<h1>" + escape(title) + "</h1>\n") + body + "<script>" + kScript + "</script>\n</body>\n</html>\n";
+         (heading ? "<h1>" + escape(title) + "</h1>\n" : std::string()) + body + "<script>" + kScript +
+         "</script>\n</body>\n</html>\n";
 }
 
 std::string html_table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows,

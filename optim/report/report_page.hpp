@@ -8,8 +8,9 @@
 
 namespace sptune::report {
 
-// The whole document around `body`; `title` goes in <title> and <h1>.
-std::string html_document(const std::string& title, const std::string& body);
+// The whole document around `body`; `title` goes in <title>, and in an <h1>
+// unless the body brings its own (`heading` false).
+std::string html_document(const std::string& title, const std::string& body, bool heading = true);
 
 // <table> with a header row; cells are HTML already (escape text first).
 std::string html_table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows,

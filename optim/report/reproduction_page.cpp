@@ -3,6 +3,7 @@
 #include <md4c-html.h>
 
 #include "lib/config/input_error.hpp"
+#include "lib/config/json_file.hpp"
 #include "optim/report/html_text.hpp"
 #include "optim/report/output_files.hpp"
 
@@ -24,7 +25,7 @@ std::string markdown_html(const std::string& markdown, const std::filesystem::pa
 std::string study_figures(const std::filesystem::path& root, const std::string& study) {
   const auto record = root / study / "study.json";
   if (!std::filesystem::exists(record)) return "";
-  const nlohmann::json s = read_output_json(record);
+  const nlohmann::json s = read_json_file(record);
   std::string html;
   try {
     for (const auto& f : s.value("files", nlohmann::json::array())) {
@@ -44,8 +45,7 @@ std::string study_figures(const std::filesystem::path& root, const std::string& 
 
 }  // namespace
 
-std::string reproduction_report(const std::filesystem::path& root, const std::filesystem::path& /*link_base*/,
-                                const std::string& anchor) {
+std::string reproduction_report(const std::filesystem::path& root, const std::string& anchor) {
   const auto file = root / "REPRODUCTION.md";
   const std::string md = read_output_text(file);
   // Each study's section starts at its anchor line, `<a id="study"></a>`.

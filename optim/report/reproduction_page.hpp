@@ -7,7 +7,6 @@
 
 namespace sptune::report {
 
-std::string reproduction_report(const std::filesystem::path& root, const std::filesystem::path& link_base,
-                                const std::string& anchor);
+std::string reproduction_report(const std::filesystem::path& root, const std::string& anchor);
 
 }  // namespace sptune::report

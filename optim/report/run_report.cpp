@@ -45,7 +45,7 @@ std::string report_html(const std::vector<std::filesystem::path>& dirs, const st
     switch (kinds[i]) {
       case OutputKind::design: section = design_report(dirs[i], link_base, anchor); break;
       case OutputKind::verify: section = verify_report(dirs[i], link_base, anchor); break;
-      case OutputKind::reproduction: section = reproduction_report(dirs[i], link_base, anchor); break;
+      case OutputKind::reproduction: section = reproduction_report(dirs[i], anchor); break;
     }
     if (dirs.size() > 1) {
       nav += "<li><a href=\"#" + anchor + "\">" + escape(title_of(dirs[i], kinds[i])) + "</a></li>";
@@ -56,7 +56,9 @@ std::string report_html(const std::vector<std::filesystem::path>& dirs, const st
   if (dirs.size() > 1) body = "<nav><ul>" + nav + "</ul></nav>\n" + body;
   const std::string title =
       dirs.size() == 1 ? title_of(dirs[0], kinds[0]) : "sptune report: " + std::to_string(dirs.size()) + " output folders";
-  return html_document(title, body);
+  // REPRODUCTION.md alone on a page opens with its own heading.
+  const bool own_heading = dirs.size() == 1 && kinds[0] == OutputKind::reproduction;
+  return html_document(title, body, !own_heading);
 }
 
 void write_report(const std::vector<std::filesystem::path>& dirs, const std::filesystem::path& file) {

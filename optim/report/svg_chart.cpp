@@ -55,6 +55,16 @@ std::vector<double> ticks(double lo, double hi, bool log) {
   return t;
 }
 
+// The <svg> element's opening and the chart's title, centred over [x0, x1].
+std::string svg_open(int width, int height, const std::string& title, const std::string& id, double x0, double x1) {
+  std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"chart\"";
+  if (!id.empty()) s += " id=\"" + escape(id) + "\"";
+  s += " viewBox=\"0 0 " + std::to_string(width) + " " + std::to_string(height) + "\" width=\"" + std::to_string(width) +
+       "\" height=\"" + std::to_string(height) + "\" role=\"img\" aria-label=\"" + escape(title) + "\">\n";
+  return s + "<text class=\"title\" x=\"" + fmt((x0 + x1) / 2) + "\" y=\"18\" text-anchor=\"middle\">" + escape(title) +
+         "</text>\n";
+}
+
 std::string tick_label(double v, bool log) { return log ? number(std::pow(10.0, v), 6) : number(v, 4); }
 
 }  // namespace
@@ -102,7 +112,8 @@ void SvgChart::fit(Axis& a, bool horizontal) const {
   };
   for (const Line& l : lines_)
     for (double v : horizontal ? l.x : l.y) take(v);
-  for (const ChartMarker& m : markers_) take(horizontal ? m.x : m.y);
+  for (const ChartMarker& m : markers_)
+    if (m.fits_axes) take(horizontal ? m.x : m.y);
   for (const Dots& d : dots_)
     for (double v : horizontal ? d.x : d.y) take(v);
   for (const Bars& b : bars_) {
@@ -146,12 +157,7 @@ std::string SvgChart::render(const std::string& id) const {
     return std::clamp(p, y1 - 2.0, y0 + 2.0);  // a fixed range clips at the frame
   };
 
-  std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"chart\"";
-  if (!id.empty()) s += " id=\"" + escape(id) + "\"";
-  s += " viewBox=\"0 0 " + std::to_string(width_) + " " + std::to_string(height_) + "\" width=\"" +
-       std::to_string(width_) + "\" height=\"" + std::to_string(height_) + "\" role=\"img\" aria-label=\"" +
-       escape(title_) + "\">\n";
-  s += "<text class=\"title\" x=\"" + fmt((x0 + x1) / 2) + "\" y=\"18\" text-anchor=\"middle\">" + escape(title_) + "</text>\n";
+  std::string s = svg_open(width_, height_, title_, id, x0, x1);
   s += "<rect class=\"frame\" x=\"" + fmt(x0) + "\" y=\"" + fmt(y1) + "\" width=\"" + fmt(x1 - x0) + "\" height=\"" +
        fmt(y0 - y1) + "\"/>\n";
   // Grid and tick labels.
@@ -290,10 +296,7 @@ std::string horizontal_bar_chart(const std::string& title, const std::vector<std
   hi = hi > 0 ? hi + pad : 0.0;
   const double x0 = left, x1 = width - right;
   const auto px = [&](double v) { return x0 + (v - lo) / (hi - lo) * (x1 - x0); };
-  std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"chart\" viewBox=\"0 0 " + std::to_string(width) + " " +
-                  std::to_string(height) + "\" width=\"" + std::to_string(width) + "\" height=\"" + std::to_string(height) +
-                  "\" role=\"img\" aria-label=\"" + escape(title) + "\">\n";
-  s += "<text class=\"title\" x=\"" + fmt((x0 + x1) / 2) + "\" y=\"18\" text-anchor=\"middle\">" + escape(title) + "</text>\n";
+  std::string s = svg_open(width, height, title, {}, x0, x1);
   for (double t : ticks(lo, hi, false)) {
     s += "<line class=\"grid\" x1=\"" + fmt(px(t)) + "\" y1=\"" + std::to_string(top) + "\" x2=\"" + fmt(px(t)) + "\" y2=\"" +
          std::to_string(height - bottom) + "\"/><text class=\"tick\" x=\"" + fmt(px(t)) + "\" y=\"" +

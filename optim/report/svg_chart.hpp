@@ -18,6 +18,8 @@ struct ChartMarker {
   std::string tooltip;    // plain text
   std::vector<std::pair<std::string, std::string>> data;  // data-<name>="value"
   double radius = 3.5;
+  // false: the axes are not fitted to it (a point far off is drawn on the frame).
+  bool fits_axes = true;
 };
 
 class SvgChart {

@@ -6,6 +6,7 @@
 #include "lib/config/input_error.hpp"
 #include "optim/report/html_text.hpp"
 #include "optim/report/output_files.hpp"
+#include "optim/report/output_page.hpp"
 #include "optim/report/report_page.hpp"
 #include "optim/report/svg_chart.hpp"
 #include "optim/report/trace_charts.hpp"
@@ -16,24 +17,34 @@ namespace {
 
 using nlohmann::json;
 
-std::string text_of(const json& j, const char* key) { return json_text(j, key); }
 
 constexpr int kBins = 30;
 
-class VerifyPage {
+// A limit's metric as verify labels it: "worst max_error[x,y,z]".
+std::string limit_label(const json& limit) {
+  std::string dofs;
+  for (const json& x : limit.value("dofs", json::array())) {
+    if (!dofs.empty()) dofs += ',';
+    dofs += x.get<std::string>();
+  }
+  std::string label = "worst ";
+  label += json_text(limit, "metric");
+  if (!dofs.empty()) {
+    label += '[';
+    label += dofs;
+    label += ']';
+  }
+  return label;
+}
+
+class VerifyPage : OutputPage {
  public:
-  VerifyPage(const std::filesystem::path& dir, const std::filesystem::path& link_base, const std::string& anchor)
-      : dir_(dir), link_base_(link_base), anchor_(anchor) {}
+  using OutputPage::OutputPage;
 
   std::string render() {
-    file_ = dir_ / "verify.json";
-    v_ = read_output_json(file_);
-    if (std::filesystem::exists(dir_ / "run.json")) {
-      file_ = dir_ / "run.json";
-      run_ = read_output_json(file_);
-    }
-    try {
-      file_ = dir_ / "verify.json";
+    if (std::filesystem::exists(dir_ / "run.json")) run_ = read("run.json");
+    v_ = read("verify.json");
+    return page("verify-report", "verify", [&] {
       for (const json& m : v_.at("metrics")) metrics_.push_back(m.get<std::string>());
       for (const json& p : v_.at("parameters")) parameters_.push_back(p.at("name").get<std::string>());
       std::string body = summary() + failure();
@@ -41,37 +52,30 @@ class VerifyPage {
       const CsvTable samples(file_);
       body += histograms(samples) + failure_vs_parameters(samples);
       file_ = dir_ / "verify.json";
-      body += sensitivity() + worst_sample() + output_file_links(dir_, link_base_, id("files"));
-      return "<div class=\"verify-report\" id=\"" + escape(anchor_) + "\">\n" + body + "</div>\n";
-    } catch (const json::exception& e) {
-      throw InputError(file_.string(), std::string("not as sptune verify writes it: ") + e.what());
-    }
+      return body + sensitivity() + worst_sample() + output_file_links(dir_, link_base_, id("files"));
+    });
   }
 
  private:
-  std::string id(const std::string& part) const { return anchor_ + "-" + part; }
-
   std::string summary() const {
     const json& c = v_.at("controller");
     std::string cases;
     for (const json& x : v_.at("cases")) cases += (cases.empty() ? "" : ", ") + x.get<std::string>();
     std::string limits;
     for (const json& l : v_.value("limits", json::array())) {
-      std::string d;
-      for (const json& x : l.value("dofs", json::array())) d += (d.empty() ? "" : ",") + x.get<std::string>();
-      std::string text = "worst " + text_of(l, "metric") + (d.empty() ? "" : "[" + d + "]");
+      std::string text = limit_label(l);
       if (l.contains("max")) text += " \u2264 " + number(l.at("max").get<double>(), 6);
       if (l.contains("min")) text += " \u2265 " + number(l.at("min").get<double>(), 6);
       limits += (limits.empty() ? "" : "; ") + text;
     }
     std::vector<std::vector<std::string>> rows = {
-        {"scenario", escape(text_of(v_, "scenario")) + " <small>(" + escape(text_of(v_, "scenario_source")) + ")</small>"},
-        {"controller", "<code>" + escape(text_of(c, "type")) + "</code>" +
-                           (c.contains("source") ? " from <code>" + escape(text_of(c, "source")) + "</code>" : "")},
+        {"scenario", escape(json_text(v_, "scenario")) + " <small>(" + escape(json_text(v_, "scenario_source")) + ")</small>"},
+        {"controller", "<code>" + escape(json_text(c, "type")) + "</code>" +
+                           (c.contains("source") ? " from <code>" + escape(json_text(c, "source")) + "</code>" : "")},
         {"cases", escape(cases)},
-        {"samples", text_of(v_, "completed_samples") + " completed of " + text_of(v_, "samples") + ", seed " + text_of(v_, "seed")},
+        {"samples", json_text(v_, "completed_samples") + " completed of " + json_text(v_, "samples") + ", seed " + json_text(v_, "seed")},
         {"failure limits", escape(limits.empty() ? "none (a sample fails only when it does not finish)" : limits)},
-        {"sptune", escape(text_of(v_, "sptune_version"))}};
+        {"sptune", escape(json_text(v_, "sptune_version"))}};
     if (run_.is_object() && run_.contains("wall_seconds"))
       rows.push_back({"wall time", number(run_.at("wall_seconds").get<double>(), 3) + " s"});
     return html_section(id("summary-section"), "Verification", html_table({"", ""}, rows, id("summary"), "summary"));
@@ -81,10 +85,10 @@ class VerifyPage {
     const json& f = v_.at("failure_probability");
     const auto interval = f.at("interval");
     std::string s = "<p id=\"" + escape(id("failure")) + "\" class=\"failure-probability\">Failure probability <b>" +
-                    number(100 * f.at("estimate").get<double>(), 3) + " %</b> (" + text_of(f, "failures") + " of " +
-                    text_of(f, "samples") + " samples), " + number(100 * f.value("confidence", 0.95), 3) + " % interval [" +
+                    number(100 * f.at("estimate").get<double>(), 3) + " %</b> (" + json_text(f, "failures") + " of " +
+                    json_text(f, "samples") + " samples), " + number(100 * f.value("confidence", 0.95), 3) + " % interval [" +
                     number(100 * interval.at(0).get<double>(), 3) + ", " + number(100 * interval.at(1).get<double>(), 3) +
-                    "] % (" + escape(text_of(f, "method")) + ").</p>\n";
+                    "] % (" + escape(json_text(f, "method")) + ").</p>\n";
     std::vector<std::vector<std::string>> rows;
     const json by_reason = f.value("by_reason", json::object());
     for (const auto& [reason, n] : by_reason.items()) rows.push_back({escape(reason), n.dump()});
@@ -136,18 +140,7 @@ class VerifyPage {
   // The metric the first limit bounds (what makes a sample fail), else the first metric.
   std::string failure_metric() const {
     for (const json& l : v_.value("limits", json::array())) {
-      std::string label = "worst ";
-      label += text_of(l, "metric");
-      if (l.contains("dofs")) {
-        std::string d;
-        for (const json& x : l.at("dofs")) {
-          if (!d.empty()) d += ',';
-          d += x.get<std::string>();
-        }
-        label += '[';
-        label += d;
-        label += ']';
-      }
+      const std::string label = limit_label(l);
       if (std::find(metrics_.begin(), metrics_.end(), label) != metrics_.end()) return label;
     }
     return metrics_.front();
@@ -214,7 +207,7 @@ class VerifyPage {
     return html_section(id("sensitivity-section"), "Gain sensitivity",
                         "<figure>" +
                             horizontal_bar_chart("elasticity d ln J / d ln gain", gains, metrics_, values, "elasticity") +
-                            "<figcaption>" + escape(text_of(sens, "method")) + "</figcaption></figure>\n" +
+                            "<figcaption>" + escape(json_text(sens, "method")) + "</figcaption></figure>\n" +
                             html_table(header, rows, id("sensitivity"), "sensitivity"));
   }
 
@@ -227,10 +220,10 @@ class VerifyPage {
       for (const auto& [k, x] : items.items())
         rows.push_back({escape(k), x.is_number() ? number(x.get<double>(), 6) : escape(x.dump())});
     }
-    std::string s = "<p>Sample " + text_of(w, "index") + (w.value("failed", false) ? " (failed: " + escape(text_of(w, "failure")) + ")" : "") +
+    std::string s = "<p>Sample " + json_text(w, "index") + (w.value("failed", false) ? " (failed: " + escape(json_text(w, "failure")) + ")" : "") +
                     ", the one verify ranked worst. Rerun it from this folder:</p>\n<pre id=\"" +
                     escape(id("rerun")) + "\" class=\"rerun\">cd " + escape(dir_.string()) + " &amp;&amp; " +
-                    escape(text_of(w, "rerun")) + "</pre>\n";
+                    escape(json_text(w, "rerun")) + "</pre>\n";
     if (run_.is_object() && run_.contains("worst_sample_rerun_identical"))
       s += std::string("<p>Rerun by verify itself: ") +
            (run_.at("worst_sample_rerun_identical").get<bool>() ? "<span class=\"ok\">identical metrics</span>"
@@ -246,9 +239,6 @@ class VerifyPage {
     return html_section(id("worst-sample-section"), "Worst sample", s);
   }
 
-  std::filesystem::path dir_, link_base_;
-  std::string anchor_;
-  std::filesystem::path file_;
   json v_, run_;
   std::vector<std::string> metrics_, parameters_;
 };

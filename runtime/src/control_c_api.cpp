@@ -1,11 +1,11 @@
 // The C ABI of libsptune_control (runtime/include/sptune/control.h) over
 // ControllerRuntime: no C++ exception crosses it.
-#include <cstring>
 #include <new>
 #include <string>
 
 #include "lib/version.hpp"
 #include "runtime/include/sptune/control.h"
+#include "runtime/src/c_enum_value.hpp"
 #include "runtime/src/controller_runtime.hpp"
 
 struct sptune_controller {
@@ -103,12 +103,7 @@ sptune_measurement_kind sptune_controller_measurement_kind(const sptune_controll
 }
 
 const char* sptune_status_name(sptune_status status) {
-  // A C caller may pass any int; in C++ a value outside the enumeration's
-  // range may not even be read as the enum, so the bytes are read as an int.
-  int value = 0;
-  static_assert(sizeof value == sizeof status);
-  std::memcpy(&value, &status, sizeof value);
-  switch (value) {
+  switch (sptune::runtime::c_enum_value(status)) {
     case SPTUNE_OK: return "ok";
     case SPTUNE_ERROR_ARGUMENT: return "argument";
     case SPTUNE_ERROR_PARSE: return "parse";

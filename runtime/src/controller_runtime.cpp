@@ -1,4 +1,5 @@
 #include "runtime/src/controller_runtime.hpp"
+#include "runtime/src/c_enum_value.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -171,11 +172,7 @@ sptune_status ControllerRuntime::step(double t, const sptune_reference& ref, con
   if (!std::isfinite(t)) return fail(SPTUNE_ERROR_ARGUMENT, "the sample time is not finite");
   if (!finite(ref.pose, 6) || !finite(ref.rate, 6) || !finite(ref.acc, 6))
     return fail(SPTUNE_ERROR_ARGUMENT, "the reference is not finite");
-  // A C caller may set any int: its bytes are read as one (a value outside
-  // the enumeration's range may not be read as the enum in C++).
-  int given = 0;
-  static_assert(sizeof given == sizeof m.kind);
-  std::memcpy(&given, &m.kind, sizeof given);
+  const int given = c_enum_value(m.kind);
   if (given != static_cast<int>(kind_))
     return fail(SPTUNE_ERROR_MEASUREMENT, "measurement mode \"%s\" takes %s, not %s", mode_.c_str(),
                 kind_ == SPTUNE_MEASURE_POSE ? "the pose and its rate (SPTUNE_MEASURE_POSE)"
