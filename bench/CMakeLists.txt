@@ -12,7 +12,8 @@
 # runs print mean nothing. Left out of the smoke runs (each takes from 5 s to
 # a minute, and the code they time is in the test suite): sim_bench's other
 # integrator and case combinations and its leg-sensor comparison,
-# design_bench's other designs and its 1-thread runs, fuzzy_bench's and
+# design_bench's other designs, its 1-thread runs and its whole default design
+# with the certificate (about two minutes), fuzzy_bench's and
 # nfsmc_bench's 5 s ch5_fast comparisons, fk_bench's training, siso_bench's
 # whole comparison, verify_bench's 1-thread run and mpi_bench's design
 # generation (and so its predicted efficiencies, which need it).

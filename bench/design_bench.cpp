@@ -2,7 +2,10 @@
 // designs (task-space ISMC, FSMC + PI, fuzzy PID, NFSMC), population of the
 // scenario for 2 generations without refinement, on 1 and 2 threads, and the
 // GA engine's share of the wall time (target < 1 %). Compare the four designs'
-// per-sample cost and each one's 2-thread scaling within one run.
+// per-sample cost and each one's 2-thread scaling within one run. And the
+// main job whole (the embedded default scenario's design, 2 threads) with its
+// fixed-step certificate: the certificate's share of the wall time (target
+// <= 5 %).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -10,8 +13,11 @@
 #include <string>
 
 #include "lib/config/json_loader.hpp"
+#include "lib/scenario/case_selection.hpp"
 #include "lib/scenario/scenario_file.hpp"
+#include "optim/design_certificate.hpp"
 #include "optim/design_run.hpp"
+#include "optim/design_samples.hpp"
 
 namespace {
 
@@ -52,6 +58,40 @@ void BM_TaskIsmcDesign(benchmark::State& s) { design_throughput(s, "robust_task_
 void BM_FsmcPiDesign(benchmark::State& s) { design_throughput(s, "robust_fsmc_pi.json"); }
 void BM_FuzzyPidDesign(benchmark::State& s) { design_throughput(s, "robust_fuzzy_pid.json"); }
 void BM_NfsmcDesign(benchmark::State& s) { design_throughput(s, "robust_nfsmc.json"); }
+
+// The default design as `sptune design` runs it (seed 1, 2 threads), then its
+// certificate; the proof on unseen samples and the plots are left out, so the
+// share is of the design and certificate alone (a larger share than of the
+// whole command).
+void BM_DefaultDesignCertificateShare(benchmark::State& state) {
+  const ScenarioSpec spec = default_scenario();
+  const std::string source = "(embedded default scenario)";
+  const DesignSpec design = load_from_json<DesignSpec>(*spec.design, JsonPath{source, "/design"});
+  const auto cases = case_indices(spec, design.cases, JsonPath{source, "/design/cases"}, "no case");
+  const PreparedScenario prepared = prepare_scenario(spec, source);
+  const DesignProblem problem(design, prepared, cases, 1, spec.name, draw_design_samples(spec, source, design, cases, 1),
+                              source);
+  DesignRunOptions opt;
+  opt.threads = 2;
+  opt.seed = 1;
+  double design_seconds = 0.0, certificate_seconds = 0.0, candidates = 0.0;
+  for (auto _ : state) {
+    const DesignResult r = run_design(problem, opt);
+    const auto certificate = certify_design(problem, r, opt.threads);
+    if (!certificate) {
+      state.SkipWithError("the default design gave no certificate");
+      return;
+    }
+    design_seconds += r.ga.summary.wall_seconds;
+    certificate_seconds += certificate->wall_seconds;
+    candidates += static_cast<double>(certificate->candidates.size());
+  }
+  state.counters["design_s"] = design_seconds;
+  state.counters["certificate_s"] = certificate_seconds;
+  state.counters["certificate_share_percent"] = 100.0 * certificate_seconds / (design_seconds + certificate_seconds);
+  state.counters["candidates"] = candidates;
+}
+BENCHMARK(BM_DefaultDesignCertificateShare)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 #define SPTUNE_DESIGN_BENCH(fn) \
   BENCHMARK(fn)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime()

@@ -3,6 +3,7 @@
 #include <fl/Headers.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -149,6 +150,26 @@ CompiledFuzzy::CompiledFuzzy(const FuzzySystem& system) : macheps_(fl::fuzzylite
     }
   }
   for (std::size_t n : conclusions_per_output) max_fired_ = std::max(max_fired_, n);
+
+  // A conjunction under Minimum with weight w >= 0 has degree
+  // w min(m_1, ..., m_n) <= 0, so it does not fire, as soon as one m_i <= 0
+  // (fuzzylite's min skips a NaN and takes the other side, <= 0 too).
+  rule_words_ = (rules_.size() + 63) / 64;
+  all_rules_.assign(rule_words_, 0);
+  ruled_out_by_term_.assign(input_terms_.size() * rule_words_, 0);
+  for (std::size_t r = 0; r < rules_.size(); ++r) {
+    const Rule& rule = rules_[r];
+    const std::uint64_t bit = std::uint64_t{1} << (r % 64);
+    all_rules_[r / 64] |= bit;
+    bool conjunction = rule.weight >= 0.0 && (rule.op_count == 1 || rule.conjunction == Norm::minimum);
+    for (std::int32_t k = rule.first_op; k < rule.first_op + rule.op_count; ++k)
+      conjunction = conjunction && program_[static_cast<std::size_t>(k)] != kOr;
+    if (!conjunction) continue;
+    for (std::int32_t k = rule.first_op; k < rule.first_op + rule.op_count; ++k) {
+      const std::int32_t code = program_[static_cast<std::size_t>(k)];
+      if (code >= 0) ruled_out_by_term_[static_cast<std::size_t>(code) * rule_words_ + r / 64] |= bit;
+    }
+  }
 }
 
 void CompiledFuzzy::set_support(Term& t) const {
@@ -212,6 +233,7 @@ CompiledFuzzy::Workspace CompiledFuzzy::workspace() const {
   ws.inputs.assign(inputs_.size(), 0.0);
   ws.membership.assign(input_terms_.size(), 0.0);
   ws.stack.assign(max_stack_, 0.0);
+  ws.candidates.assign(rule_words_, 0);
   ws.fired_term.assign(outputs_.size() * max_fired_, 0);
   ws.fired_degree.assign(outputs_.size() * max_fired_, 0.0);
   ws.fired_implication.assign(outputs_.size() * max_fired_, 0);
@@ -429,7 +451,6 @@ double CompiledFuzzy::defuzzify(const Output& o, std::size_t index, Workspace& w
 }
 
 void CompiledFuzzy::evaluate(std::span<const double> in, std::span<double> out, Workspace& ws) const {
-  const Compare op{macheps_};
   for (std::size_t i = 0; i < inputs_.size(); ++i) {
     const Input& v = inputs_[i];
     double x = in[i];
@@ -443,51 +464,65 @@ void CompiledFuzzy::evaluate(std::span<const double> in, std::span<double> out, 
       ws.membership[static_cast<std::size_t>(k)] = fast_membership(input_terms_[static_cast<std::size_t>(k)], x);
   }
   std::fill(ws.fired_count.begin(), ws.fired_count.end(), 0);
-  for (const Rule& r : rules_) {
-    std::size_t top = 0;
-    for (std::int32_t k = r.first_op; k < r.first_op + r.op_count; ++k) {
-      const std::int32_t code = program_[static_cast<std::size_t>(k)];
-      if (code >= 0) {
-        ws.stack[top++] = ws.membership[static_cast<std::size_t>(code)];
-      } else {
-        const double b = ws.stack[--top], a = ws.stack[top - 1];
-        ws.stack[top - 1] = norm_compute(static_cast<std::uint8_t>(code == kAnd ? r.conjunction : r.disjunction), a, b);
-      }
-    }
-    const double degree = r.weight * ws.stack[0];
-    if (!op.gt(degree, 0.0)) continue;  // General activation fires only degrees > 0 (within tolerance)
-    for (std::int32_t k = r.first_conclusion; k < r.first_conclusion + r.conclusion_count; ++k) {
-      const Conclusion& c = conclusions_[static_cast<std::size_t>(k)];
-      const std::size_t o = static_cast<std::size_t>(c.output);
-      const auto impl = static_cast<std::uint8_t>(r.implication);
-      const std::size_t base = o * max_fired_;
-      // Under Maximum aggregation a term fired twice counts once, with the
-      // larger degree: max(I(mu, d1), I(mu, d2)) = I(mu, max(d1, d2)) exactly
-      // for I = min or product (rounding is monotone), for every mu >= 0,
-      // and a negative I(mu, d) never beats the fold's starting 0.
-      bool merged = false;
-      if (outputs_[o].aggregation == Norm::maximum && outputs_[o].defuzz == Defuzz::centroid) {
-        for (std::int32_t j = 0; j < ws.fired_count[o]; ++j) {
-          const std::size_t slot = base + static_cast<std::size_t>(j);
-          if (ws.fired_term[slot] == c.term && ws.fired_implication[slot] == impl) {
-            ws.fired_degree[slot] = std::max(ws.fired_degree[slot], degree);
-            merged = true;
-            break;
-          }
-        }
-      }
-      if (merged) continue;
-      const std::size_t slot = base + static_cast<std::size_t>(ws.fired_count[o]++);
-      ws.fired_term[slot] = c.term;
-      ws.fired_degree[slot] = degree;
-      ws.fired_implication[slot] = impl;
-    }
+  std::copy(all_rules_.begin(), all_rules_.end(), ws.candidates.begin());
+  for (std::size_t k = 0; k < input_terms_.size(); ++k) {
+    // No branch: the mask is all ones when the membership is <= 0.
+    const std::uint64_t out_mask = -static_cast<std::uint64_t>(ws.membership[k] <= 0.0);
+    const std::uint64_t* ruled_out = ruled_out_by_term_.data() + k * rule_words_;
+    for (std::size_t w = 0; w < rule_words_; ++w) ws.candidates[w] &= ~(ruled_out[w] & out_mask);
   }
+  // The candidates in rule order, as fuzzylite visits them.
+  for (std::size_t w = 0; w < rule_words_; ++w)
+    for (std::uint64_t bits = ws.candidates[w]; bits != 0; bits &= bits - 1)
+      fire(rules_[w * 64 + static_cast<std::size_t>(std::countr_zero(bits))], ws);
   for (std::size_t o = 0; o < outputs_.size(); ++o) {
     const Output& v = outputs_[o];
     double y = ws.fired_count[o] == 0 ? v.default_value : defuzzify(v, o, ws);
     if (v.lock) y = y > v.max ? v.max : y < v.min ? v.min : y;
     out[o] = y;
+  }
+}
+
+// One rule: its antecedent, and its conclusions when it fires.
+void CompiledFuzzy::fire(const Rule& r, Workspace& ws) const {
+  const Compare op{macheps_};
+  std::size_t top = 0;
+  for (std::int32_t k = r.first_op; k < r.first_op + r.op_count; ++k) {
+    const std::int32_t code = program_[static_cast<std::size_t>(k)];
+    if (code >= 0) {
+      ws.stack[top++] = ws.membership[static_cast<std::size_t>(code)];
+    } else {
+      const double b = ws.stack[--top], a = ws.stack[top - 1];
+      ws.stack[top - 1] = norm_compute(static_cast<std::uint8_t>(code == kAnd ? r.conjunction : r.disjunction), a, b);
+    }
+  }
+  const double degree = r.weight * ws.stack[0];
+  if (!op.gt(degree, 0.0)) return;  // General activation fires only degrees > 0 (within tolerance)
+  for (std::int32_t k = r.first_conclusion; k < r.first_conclusion + r.conclusion_count; ++k) {
+    const Conclusion& c = conclusions_[static_cast<std::size_t>(k)];
+    const std::size_t o = static_cast<std::size_t>(c.output);
+    const auto impl = static_cast<std::uint8_t>(r.implication);
+    const std::size_t base = o * max_fired_;
+    // Under Maximum aggregation a term fired twice counts once, with the
+    // larger degree: max(I(mu, d1), I(mu, d2)) = I(mu, max(d1, d2)) exactly
+    // for I = min or product (rounding is monotone), for every mu >= 0,
+    // and a negative I(mu, d) never beats the fold's starting 0.
+    bool merged = false;
+    if (outputs_[o].aggregation == Norm::maximum && outputs_[o].defuzz == Defuzz::centroid) {
+      for (std::int32_t j = 0; j < ws.fired_count[o]; ++j) {
+        const std::size_t slot = base + static_cast<std::size_t>(j);
+        if (ws.fired_term[slot] == c.term && ws.fired_implication[slot] == impl) {
+          ws.fired_degree[slot] = std::max(ws.fired_degree[slot], degree);
+          merged = true;
+          break;
+        }
+      }
+    }
+    if (merged) continue;
+    const std::size_t slot = base + static_cast<std::size_t>(ws.fired_count[o]++);
+    ws.fired_term[slot] = c.term;
+    ws.fired_degree[slot] = degree;
+    ws.fired_implication[slot] = impl;
   }
 }
 

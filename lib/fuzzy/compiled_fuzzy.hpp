@@ -16,7 +16,9 @@
 // Skipping work is exact: the centroid only samples the points where some
 // fired term can be non-zero, since fuzzylite adds exact zeros elsewhere,
 // and under Maximum aggregation a term fired by several rules is sampled
-// once with the largest degree (see evaluate()).
+// once with the largest degree (see evaluate()); and a rule that is a
+// conjunction under Minimum (or one proposition) with a weight >= 0 cannot
+// fire while one of its terms has a membership <= 0, so it is not evaluated.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -37,6 +39,7 @@ class CompiledFuzzy {
     std::vector<std::uint8_t> fired_implication;
     std::vector<std::int32_t> fired_count;
     std::vector<double> mu;  // aggregated membership per centroid cell
+    std::vector<std::uint64_t> candidates;  // rules that may fire, a bit each
   };
 
   explicit CompiledFuzzy(const FuzzySystem& system);
@@ -110,6 +113,7 @@ class CompiledFuzzy {
   double fast_membership(const Term& t, double x) const;
   double linear_value(const Term& t, const Workspace& ws) const;
   double defuzzify(const Output& o, std::size_t index, Workspace& ws) const;
+  void fire(const Rule& r, Workspace& ws) const;
 
   double macheps_;
   std::vector<Input> inputs_;
@@ -120,6 +124,10 @@ class CompiledFuzzy {
   std::vector<std::int32_t> program_;  // postfix: >= 0 input term, kAnd, kOr
   std::vector<Rule> rules_;
   std::vector<Conclusion> conclusions_;
+  // Bit r of word r / 64 stands for rule r. Per input term, the rules its
+  // membership <= 0 rules out; and every rule.
+  std::size_t rule_words_ = 0;
+  std::vector<std::uint64_t> ruled_out_by_term_, all_rules_;
   std::size_t max_stack_ = 1;
   std::size_t max_fired_ = 1;  // per output
 };

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <random>
+#include <sstream>
 
 #include "lib/fuzzy/compiled_fuzzy.hpp"
 #include "tests/fuzzy/fuzzy_test_systems.hpp"
@@ -80,6 +81,42 @@ TEST(CompiledFuzzy, EqualsFuzzyliteProcessOnEveryShippedAndTestSystem) {
     EXPECT_EQ(failures, 0);
     EXPECT_LT(nan_outputs, kSamples / 10) << "too few defined outputs for the comparison to mean much";
   }
+}
+
+// More rules than one 64-bit word of the rule mask holds: a 9 x 9 grid of
+// Minimum conjunctions.
+TEST(CompiledFuzzy, AGridOfEightyOneRulesEqualsFuzzylite) {
+  std::ostringstream fll;
+  fll.precision(17);
+  fll << "Engine: grid\n";
+  for (const char* name : {"a", "b"}) {
+    fll << "InputVariable: " << name << "\n  enabled: true\n  range: -1.0 1.0\n  lock-range: false\n";
+    for (int k = 0; k < 9; ++k) fll << "  term: t" << k << " Triangle " << -1.25 + 0.25 * k << " " << -1.0 + 0.25 * k << " " << -0.75 + 0.25 * k << "\n";
+  }
+  fll << "OutputVariable: y\n  enabled: true\n  range: -1.0 1.0\n  lock-range: false\n  aggregation: Maximum\n"
+         "  defuzzifier: Centroid 100\n  default: nan\n  lock-previous: false\n";
+  for (int k = 0; k < 9; ++k) fll << "  term: t" << k << " Triangle " << -1.25 + 0.25 * k << " " << -1.0 + 0.25 * k << " " << -0.75 + 0.25 * k << "\n";
+  fll << "RuleBlock: rules\n  enabled: true\n  conjunction: Minimum\n  disjunction: Maximum\n  implication: Minimum\n  activation: General\n";
+  for (int i = 0; i < 9; ++i)
+    for (int j = 0; j < 9; ++j) fll << "  rule: if a is t" << i << " and b is t" << j << " then y is t" << (i + j) / 2 << "\n";
+  const auto system = FuzzySystem::parse(fll.str(), FuzzyFormat::fll, "grid");
+  const CompiledFuzzy compiled(system);
+  auto ws = compiled.workspace();
+  FuzzyReference reference(system);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int failures = 0;
+  for (int k = 0; k < 20000 && failures < 10; ++k) {
+    const double in[2] = {u(rng), u(rng)};
+    double a[1] = {0.0}, b[1] = {0.0};
+    compiled.evaluate(in, a, ws);
+    reference.process(in, b);
+    if (!(std::abs(a[0] - b[0]) <= 1e-9)) {
+      ++failures;
+      ADD_FAILURE() << in[0] << " " << in[1] << ": compiled " << a[0] << ", fuzzylite " << b[0];
+    }
+  }
+  EXPECT_EQ(failures, 0);
 }
 
 TEST(CompiledFuzzy, NanInputGivesNanOutputs) {

@@ -119,12 +119,64 @@ RuleBlock: rules
   rule: if e is n and d is p then u is z with 0.3
 )";
 
+// Minimum conjunctions, the rules the evaluator leaves out while one of
+// their terms has membership <= 0: three-term conjunctions, weights 0 and
+// 0.5, a disjunction beside them (never left out), a Gaussian term (never
+// zero), a term that is zero on half the range.
+inline const char* kMinimumFll = R"(Engine: minimum
+InputVariable: a
+  enabled: true
+  range: -1.0 1.0
+  lock-range: false
+  term: n Triangle -1.5 -1.0 0.0
+  term: z Triangle -0.5 0.0 0.5
+  term: p Trapezoid 0.0 0.5 1.0 1.5
+InputVariable: b
+  enabled: true
+  range: -1.0 1.0
+  lock-range: true
+  term: n Triangle -2.0 -1.0 0.2
+  term: g Gaussian 0.3 0.4
+  term: p Triangle -0.2 1.0 2.0
+InputVariable: c
+  enabled: true
+  range: 0.0 1.0
+  lock-range: false
+  term: lo Triangle 0.0 0.0 0.6
+  term: hi Triangle 0.4 1.0 1.0
+OutputVariable: y
+  enabled: true
+  range: -1.0 1.0
+  lock-range: false
+  aggregation: Maximum
+  defuzzifier: Centroid 100
+  default: nan
+  lock-previous: false
+  term: n Triangle -1.0 -0.5 0.0
+  term: z Triangle -0.5 0.0 0.5
+  term: p Triangle 0.0 0.5 1.0
+RuleBlock: rules
+  enabled: true
+  conjunction: Minimum
+  disjunction: Maximum
+  implication: Minimum
+  activation: General
+  rule: if a is n and b is n and c is lo then y is n
+  rule: if a is z and b is g then y is z with 0.5
+  rule: if a is p and c is hi then y is p
+  rule: if a is p and b is p and c is lo then y is z with 0.0
+  rule: if a is n or c is hi then y is z
+  rule: if b is p then y is p with 0.5
+  rule: if a is z and b is n and c is hi then y is n
+)";
+
 inline std::vector<NamedSystem> all_test_systems() {
   std::vector<NamedSystem> out;
   for (const auto& p : shipped_fuzzy_files())
     out.push_back({p.filename().string(), FuzzySystem::parse(read_text(p), fuzzy_format_of_path(p.string()), p.string())});
   out.push_back({"inline sugeno", FuzzySystem::parse(kSugenoFll, FuzzyFormat::fll, "sugeno")});
   out.push_back({"inline mamdani", FuzzySystem::parse(kMamdaniFll, FuzzyFormat::fll, "mamdani")});
+  out.push_back({"inline minimum", FuzzySystem::parse(kMinimumFll, FuzzyFormat::fll, "minimum")});
   return out;
 }
 
