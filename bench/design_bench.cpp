@@ -64,8 +64,8 @@ void BM_NfsmcDesign(benchmark::State& s) { design_throughput(s, "robust_nfsmc.js
 // share is of the design and certificate alone (a larger share than of the
 // whole command).
 void BM_DefaultDesignCertificateShare(benchmark::State& state) {
-  const ScenarioSpec spec = default_scenario();
-  const std::string source = "(embedded default scenario)";
+  const ScenarioSpec spec = embedded_scenario("design");
+  const std::string source = embedded_scenario_source("design");
   const DesignSpec design = load_from_json<DesignSpec>(*spec.design, JsonPath{source, "/design"});
   const auto cases = case_indices(spec, design.cases, JsonPath{source, "/design/cases"}, "no case");
   const PreparedScenario prepared = prepare_scenario(spec, source);
