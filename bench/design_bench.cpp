@@ -9,6 +9,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <string>
 
@@ -74,19 +75,22 @@ void BM_DefaultDesignCertificateShare(benchmark::State& state) {
   DesignRunOptions opt;
   opt.threads = 2;
   opt.seed = 1;
-  double design_seconds = 0.0, certificate_seconds = 0.0, candidates = 0.0;
+  double design_seconds = 0.0, ga_seconds = 0.0, certificate_seconds = 0.0, candidates = 0.0;
   for (auto _ : state) {
-    const DesignResult r = run_design(problem, opt);
+    const auto start = std::chrono::steady_clock::now();
+    const DesignResult r = run_design(problem, opt);  // the GA and the refinement
+    design_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const auto certificate = certify_design(problem, r, opt.threads);
     if (!certificate) {
       state.SkipWithError("the default design gave no certificate");
       return;
     }
-    design_seconds += r.ga.summary.wall_seconds;
+    ga_seconds += r.ga.summary.wall_seconds;
     certificate_seconds += certificate->wall_seconds;
     candidates += static_cast<double>(certificate->candidates.size());
   }
   state.counters["design_s"] = design_seconds;
+  state.counters["ga_s"] = ga_seconds;
   state.counters["certificate_s"] = certificate_seconds;
   state.counters["certificate_share_percent"] = 100.0 * certificate_seconds / (design_seconds + certificate_seconds);
   state.counters["candidates"] = candidates;

@@ -1,6 +1,7 @@
 // Closed-loop simulations of the task-space ISMC on ch5_fast at Ts = 0.1 ms
-// and 1 ms with the fast RK4 integrator and with CVODE (Adams, BDF; this
-// version's settings and the previous ones). Counters: plant RHS evaluations,
+// and 1 ms with the fast RK4 integrator, with CVODE (Adams, BDF; this
+// version's settings and the previous ones) and with ARKODE's explicit
+// Runge-Kutta pairs (Dormand-Prince 5(4), Bogacki-Shampine 3(2)). Counters: plant RHS evaluations,
 // steps, error-test failures and method order per control sample; wall time;
 // the cost in units of one forward-dynamics evaluation per sample (measured in
 // the same run), whose floor is 2 (one model evaluation for the controller,
@@ -59,12 +60,24 @@ IntegratorSpec cvode(IntegratorMethod method, bool old_settings) {
   return s;
 }
 
+IntegratorSpec arkode(const char* table, double rtol = 1e-4) {
+  IntegratorSpec s;
+  s.method = IntegratorMethod::arkode_erk;
+  s.erk_table = table;
+  s.rtol = rtol;
+  return s;
+}
+
 const IntegratorChoice kChoices[] = {
     {"rk4", IntegratorSpec{}},
     {"cvode_adams", cvode(IntegratorMethod::cvode_adams, false)},
     {"cvode_adams old settings", cvode(IntegratorMethod::cvode_adams, true)},
     {"cvode_bdf", cvode(IntegratorMethod::cvode_bdf, false)},
     {"cvode_bdf old settings", cvode(IntegratorMethod::cvode_bdf, true)},
+    {"arkode_erk dormand_prince", arkode("dormand_prince")},
+    {"arkode_erk bogacki_shampine", arkode("bogacki_shampine")},
+    {"arkode_erk dormand_prince rtol 1e-5", arkode("dormand_prince", 1e-5)},
+    {"arkode_erk bogacki_shampine rtol 1e-5", arkode("bogacki_shampine", 1e-5)},
 };
 
 // Every metric the certificate and the designs look at, flattened.
@@ -149,7 +162,7 @@ void BM_Ch5FastTaskIsmc(benchmark::State& state) {
   state.SetLabel(std::string(choice.label) + (ts < 5e-4 ? " Ts=0.1ms " : " Ts=1ms ") + cases[state.range(2)]);
 }
 BENCHMARK(BM_Ch5FastTaskIsmc)
-    ->ArgsProduct({{0, 1}, {0, 1, 2, 3, 4}, {0, 1, 2}})
+    ->ArgsProduct({{0, 1}, {0, 1, 2, 3, 4, 5, 6, 7, 8}, {0, 1, 2}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(2);
 

@@ -133,7 +133,7 @@ void add_simulate_command(CLI::App& app, GlobalOptions& global) {
   cmd->add_option("--seed", a->seed, "seed of disturbances and sensor noise");
   cmd->add_option("--ts", a->ts, "controller sample period Ts, s (overrides the scenario)");
   cmd->add_option("--horizon", a->horizon, "simulated time, s (overrides the scenario)");
-  cmd->add_option("--integrator", a->integrator, "rk4 | cvode_adams | cvode_bdf | auto (overrides the scenario)");
+  cmd->add_option("--integrator", a->integrator, "rk4 | cvode_adams | cvode_bdf | arkode_erk | auto (overrides the scenario)");
   cmd->add_flag("--certify", a->certify, "re-simulate with tight CVODE and report how far the RK4 metrics are");
   cmd->add_flag("--control-log", a->control_log,
                 "also write every sample's controller input and output (control.csv), to replay through the "

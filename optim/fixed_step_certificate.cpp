@@ -142,9 +142,9 @@ nlohmann::json skipped_certificate_json(IntegratorMethod method) {
 
 FixedStepCertificate certify_fixed_step(const CertificateRequest& request, const PartEvaluation& evaluate,
                                         const PartCombination& combine) {
-  if (request.checked.method != IntegratorMethod::rk4)
-    throw InputError("fixed-step certificate",
-                     "checks the rk4 integrator, not \"" + std::string(enum_name(request.checked.method)) + "\"");
+  if (request.checked.method != IntegratorMethod::rk4 && request.checked.method != IntegratorMethod::arkode_erk)
+    throw InputError("fixed-step certificate", "checks the rk4 or arkode_erk integrator, not \"" +
+                                                   std::string(enum_name(request.checked.method)) + "\"");
   if (request.roles.size() != request.fixed_step.size())
     throw InputError("fixed-step certificate", "one role and one (possibly absent) value set per candidate");
   if (request.parts < 1) throw InputError("fixed-step certificate", "needs at least one simulation per candidate");
@@ -197,8 +197,10 @@ FixedStepCertificate certify_fixed_step(const CertificateRequest& request, const
   for (double d : c.worst_deviation) c.worst = std::max(c.worst, d);
   c.passed = c.worst <= c.threshold;
 
-  // Failed: halve the step until the candidates agree with the reference.
-  for (int h = 1; !c.passed && h <= request.max_halvings; ++h) {
+  // Failed: halve the RK4 step until the candidates agree with the reference
+  // (an error-controlled integrator has no step to halve).
+  const int halvings = request.checked.method == IntegratorMethod::rk4 ? request.max_halvings : 0;
+  for (int h = 1; !c.passed && h <= halvings; ++h) {
     IntegratorSpec finer = request.checked;
     finer.rk4_max_step = c.step / std::pow(2.0, h);
     StepTrial trial{finer.rk4_max_step, rk4_step(finer.rk4_max_step, request.sample_period), 0.0, false};
@@ -262,7 +264,11 @@ std::string certificate_summary(const FixedStepCertificate& c) {
   for (std::size_t q = 0; q < c.worst_deviation.size(); ++q)
     if (!(c.worst_deviation[q] <= c.worst_deviation[wq])) wq = q;
   const std::string where = c.quantity_names.empty() ? "" : " (" + c.quantity_names[wq] + ")";
-  std::string s = "fixed-step certificate: RK4 at a " + seconds_text(c.step) + " step against CVODE (rtol " +
+  const std::string checked =
+      c.checked.method == IntegratorMethod::rk4
+          ? "RK4 at a " + seconds_text(c.step) + " step"
+          : std::string(enum_name(c.checked.method)) + " (" + c.checked.erk_table + ", rtol " + number_text(c.checked.rtol) + ")";
+  std::string s = "fixed-step certificate: " + checked + " against CVODE (rtol " +
                   number_text(c.reference.rtol) + ") on " + std::to_string(c.candidates.size()) + " candidate(s): largest deviation " +
                   percent_text(c.worst) + where + (c.passed ? ", passed" : ", FAILED") + " (threshold " +
                   percent_text(c.threshold) + ")";
@@ -271,7 +277,9 @@ std::string certificate_summary(const FixedStepCertificate& c) {
          " quantity value(s) left out: two tight CVODE runs disagree on them by more than a tenth of the threshold "
          "(a chattering loop; no integrator decides them)";
   if (c.passed) return s;
-  if (c.passing_rk4_max_step)
+  if (c.checked.method != IntegratorMethod::rk4)
+    s += "\n  use \"method\": \"cvode_adams\", or a smaller rtol";
+  else if (c.passing_rk4_max_step)
     s += "\n  simulation.integrator.rk4_max_step = " + seconds_text(*c.passing_rk4_max_step) + " passes (" +
          percent_text(c.finer.back().worst_deviation) + "); or a smaller sample_period, or method cvode_adams";
   else

@@ -71,24 +71,39 @@ FixedStepCertificate certify_simulations(const PreparedScenario& prepared, const
   return certify_fixed_step(request, evaluate, concatenate);
 }
 
-std::optional<IntegratorChoice> resolve_auto_integrator(PreparedScenario& prepared, const std::vector<std::size_t>& cases,
-                                                        const ControllerSpec& controller, std::uint64_t seed, int threads) {
-  bool any = false;
-  for (const PreparedCase& c : prepared.cases) any = any || c.options.integrator.method == IntegratorMethod::automatic;
-  if (!any) return std::nullopt;
-  IntegratorSpec rk4 = prepared.cases[cases.front()].options.integrator;
+IntegratorChoice choose_integrator(const IntegratorSpec& requested,
+                                   const std::function<FixedStepCertificate(const IntegratorSpec&)>& certify) {
+  IntegratorSpec rk4 = requested;
   rk4.method = IntegratorMethod::rk4;
   IntegratorChoice choice;
-  choice.certificate =
-      certify_simulations(prepared, controller, {.cases = cases, .seed = seed, .checked = rk4, .threads = threads});
+  choice.certificate = certify(rk4);
   choice.chosen = rk4;
   if (choice.certificate.passed) {
     // RK4 as asked.
   } else if (choice.certificate.passing_rk4_max_step) {
     choice.chosen.rk4_max_step = *choice.certificate.passing_rk4_max_step;
   } else {
-    choice.chosen.method = IntegratorMethod::cvode_adams;
+    // The one-step adaptive path costs about half what CVODE does on this
+    // loop (docs/simulation.md); CVODE when it does not pass either.
+    IntegratorSpec erk = rk4;
+    erk.method = IntegratorMethod::arkode_erk;
+    erk.erk_table = "bogacki_shampine";
+    choice.adaptive_certificate = certify(erk);
+    choice.chosen = erk;
+    if (!choice.adaptive_certificate->passed) choice.chosen.method = IntegratorMethod::cvode_adams;
   }
+  return choice;
+}
+
+std::optional<IntegratorChoice> resolve_auto_integrator(PreparedScenario& prepared, const std::vector<std::size_t>& cases,
+                                                        const ControllerSpec& controller, std::uint64_t seed, int threads) {
+  bool any = false;
+  for (const PreparedCase& c : prepared.cases) any = any || c.options.integrator.method == IntegratorMethod::automatic;
+  if (!any) return std::nullopt;
+  const IntegratorChoice choice =
+      choose_integrator(prepared.cases[cases.front()].options.integrator, [&](const IntegratorSpec& checked) {
+        return certify_simulations(prepared, controller, {.cases = cases, .seed = seed, .checked = checked, .threads = threads});
+      });
   for (PreparedCase& c : prepared.cases) c.options.integrator = choice.chosen;
   return choice;
 }
@@ -109,7 +124,9 @@ std::vector<std::size_t> all_cases(const PreparedScenario& prepared) {
 }
 
 nlohmann::json integrator_choice_json(const IntegratorChoice& choice) {
-  return {{"chosen", save_value(choice.chosen)}, {"certificate", certificate_json(choice.certificate)}};
+  nlohmann::json j = {{"chosen", save_value(choice.chosen)}, {"certificate", certificate_json(choice.certificate)}};
+  if (choice.adaptive_certificate) j["adaptive_certificate"] = certificate_json(*choice.adaptive_certificate);
+  return j;
 }
 
 std::string integrator_choice_summary(const IntegratorChoice& choice) {
@@ -119,7 +136,9 @@ std::string integrator_choice_summary(const IntegratorChoice& choice) {
   else
     std::snprintf(buf, sizeof buf, "integrator auto: %s (no RK4 step tried passed)",
                   std::string(enum_name(choice.chosen.method)).c_str());
-  return std::string(buf) + "\n  " + certificate_summary(choice.certificate);
+  std::string s = std::string(buf) + "\n  " + certificate_summary(choice.certificate);
+  if (choice.adaptive_certificate) s += "\n  " + certificate_summary(*choice.adaptive_certificate);
+  return s;
 }
 
 }  // namespace sptune

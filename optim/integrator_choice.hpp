@@ -3,6 +3,7 @@
 // scenario's cases) and the choice behind `"method": "auto"`: RK4 at the
 // largest step whose certificate passes, else CVODE (docs/simulation.md).
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -42,10 +43,21 @@ std::vector<std::size_t> all_cases(const PreparedScenario& prepared);
 struct IntegratorChoice {
   IntegratorSpec chosen;
   FixedStepCertificate certificate;  // of RK4 at the requested rk4_max_step, with the finer steps tried
+  // When no RK4 step passed: arkode_erk's (Bogacki-Shampine at the spec's
+  // tolerances), chosen when it passes, else cvode_adams.
+  std::optional<FixedStepCertificate> adaptive_certificate;
 };
 
+// The rule of "auto": RK4 at `requested`'s rk4_max_step when its
+// certificate passes, else at the finer step that passed, else arkode_erk
+// (Bogacki-Shampine at `requested`'s tolerances) when its certificate passes,
+// else cvode_adams. `certify` certifies one integrator on the cases.
+IntegratorChoice choose_integrator(const IntegratorSpec& requested,
+                                   const std::function<FixedStepCertificate(const IntegratorSpec&)>& certify);
+
 // When the cases integrate with "auto": certify RK4 (at the spec's
-// rk4_max_step, then halvings) on `controller` and write the choice into
+// rk4_max_step, then halvings), then arkode_erk, on `controller` and write
+// the first that passes (cvode_adams when neither does) into
 // every case of `prepared`. nullopt when no case asks for "auto".
 std::optional<IntegratorChoice> resolve_auto_integrator(PreparedScenario& prepared, const std::vector<std::size_t>& cases,
                                                         const ControllerSpec& controller, std::uint64_t seed, int threads);

@@ -27,6 +27,23 @@ void drop_fuzzy_sources(nlohmann::json& j) {
   }
 }
 
+// Settings added to the scenario format after designs were committed, at
+// the default that reproduces what a scenario meant before them: left out,
+// a scenario that does not use them keeps its hash (a deployed design stays
+// valid on it). A setting away from its default changes the hash as any does.
+void drop_later_defaults(nlohmann::json& j) {
+  static const std::pair<const char*, const char*> kLater[] = {
+      {"erk_table", "dormand_prince"},  // simulation.integrator, with arkode_erk
+  };
+  if (j.is_object()) {
+    for (const auto& [key, value] : kLater)
+      if (const auto it = j.find(key); it != j.end() && *it == value) j.erase(it);
+    for (auto& [key, value] : j.items()) drop_later_defaults(value);
+  } else if (j.is_array()) {
+    for (auto& value : j) drop_later_defaults(value);
+  }
+}
+
 }  // namespace
 
 bool is_gains_document(const nlohmann::json& doc) {
@@ -58,6 +75,7 @@ GainsFile load_gains(const nlohmann::json& doc, const std::string& source) {
 std::string scenario_hash(const ScenarioSpec& spec) {
   nlohmann::json saved = save_value(spec);
   drop_fuzzy_sources(saved);
+  drop_later_defaults(saved);
   return fnv1a_hex(saved.dump());
 }
 std::string platform_hash(const ScenarioSpec& spec) { return fnv1a_hex(save_value(spec.platform).dump()); }

@@ -3,6 +3,7 @@
 # SUNDIALS stays inside.
 sptune_lib_folder(sim
   cvode_integrator.cpp
+  arkode_erk_integrator.cpp
   # the sampled closed loop
   rk4_integrator.cpp
   plant_ode.cpp
@@ -25,4 +26,4 @@ sptune_lib_folder(sim
   force_spectrum.cpp
   trace_recorder.cpp
 )
-target_link_libraries(sptune_sim PUBLIC sptune_control PRIVATE SUNDIALS::cvode_shared)
+target_link_libraries(sptune_sim PUBLIC sptune_control PRIVATE SUNDIALS::cvode_shared SUNDIALS::arkode_shared)

@@ -8,6 +8,7 @@
 #include "lib/model/backlash.hpp"
 #include "lib/model/disturbance.hpp"
 #include "lib/model/saturation.hpp"
+#include "lib/sim/arkode_erk_integrator.hpp"
 #include "lib/sim/cvode_integrator.hpp"
 #include "lib/sim/leg_sensor.hpp"
 #include "lib/sim/metrics_accumulator.hpp"
@@ -32,8 +33,8 @@ std::string_view to_string(SimStatus s) {
 ClosedLoopSimulator::ClosedLoopSimulator() = default;
 ClosedLoopSimulator::~ClosedLoopSimulator() = default;
 
-PlantIntegrator& ClosedLoopSimulator::integrator_for(const IntegratorSpec& spec) {
-  if (!integrator_ || !(spec == integrator_spec_)) {
+PlantIntegrator& ClosedLoopSimulator::integrator_for(const IntegratorSpec& spec, bool dense_output) {
+  if (!integrator_ || !(spec == integrator_spec_) || dense_output != integrator_dense_) {
     if (spec.method == IntegratorMethod::rk4) {
       integrator_ = std::make_unique<Rk4Integrator>(spec.rk4_max_step);
     } else if (spec.is_cvode()) {
@@ -43,6 +44,13 @@ PlantIntegrator& ClosedLoopSimulator::integrator_for(const IntegratorSpec& spec)
       o.atol_per_state = spec.atol_per_state();
       o.first_step = spec.first_step == "estimate" ? CvodeFirstStep::estimate : CvodeFirstStep::learnt;
       integrator_ = std::make_unique<CvodeIntegrator>(12, o);
+    } else if (spec.method == IntegratorMethod::arkode_erk) {
+      ArkodeErkOptions o;
+      o.table = spec.erk_table == "bogacki_shampine" ? ErkTable::bogacki_shampine : ErkTable::dormand_prince;
+      o.rtol = spec.rtol;
+      o.atol_per_state = spec.atol_per_state();
+      o.dense_output = dense_output;
+      integrator_ = std::make_unique<ArkodeErkIntegrator>(12, o);
     } else {
       throw InputError("simulation.integrator.method",
                        "\"" + std::string(enum_name(spec.method)) +
@@ -50,6 +58,7 @@ PlantIntegrator& ClosedLoopSimulator::integrator_for(const IntegratorSpec& spec)
                        "(the sptune commands choose one for \"auto\")");
     }
     integrator_spec_ = spec;
+    integrator_dense_ = dense_output;
   }
   return *integrator_;
 }
@@ -86,7 +95,7 @@ SimSummary ClosedLoopSimulator::run(const SimulationSetup& setup, Controller& co
   if (trace) trace->reset(static_cast<std::size_t>(n_samples));
   if (control_log) control_log->reset(controller_seed, static_cast<std::size_t>(n_samples));
   PlantOde plant(*setup.plant, setup.friction);
-  PlantIntegrator& integrator = integrator_for(override_ ? *override_ : opt.integrator);
+  PlantIntegrator& integrator = integrator_for(override_ ? *override_ : opt.integrator, opt.intersample_points > 0);
   integrator.begin_run();
   const IntegratorStats stats_before = integrator.stats();
 

@@ -79,9 +79,11 @@ class ClosedLoopSimulator {
   void override_integrator(std::optional<IntegratorSpec> spec) { override_ = std::move(spec); }
 
  private:
-  PlantIntegrator& integrator_for(const IntegratorSpec& spec);
+  // dense_output: the run reads the state inside an interval.
+  PlantIntegrator& integrator_for(const IntegratorSpec& spec, bool dense_output);
   std::unique_ptr<PlantIntegrator> integrator_;
   IntegratorSpec integrator_spec_;
+  bool integrator_dense_ = false;
   std::optional<IntegratorSpec> override_;
 };
 

@@ -27,6 +27,7 @@ void MeasurementSpec::resolve(const FieldChecker& c) {
 
 void IntegratorSpec::check(const FieldChecker& c) const {
   check_choice(c, "first_step", first_step, {"learnt", "estimate"});
+  check_choice(c, "erk_table", erk_table, {"dormand_prince", "bogacki_shampine"});
 }
 
 std::vector<double> IntegratorSpec::atol_per_state() const {

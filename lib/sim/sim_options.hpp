@@ -57,15 +57,17 @@ struct MeasurementSpec {
 };
 
 // The plant integrator: fixed-step RK4 (fast, the design default), CVODE,
-// or `auto`: RK4 at the largest step whose certificate against tight CVODE
-// passes, else CVODE (resolved by the commands before any run;
-// docs/simulation.md). CVODE's absolute tolerances are per state kind, in
-// the units of the metrics; an absent one is `atol`.
-enum class IntegratorMethod { rk4, cvode_adams, cvode_bdf, automatic };
-constexpr std::array<EnumName<IntegratorMethod>, 4> enum_names(IntegratorMethod) {
+// ARKODE's adaptive explicit Runge-Kutta, or `auto`: RK4 at the largest step
+// whose certificate against tight CVODE passes, else arkode_erk when its
+// certificate passes, else CVODE (resolved by the commands before any run;
+// docs/simulation.md). The adaptive ones' absolute tolerances are per state
+// kind, in the units of the metrics; an absent one is `atol`.
+enum class IntegratorMethod { rk4, cvode_adams, cvode_bdf, arkode_erk, automatic };
+constexpr std::array<EnumName<IntegratorMethod>, 5> enum_names(IntegratorMethod) {
   return {{{IntegratorMethod::rk4, "rk4"},
            {IntegratorMethod::cvode_adams, "cvode_adams"},
            {IntegratorMethod::cvode_bdf, "cvode_bdf"},
+           {IntegratorMethod::arkode_erk, "arkode_erk"},
            {IntegratorMethod::automatic, "auto"}}};
 }
 
@@ -79,32 +81,37 @@ struct IntegratorSpec {
   double atol_position = 1e-11, atol_angle = 1e-11, atol_velocity = 1e-7, atol_angular_velocity = 1e-7;
   std::optional<double> atol;  // given: the absolute tolerance of every state instead of the four
   std::string first_step = "learnt";  // CVODE's first step of each interval: learnt | estimate
+  std::string erk_table = "dormand_prince";  // arkode_erk's method: dormand_prince | bogacki_shampine
   double certificate_threshold = 0.01;  // largest relative deviation from tight CVODE that passes
 
   template <class V>
   void visit_fields(V& v) {
-    v.field("method", method, {.description = "rk4 | cvode_adams | cvode_bdf | auto", .required = false});
+    v.field("method", method, {.description = "rk4 | cvode_adams | cvode_bdf | arkode_erk | auto", .required = false});
     v.field("rk4_max_step", rk4_max_step,
             {.description = "largest RK4 step", .unit = "s", .bounds = Bounds::positive(), .required = false});
-    v.field("rtol", rtol, {.description = "CVODE relative tolerance", .bounds = Bounds::closed(1e-14, 1e-2), .required = false});
+    v.field("rtol", rtol, {.description = "relative tolerance of CVODE and arkode_erk (of the motion within a sample)", .bounds = Bounds::closed(1e-14, 1e-2), .required = false});
     v.field("atol_position", atol_position,
-            {.description = "CVODE absolute tolerance of x, y, z", .unit = "m", .bounds = Bounds::closed(1e-16, 1e-2),
+            {.description = "absolute tolerance (CVODE, arkode_erk) of x, y, z", .unit = "m", .bounds = Bounds::closed(1e-16, 1e-2),
              .required = false});
     v.field("atol_angle", atol_angle,
-            {.description = "CVODE absolute tolerance of alpha, beta, gamma", .unit = "rad",
+            {.description = "absolute tolerance (CVODE, arkode_erk) of alpha, beta, gamma", .unit = "rad",
              .bounds = Bounds::closed(1e-16, 1e-2), .required = false});
     v.field("atol_velocity", atol_velocity,
-            {.description = "CVODE absolute tolerance of the translational rates", .unit = "m/s",
+            {.description = "absolute tolerance (CVODE, arkode_erk) of the translational rates", .unit = "m/s",
              .bounds = Bounds::closed(1e-16, 1), .required = false});
     v.field("atol_angular_velocity", atol_angular_velocity,
-            {.description = "CVODE absolute tolerance of the angle rates", .unit = "rad/s",
+            {.description = "absolute tolerance (CVODE, arkode_erk) of the angle rates", .unit = "rad/s",
              .bounds = Bounds::closed(1e-16, 1), .required = false});
     v.field("atol", atol,
-            {.description = "one CVODE absolute tolerance for every state, in place of the four above",
+            {.description = "one absolute tolerance (CVODE, arkode_erk) for every state, in place of the four above",
              .bounds = Bounds::closed(1e-16, 1e-2)});
     v.field("first_step", first_step,
             {.description = "CVODE's first step after each restart: learnt (the first step the previous interval "
                             "succeeded with) | estimate (CVODE's own estimate, every interval)",
+             .required = false});
+    v.field("erk_table", erk_table,
+            {.description = "the Runge-Kutta pair of arkode_erk (adaptive, one-step: a restart each sample costs no more than a step): "
+                            "dormand_prince (5(4)) | bogacki_shampine (3(2)); rtol and the absolute tolerances as for CVODE",
              .required = false});
     v.field("certificate_threshold", certificate_threshold,
             {.description = "largest relative deviation of a checked quantity from tight CVODE that the fixed-step "
@@ -114,6 +121,8 @@ struct IntegratorSpec {
   void check(const FieldChecker& c) const;
   bool operator==(const IntegratorSpec&) const = default;
   bool is_cvode() const { return method == IntegratorMethod::cvode_adams || method == IntegratorMethod::cvode_bdf; }
+  // An error-controlled integrator, whose tolerances the fields above set.
+  bool is_adaptive() const { return is_cvode() || method == IntegratorMethod::arkode_erk; }
   // Absolute tolerance of each of the 12 plant states (pose, then its rate).
   std::vector<double> atol_per_state() const;
 };

@@ -86,6 +86,21 @@ TEST_F(GainsScenario, AFuzzyDesignsScenarioReadByAnotherPathIsTheSameScenario) {
   EXPECT_NE(hash_with({{"fll", fll}}), hash_with({{"fll", edited}}));
 }
 
+// A setting added to the format after designs were committed (arkode_erk's
+// table) leaves the hash alone at its default, and changes it otherwise: the
+// committed default design still matches the embedded scenario it names.
+TEST_F(GainsScenario, ASettingAddedLaterChangesTheHashOnlyAwayFromItsDefault) {
+  const std::filesystem::path root(SPTUNE_SOURCE_DIR);
+  ScenarioSpec spec = embedded_scenario("design");
+  const json gains = json::parse(read_file(root / "results/default-design/gains.json"));
+  EXPECT_EQ(gains["scenario_hash"].get<std::string>(), scenario_hash(spec));
+  const std::string before = scenario_hash(spec);
+  spec.simulation.integrator.erk_table = "dormand_prince";
+  EXPECT_EQ(scenario_hash(spec), before);
+  spec.simulation.integrator.erk_table = "bogacki_shampine";
+  EXPECT_NE(scenario_hash(spec), before);
+}
+
 TEST_F(GainsScenario, AnotherScenarioOnTheSamePlatformWarnsNamingBothUnlessAllowed) {
   const json designed = scenario_doc("alpha");
   json other = scenario_doc("beta");

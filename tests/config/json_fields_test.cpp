@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <set>
 
 #include "lib/config/json_loader.hpp"
 #include "lib/config/json_saver.hpp"
@@ -144,7 +145,7 @@ TEST(JsonFields, NamedEnumsAreParsedOnceAndRefusedAtTheirKey) {
     ADD_FAILURE();
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(), "s.json: /simulation/integrator/method: unknown value \"rk5\" (did you mean \"rk4\"?); "
-                           "allowed: rk4, cvode_adams, cvode_bdf, auto");
+                           "allowed: rk4, cvode_adams, cvode_bdf, arkode_erk, auto");
   }
   try {
     load_from_json<SimOptions>(nlohmann::json::parse(R"({"measurement":{"mode":"leg"}})"), JsonPath{"s.json", "/simulation"});
@@ -158,20 +159,44 @@ TEST(JsonFields, NamedEnumsAreParsedOnceAndRefusedAtTheirKey) {
   EXPECT_EQ(save_value(automatic)["integrator"]["method"], "auto");
 }
 
+// `saved` with only the keys `committed` has, and the keys it added: the
+// fields newer than the committed file (saved with their defaults).
+nlohmann::json restricted_to(const nlohmann::json& saved, const nlohmann::json& committed, std::set<std::string>& added) {
+  if (saved.is_object() && committed.is_object()) {
+    nlohmann::json out = nlohmann::json::object();
+    for (const auto& [key, value] : saved.items()) {
+      if (committed.contains(key))
+        out[key] = restricted_to(value, committed.at(key), added);
+      else
+        added.insert(key);
+    }
+    return out;
+  }
+  if (saved.is_array() && committed.is_array() && saved.size() == committed.size()) {
+    nlohmann::json out = nlohmann::json::array();
+    for (std::size_t i = 0; i < saved.size(); ++i) out.push_back(restricted_to(saved[i], committed[i], added));
+    return out;
+  }
+  return saved;
+}
+
 TEST(JsonFields, CommittedResultsSaveTheirNamedEnumsAsTheyRead) {
   // The integrators of the default design's certificate and the worst samples
-  // of the verification study (whole scenarios) save to the very same JSON.
+  // of the verification study (whole scenarios) save to the very same JSON,
+  // but for the fields added since (arkode_erk's table), saved at their defaults.
+  std::set<std::string> added;
   const std::filesystem::path results = std::filesystem::path(SPTUNE_SCENARIO_DIR) / "../results";
   const nlohmann::json run = read_json_file(results / "default-design/run.json");
   for (const char* key : {"checked", "reference", "second_reference"}) {
     const nlohmann::json& j = run.at("fixed_step_certificate").at(key);
-    EXPECT_EQ(save_value(load_from_json<IntegratorSpec>(j, {})).dump(2), j.dump(2)) << key;
+    EXPECT_EQ(restricted_to(save_value(load_from_json<IntegratorSpec>(j, {})), j, added).dump(2), j.dump(2)) << key;
   }
   for (const char* study : {"design-delay0", "thesis-delay1"}) {
     const std::filesystem::path file = results / "verify-task-ismc" / study / "worst-sample.json";
     const nlohmann::json j = read_json_file(file);
-    EXPECT_EQ(save_value(load_scenario(j, file.string())).dump(2), j.dump(2)) << file;
+    EXPECT_EQ(restricted_to(save_value(load_scenario(j, file.string())), j, added).dump(2), j.dump(2)) << file;
   }
+  EXPECT_EQ(added, std::set<std::string>{"erk_table"});
 }
 
 TEST(JsonFields, DefaultScenarioRoundTripsThroughSave) {

@@ -135,6 +135,65 @@ TEST(IntegratorChoice, AutoPicksRk4ForTheDefaultScenarioAndSimulatesAsExplicitRk
   }
 }
 
+// The rule of auto on given certificate outcomes: RK4, a finer RK4 step,
+// arkode_erk, cvode_adams, each only when the ones before did not pass.
+TEST(IntegratorChoice, TheRuleTakesTheFirstIntegratorThatPasses) {
+  struct Outcome {
+    bool rk4_passes, finer_passes, erk_passes;
+    IntegratorMethod chosen;
+  };
+  for (const Outcome o : {Outcome{true, false, false, IntegratorMethod::rk4}, Outcome{false, true, false, IntegratorMethod::rk4},
+                          Outcome{false, false, true, IntegratorMethod::arkode_erk},
+                          Outcome{false, false, false, IntegratorMethod::cvode_adams}}) {
+    std::vector<IntegratorMethod> asked;
+    IntegratorSpec requested;
+    requested.rtol = 3e-5;
+    const IntegratorChoice c = choose_integrator(requested, [&](const IntegratorSpec& s) {
+      asked.push_back(s.method);
+      FixedStepCertificate f;
+      f.checked = s;
+      f.passed = s.method == IntegratorMethod::rk4 ? o.rk4_passes : o.erk_passes;
+      if (s.method == IntegratorMethod::rk4 && o.finer_passes) f.passing_rk4_max_step = 2.5e-4;
+      return f;
+    });
+    EXPECT_EQ(c.chosen.method, o.chosen);
+    const bool erk_tried = !o.rk4_passes && !o.finer_passes;
+    EXPECT_EQ(asked.size(), erk_tried ? 2u : 1u);
+    EXPECT_EQ(c.adaptive_certificate.has_value(), erk_tried);
+    if (o.finer_passes) EXPECT_EQ(c.chosen.rk4_max_step, 2.5e-4);
+    if (erk_tried) {
+      EXPECT_EQ(asked[1], IntegratorMethod::arkode_erk);
+      EXPECT_EQ(c.adaptive_certificate->checked.erk_table, "bogacki_shampine");
+      EXPECT_EQ(c.chosen.rtol, 3e-5);  // the scenario's tolerances
+    }
+  }
+}
+
+// The certificate checks arkode_erk as it checks RK4 (no step to halve): on
+// the two-case design's no-load case at Ts = 1 ms with the gains it once
+// refined to, where one RK4 step per sample is 45 % off tight CVODE on the
+// chattering index, Bogacki-Shampine at rtol 1e-4 passes.
+TEST(FixedStepCertificate, ChecksTheAdaptiveOneStepPath) {
+  ScenarioSpec spec = embedded_scenario("examples/robust_task_ismc");
+  std::erase_if(spec.cases, [](const CaseSpec& c) { return c.name != "no_load"; });
+  spec.simulation.sample_period = 1e-3;
+  spec.controller->params = {{"g1", {117.0, 113.0, 87.0, 155.0, 157.0, 150.0}}, {"k", 5781.276039495067},
+                             {"kd", 1169.7138879105241}, {"kp", 75837.63655843599}, {"phi", 0.7008070661340566}};
+  const PreparedScenario prepared = prepare_scenario(spec, "test");
+  IntegratorSpec rk4 = spec.simulation.integrator, erk = rk4;
+  rk4.method = IntegratorMethod::rk4;
+  erk.method = IntegratorMethod::arkode_erk;
+  erk.erk_table = "bogacki_shampine";
+  const FixedStepCertificate fixed = certify_simulations(prepared, *spec.controller, {.checked = rk4, .threads = 2});
+  EXPECT_FALSE(fixed.passed) << certificate_summary(fixed);
+  const FixedStepCertificate adaptive = certify_simulations(prepared, *spec.controller, {.checked = erk, .threads = 2});
+  EXPECT_TRUE(adaptive.passed) << certificate_summary(adaptive);
+  EXPECT_TRUE(adaptive.finer.empty());
+  EXPECT_LT(adaptive.worst, 0.1 * fixed.worst);
+  EXPECT_NE(certificate_summary(adaptive).find("arkode_erk (bogacki_shampine, rtol 0.0001)"), std::string::npos)
+      << certificate_summary(adaptive);
+}
+
 TEST(IntegratorChoice, AutoMustBeResolvedBeforeASimulationRuns) {
   ScenarioSpec spec = default_simulation(0.01);
   spec.simulation.integrator.method = IntegratorMethod::automatic;

@@ -377,7 +377,8 @@ TEST(NoAllocation, TheSampleLoopAllocatesNothingPerSample) {
   ASSERT_FALSE(prepared.cases.empty());
   ASSERT_TRUE(spec.controller.has_value());
   ClosedLoopSimulator sim;
-  for (const IntegratorMethod method : {IntegratorMethod::rk4, IntegratorMethod::cvode_adams, IntegratorMethod::cvode_bdf})
+  for (const IntegratorMethod method :
+       {IntegratorMethod::rk4, IntegratorMethod::cvode_adams, IntegratorMethod::cvode_bdf, IntegratorMethod::arkode_erk})
     for (const int delay : {0, 1})
       for (const bool traced : {false, true}) {
         auto allocations_of_run = [&](double horizon) {
