@@ -47,7 +47,6 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(SUNDIALS REQUIRED COMPONENTS cvode arkode)
-find_package(Ceres 2.1 REQUIRED)  # Levenberg-Marquardt training of networks
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(CLI11 REQUIRED)
 find_package(SLICOT REQUIRED)  # Riccati equations (LQR)

@@ -1,7 +1,8 @@
-# sptune_sim: the sampled closed loop (RK4 and CVODE plant, leg sensors),
+# sptune_sim: the sampled closed loop (RK4, CVODE and ARKODE plant, leg sensors),
 # trajectories, metrics and traces. Includes everything up to control/;
 # SUNDIALS stays inside.
 sptune_lib_folder(sim
+  sundials_context.cpp
   cvode_integrator.cpp
   arkode_erk_integrator.cpp
   # the sampled closed loop

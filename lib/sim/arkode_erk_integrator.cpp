@@ -2,8 +2,6 @@
 
 #include <arkode/arkode_erkstep.h>
 #include <nvector/nvector_serial.h>
-#include <sundials/sundials_config.h>
-#include <sundials/sundials_context.h>
 
 #include <algorithm>
 #include <cmath>
@@ -12,6 +10,7 @@
 #include <stdexcept>
 
 #include "lib/config/input_error.hpp"
+#include "lib/sim/sundials_context.hpp"
 
 namespace sptune {
 
@@ -91,11 +90,7 @@ ArkodeErkIntegrator::ArkodeErkIntegrator(int size, const ArkodeErkOptions& optio
   if (size < 1) throw std::invalid_argument("ArkodeErkIntegrator: size must be >= 1");
   options.validate(size);
   Impl& m = *impl_;
-#if SUNDIALS_VERSION_MAJOR >= 7
-  if (SUNContext_Create(SUN_COMM_NULL, &m.ctx) != 0) throw std::runtime_error("SUNContext_Create failed");
-#else
-  if (SUNContext_Create(nullptr, &m.ctx) != 0) throw std::runtime_error("SUNContext_Create failed");
-#endif
+  m.ctx = make_sundials_context();
   m.base.assign(static_cast<std::size_t>(size), 0.0);
   m.absolute.assign(static_cast<std::size_t>(size), 0.0);
   m.d = N_VNew_Serial(size, m.ctx);

@@ -2,8 +2,6 @@
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
-#include <sundials/sundials_config.h>
-#include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
@@ -14,6 +12,7 @@
 #include <stdexcept>
 
 #include "lib/config/input_error.hpp"
+#include "lib/sim/sundials_context.hpp"
 
 namespace sptune {
 
@@ -100,11 +99,7 @@ CvodeIntegrator::CvodeIntegrator(int size, const CvodeOptions& options) : impl_(
   options.validate(size);
   Impl& m = *impl_;
   m.options = options;
-#if SUNDIALS_VERSION_MAJOR >= 7
-  if (SUNContext_Create(SUN_COMM_NULL, &m.ctx) != 0) throw std::runtime_error("SUNContext_Create failed");
-#else
-  if (SUNContext_Create(nullptr, &m.ctx) != 0) throw std::runtime_error("SUNContext_Create failed");
-#endif
+  m.ctx = make_sundials_context();
   m.base.assign(static_cast<std::size_t>(size), 0.0);
   m.absolute.assign(static_cast<std::size_t>(size), 0.0);
   m.y = N_VNew_Serial(size, m.ctx);

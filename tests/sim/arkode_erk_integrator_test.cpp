@@ -16,76 +16,17 @@
 #include "lib/scenario/scenario_file.hpp"
 #include "lib/sim/arkode_erk_integrator.hpp"
 #include "lib/sim/closed_loop.hpp"
+#include "tests/sim/held_oscillator.hpp"
 
 namespace sptune {
 namespace {
 
-constexpr double kW = 40.0, kZ = 0.1;
+using test::HeldRun;
 
-struct HeldOscillator final : OdeSystem {
-  double u = 0.0;
-  int rhs(double, const double* y, double* dy) override {
-    dy[0] = y[1];
-    dy[1] = u - 2 * kZ * kW * y[1] - kW * kW * y[0];
-    return 0;
-  }
-};
-
-void exact_step(double u, double dt, double& x, double& v) {
-  const double xs = u / (kW * kW), wd = kW * std::sqrt(1 - kZ * kZ), a = kZ * kW;
-  const double x0 = x - xs, v0 = v;
-  const double e = std::exp(-a * dt), c = std::cos(wd * dt), s = std::sin(wd * dt);
-  x = xs + e * (x0 * c + (v0 + a * x0) / wd * s);
-  v = e * (v0 * c - (a * v0 + kW * kW * x0) / wd * s);
-}
-
-struct HeldRun {
-  std::vector<double> x;
-  IntegratorStats stats;
-};
-
-// 200 samples of 1 ms, each sampled at mid-interval too (dense output).
 HeldRun run(PlantIntegrator& integrator, bool jumps, bool restart_always, std::vector<double>* mid = nullptr) {
-  HeldOscillator plant;
-  double y[2] = {0.01, 0.0};
-  HeldRun out;
-  integrator.begin_run();
-  const IntegratorStats before = integrator.stats();
-  for (int k = 0; k < 200; ++k) {
-    const double t = 1e-3 * k, u = jumps ? 50.0 * std::sin(0.37 * k) : 30.0;
-    if (k > 0 && !jumps && !restart_always) {
-      integrator.extend(t + 1e-3);
-    } else {
-      plant.u = u;
-      integrator.reset(plant, t, y, t + 1e-3);
-    }
-    if (mid) {
-      double ym[2];
-      EXPECT_TRUE(integrator.advance(t + 5e-4, ym)) << integrator.last_error();
-      mid->push_back(ym[0]);
-    }
-    EXPECT_TRUE(integrator.advance(t + 1e-3, y)) << integrator.last_error();
-    out.x.push_back(y[0]);
-  }
-  out.stats = integrator.stats() - before;
-  return out;
+  return test::run_held(integrator, jumps, restart_always, mid);
 }
-
-std::vector<double> exact(bool jumps, std::vector<double>* mid = nullptr) {
-  double x = 0.01, v = 0.0;
-  std::vector<double> out;
-  for (int k = 0; k < 200; ++k) {
-    const double u = jumps ? 50.0 * std::sin(0.37 * k) : 30.0;
-    if (mid) {
-      double xm = x, vm = v;
-      exact_step(u, 5e-4, xm, vm);
-      mid->push_back(xm);
-    }
-    exact_step(u, 1e-3, x, v);
-    out.push_back(x);
-  }
-  return out;
-}
+std::vector<double> exact(bool jumps, std::vector<double>* mid = nullptr) { return test::exact_held(jumps, mid); }
 
 ArkodeErkOptions options(ErkTable table, double rtol, bool dense = true) {
   ArkodeErkOptions o;

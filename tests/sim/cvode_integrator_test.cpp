@@ -11,68 +11,18 @@
 #include "lib/config/input_error.hpp"
 #include "lib/sim/cvode_integrator.hpp"
 #include "lib/sim/rk4_integrator.hpp"
+#include "tests/sim/held_oscillator.hpp"
 
 namespace sptune {
 namespace {
 
-constexpr double kW = 40.0, kZ = 0.1;
-
-struct HeldOscillator final : OdeSystem {
-  double u = 0.0;
-  int rhs(double, const double* y, double* dy) override {
-    dy[0] = y[1];
-    dy[1] = u - 2 * kZ * kW * y[1] - kW * kW * y[0];
-    return 0;
-  }
-};
-
-// Exact step of the linear system over dt with u held: x relative to the
-// static deflection u/w^2 oscillates freely.
-void exact_step(double u, double dt, double& x, double& v) {
-  const double xs = u / (kW * kW), wd = kW * std::sqrt(1 - kZ * kZ), a = kZ * kW;
-  const double x0 = x - xs, v0 = v;
-  const double e = std::exp(-a * dt), c = std::cos(wd * dt), s = std::sin(wd * dt);
-  x = xs + e * (x0 * c + (v0 + a * x0) / wd * s);
-  v = e * (v0 * c - (a * v0 + kW * kW * x0) / wd * s);
-}
-
-// 200 samples of 1 ms; the input changes every sample when `jumps`, else it
-// is held (the loop then continues instead of restarting).
-struct HeldRun {
-  std::vector<double> x;
-  IntegratorStats stats;
-};
+using test::exact_held;
+using test::HeldRun;
 
 HeldRun run(PlantIntegrator& integrator, bool jumps, bool restart_always) {
-  HeldOscillator plant;
-  double y[2] = {0.01, 0.0};
-  HeldRun out;
-  integrator.begin_run();
-  const IntegratorStats before = integrator.stats();
-  for (int k = 0; k < 200; ++k) {
-    const double t = 1e-3 * k, u = jumps ? 50.0 * std::sin(0.37 * k) : 30.0;
-    if (k > 0 && !jumps && !restart_always) {
-      integrator.extend(t + 1e-3);
-    } else {
-      plant.u = u;
-      integrator.reset(plant, t, y, t + 1e-3);
-    }
-    EXPECT_TRUE(integrator.advance(t + 1e-3, y)) << integrator.last_error();
-    out.x.push_back(y[0]);
-  }
-  out.stats = integrator.stats() - before;
-  return out;
+  return test::run_held(integrator, jumps, restart_always);
 }
-
-std::vector<double> exact(bool jumps) {
-  double x = 0.01, v = 0.0;
-  std::vector<double> out;
-  for (int k = 0; k < 200; ++k) {
-    exact_step(jumps ? 50.0 * std::sin(0.37 * k) : 30.0, 1e-3, x, v);
-    out.push_back(x);
-  }
-  return out;
-}
+std::vector<double> exact(bool jumps) { return exact_held(jumps); }
 
 CvodeOptions sampled_options() {
   CvodeOptions o;
