@@ -15,32 +15,25 @@ std::string optional_text(const nlohmann::json& doc, const char* key, const std:
   return it->get<std::string>();
 }
 
-// A fuzzy system saved inline keeps the path it was read from, for messages:
-// that path changes with the folder a scenario is read from, its content
-// does not. What identifies a scenario is its content.
-void drop_fuzzy_sources(nlohmann::json& j) {
-  if (j.is_object()) {
-    if (j.contains("source") && (j.contains("fll") || j.contains("fis"))) j.erase("source");
-    for (auto& [key, value] : j.items()) drop_fuzzy_sources(value);
-  } else if (j.is_array()) {
-    for (auto& value : j) drop_fuzzy_sources(value);
-  }
-}
-
-// Settings added to the scenario format after designs were committed, at
-// the default that reproduces what a scenario meant before them: left out,
-// a scenario that does not use them keeps its hash (a deployed design stays
-// valid on it). A setting away from its default changes the hash as any does.
-void drop_later_defaults(nlohmann::json& j) {
+// What identifies a scenario is its content, made canonical in one walk:
+// - a fuzzy system saved inline keeps the path it was read from, for
+//   messages: that path changes with the folder a scenario is read from, its
+//   content does not;
+// - settings added to the format after designs were committed, at the
+//   default that reproduces what a scenario meant before them, are left out,
+//   so a scenario that does not use them keeps its hash (a deployed design
+//   stays valid on it); away from its default a setting counts as any does.
+void drop_what_does_not_identify(nlohmann::json& j) {
   static const std::pair<const char*, const char*> kLater[] = {
       {"erk_table", "dormand_prince"},  // simulation.integrator, with arkode_erk
   };
   if (j.is_object()) {
+    if (j.contains("source") && (j.contains("fll") || j.contains("fis"))) j.erase("source");
     for (const auto& [key, value] : kLater)
       if (const auto it = j.find(key); it != j.end() && *it == value) j.erase(it);
-    for (auto& [key, value] : j.items()) drop_later_defaults(value);
+    for (auto& [key, value] : j.items()) drop_what_does_not_identify(value);
   } else if (j.is_array()) {
-    for (auto& value : j) drop_later_defaults(value);
+    for (auto& value : j) drop_what_does_not_identify(value);
   }
 }
 
@@ -74,8 +67,7 @@ GainsFile load_gains(const nlohmann::json& doc, const std::string& source) {
 
 std::string scenario_hash(const ScenarioSpec& spec) {
   nlohmann::json saved = save_value(spec);
-  drop_fuzzy_sources(saved);
-  drop_later_defaults(saved);
+  drop_what_does_not_identify(saved);
   return fnv1a_hex(saved.dump());
 }
 std::string platform_hash(const ScenarioSpec& spec) { return fnv1a_hex(save_value(spec.platform).dump()); }

@@ -28,18 +28,14 @@ struct ArkodeErkIntegrator::Impl {
   void* mem = nullptr;
   N_Vector d = nullptr;  // the change of the state since the restart
   OdeSystem* system = nullptr;
-  int order = 0;
+  ArkodeErkOptions options;
   std::vector<double> base, absolute;
-  // The tolerances, and the change of each state over the last interval: the
-  // motion the next interval's change is measured against (see weights).
-  double rtol = 0.0;
-  std::vector<double> atol, last_motion;
+  // The change of each state over the last interval: the motion the next
+  // interval's change is measured against (see weights).
+  std::vector<double> last_motion;
   long restarts = 0, continued = 0, order_sum = 0;
-  long table = 0;  // ARKODE's number of the Butcher table
-  long max_steps = 0;
-  bool dense_output = true;
   // Counters of the runs before the last ReInit (which zeroes ARKODE's).
-  long carried_rhs = 0, carried_steps = 0, carried_failures = 0;
+  IntegratorStats carried;
   double interval = 0.0;   // of the current restart, t_stop - t0
   double learnt_h0 = 0.0;  // 0: ARKODE estimates the first step
   bool open = false;
@@ -60,22 +56,45 @@ struct ArkodeErkIntegrator::Impl {
     auto* self = static_cast<Impl*>(user);
     const double* x = N_VGetArrayPointer(dv);
     double* w = N_VGetArrayPointer(ewt);
-    for (std::size_t i = 0; i < self->atol.size(); ++i)
-      w[i] = 1.0 / (self->rtol * std::max(std::abs(x[i]), self->last_motion[i]) + self->atol[i]);
+    const ArkodeErkOptions& o = self->options;
+    for (std::size_t i = 0; i < o.atol_per_state.size(); ++i)
+      w[i] = 1.0 / (o.rtol * std::max(std::abs(x[i]), self->last_motion[i]) + o.atol_per_state[i]);
     return 0;
+  }
+
+  int order() const { return options.table == ErkTable::dormand_prince ? 5 : 3; }
+
+  // ARKODE's own counters since the last ReInit.
+  IntegratorStats counters() const {
+    long nfe = 0, nsteps = 0, netf = 0;
+    ERKStepGetNumRhsEvals(mem, &nfe);
+    ERKStepGetNumSteps(mem, &nsteps);
+    ERKStepGetNumErrTestFails(mem, &netf);
+    IntegratorStats s;
+    s.rhs_evals = nfe;
+    s.steps = nsteps;
+    s.error_test_failures = netf;
+    return s;
+  }
+
+  // The open interval is finished: count it.
+  void close_interval() {
+    if (open) order_sum += order();
+    open = false;
   }
 
   // Every setting, again after a ReInit.
   void configure() {
     ERKStepSetUserData(mem, this);
     ERKStepWFtolerances(mem, &Impl::weights);
-    ERKStepSetMaxNumSteps(mem, max_steps);
-    ERKStepSetTableNum(mem, static_cast<ARKODE_ERKTableID>(table));
+    ERKStepSetMaxNumSteps(mem, options.max_steps);
+    ERKStepSetTableNum(mem, options.table == ErkTable::dormand_prince ? ARKODE_DORMAND_PRINCE_7_4_5
+                                                                      : ARKODE_BOGACKI_SHAMPINE_4_2_3);
     // Failures are reported through advance()'s return value, not printed.
     ERKStepSetErrFile(mem, nullptr);
     // Hermite dense output costs one RHS evaluation at the end of every
     // step, which a restart then throws away; Lagrange's uses none.
-    ERKStepSetInterpolantType(mem, dense_output ? ARK_INTERP_HERMITE : ARK_INTERP_LAGRANGE);
+    ERKStepSetInterpolantType(mem, options.dense_output ? ARK_INTERP_HERMITE : ARK_INTERP_LAGRANGE);
   }
 
   ~Impl() {
@@ -98,14 +117,8 @@ ArkodeErkIntegrator::ArkodeErkIntegrator(int size, const ArkodeErkOptions& optio
   N_VConst(0.0, m.d);
   m.mem = ERKStepCreate(&Impl::rhs, 0.0, m.d, m.ctx);
   if (!m.mem) throw std::runtime_error("ARKODE allocation failed");
-  m.rtol = options.rtol;
-  m.atol = options.atol_per_state;
+  m.options = options;
   m.last_motion.assign(static_cast<std::size_t>(size), 0.0);
-  m.max_steps = options.max_steps;
-  m.dense_output = options.dense_output;
-  const bool dp = options.table == ErkTable::dormand_prince;
-  m.table = dp ? ARKODE_DORMAND_PRINCE_7_4_5 : ARKODE_BOGACKI_SHAMPINE_4_2_3;
-  m.order = dp ? 5 : 3;
   m.configure();
 }
 
@@ -117,28 +130,24 @@ void ArkodeErkIntegrator::begin_run() {
   std::fill(m.last_motion.begin(), m.last_motion.end(), 0.0);
   // Reset keeps the step controller's error history; a run must not depend
   // on the runs before it, so each starts from a ReInit.
-  long nfe = 0, nsteps = 0, netf = 0;
-  ERKStepGetNumRhsEvals(m.mem, &nfe);
-  ERKStepGetNumSteps(m.mem, &nsteps);
-  ERKStepGetNumErrTestFails(m.mem, &netf);
-  m.carried_rhs += nfe;
-  m.carried_steps += nsteps;
-  m.carried_failures += netf;
+  const IntegratorStats before = m.counters();
+  m.carried.rhs_evals += before.rhs_evals;
+  m.carried.steps += before.steps;
+  m.carried.error_test_failures += before.error_test_failures;
   N_VConst(0.0, m.d);
   ERKStepReInit(m.mem, &Impl::rhs, 0.0, m.d);
   m.configure();
-  if (m.open) m.order_sum += m.order;  // the last run's last interval
-  m.open = false;
+  m.close_interval();  // the last run's last interval
 }
 
 void ArkodeErkIntegrator::reset(OdeSystem& system, double t0, const double* y0, double t_stop) {
   Impl& m = *impl_;
-  if (m.open) m.order_sum += m.order;
   m.system = &system;
   if (m.open) {
     const double* d = N_VGetArrayPointer(m.d);  // the finished interval's change
     for (std::size_t i = 0; i < m.last_motion.size(); ++i) m.last_motion[i] = std::abs(d[i]);
   }
+  m.close_interval();
   std::memcpy(m.base.data(), y0, sizeof(double) * static_cast<std::size_t>(size_));
   N_VConst(0.0, m.d);
   // A one-step method carries nothing over but the step size: Reset keeps
@@ -154,7 +163,7 @@ void ArkodeErkIntegrator::reset(OdeSystem& system, double t0, const double* y0, 
 
 void ArkodeErkIntegrator::extend(double t_stop) {
   Impl& m = *impl_;
-  m.order_sum += m.order;
+  m.order_sum += m.order();
   ++m.continued;
   realtype t = 0.0;
   ERKStepGetCurrentTime(m.mem, &t);
@@ -184,14 +193,10 @@ bool ArkodeErkIntegrator::advance(double t_out, double* y) {
 
 IntegratorStats ArkodeErkIntegrator::stats() const {
   const Impl& m = *impl_;
-  IntegratorStats s;
-  long nfe = 0, nsteps = 0, netf = 0;
-  ERKStepGetNumRhsEvals(m.mem, &nfe);
-  ERKStepGetNumSteps(m.mem, &nsteps);
-  ERKStepGetNumErrTestFails(m.mem, &netf);
-  s.rhs_evals = m.carried_rhs + nfe;
-  s.steps = m.carried_steps + nsteps;
-  s.error_test_failures = m.carried_failures + netf;
+  IntegratorStats s = m.counters();
+  s.rhs_evals += m.carried.rhs_evals;
+  s.steps += m.carried.steps;
+  s.error_test_failures += m.carried.error_test_failures;
   s.restarts = m.restarts;
   s.continued = m.continued;
   s.order_sum = m.order_sum;  // intervals finished, as CvodeIntegrator counts them
