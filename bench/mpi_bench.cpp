@@ -3,22 +3,31 @@
 //   - BM_EmptyTaskRoundTrip: µs per task round trip (rank 0 -> worker -> rank 0)
 //     for a batch of 20 000 tasks that compute nothing, one task per message.
 //   - BM_DefaultDesignGeneration: one generation (population 40) of the
-//     default design on the farm, one thread per worker; its efficiency is
-//     t_serial / (workers x wall), t_serial the same 40 candidates on one
-//     thread of rank 0 (three interleaved rounds, medians: this machine is a
-//     VM whose speed drifts by tens of percent).
-//   - BM_PredictedEfficiency: the model below at 16, 64 and 256 workers.
+//     default design (the embedded robust design: one case under 13 design
+//     samples, so 520 simulations) on the farm, one thread per worker, one
+//     simulation per task; its efficiency is t_serial / (workers x wall),
+//     t_serial the same 520 simulations one by one on one thread of rank 0
+//     (three interleaved rounds, medians: this machine is a VM whose speed
+//     drifts by tens of percent). Each simulation's time is kept for the model.
+//   - BM_PredictedEfficiency: the model below at 16, 64 and 256 workers, with
+//     one task per candidate (the farm before it split candidates) and one
+//     per simulation, and the smallest population that reaches 0.9 with 1, 2
+//     and 13 simulations per candidate.
 // The model: a generation is a barrier, so its wall time is the makespan of
-// greedy list scheduling (each free worker takes the next candidate) of P
-// candidates whose times are drawn (bootstrap) from the measured per-candidate
-// times, each task costing the measured round-trip overhead on top;
-// efficiency = sum of task times / (W x makespan), averaged over 200 draws.
-// Rank 0's engine time per generation (milliseconds) is left out.
+// greedy list scheduling (each free worker takes the next task, in candidate
+// order) of P candidates drawn (bootstrap) from the 40 measured ones, each
+// task costing the measured round-trip overhead on top; a candidate of s
+// simulations offers its first s measured simulations as s tasks, or their
+// sum as one; efficiency = sum of task times / (W x makespan), averaged over
+// 200 draws. Rank 0's engine and combining time per generation (milliseconds)
+// is left out.
 #include <benchmark/benchmark.h>
 #include <mpi.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <numeric>
 #include <queue>
 
@@ -26,8 +35,10 @@
 #include "ga/openmp_evaluator.hpp"
 #include "ga/random.hpp"
 #include "lib/config/json_loader.hpp"
+#include "lib/scenario/case_selection.hpp"
 #include "lib/scenario/scenario_file.hpp"
 #include "optim/design_problem.hpp"
+#include "optim/design_samples.hpp"
 
 namespace sptune {
 namespace {
@@ -46,10 +57,13 @@ class EmptyProblem final : public ga::Problem {
 };
 
 struct Setup {
-  ScenarioSpec spec = embedded_scenario("examples/robust_task_ismc");  // two fixed cases
-  PreparedScenario prepared = prepare_scenario(spec, "bench");
-  DesignSpec design = load_from_json<DesignSpec>(*spec.design, JsonPath{"bench", "/design"});
-  DesignProblem problem{design, prepared, {0, 1}, 1, spec.name};
+  ScenarioSpec spec = embedded_scenario("design");
+  std::string source = embedded_scenario_source("design");
+  PreparedScenario prepared = prepare_scenario(spec, source);
+  DesignSpec design = load_from_json<DesignSpec>(*spec.design, JsonPath{source, "/design"});
+  std::vector<std::size_t> cases = case_indices(spec, design.cases, JsonPath{source, "/design/cases"}, "no case");
+  DesignProblem problem{design, prepared, cases, 1, spec.name, draw_design_samples(spec, source, design, cases, 1),
+                        source};
   EmptyProblem empty;
   std::vector<const ga::Problem*> served{&empty, &problem};
 };
@@ -60,7 +74,7 @@ Setup& setup() {
 }
 ga::MpiEvaluator* farm = nullptr;
 double overhead_seconds = 0.0;
-std::vector<double> task_seconds;  // per candidate, one thread
+std::vector<std::vector<double>> simulation_seconds;  // per candidate, per simulation, one thread
 
 ga::EvaluationBatch batch_of(const ga::Problem& p, std::size_t n, std::uint64_t seed) {
   ga::EvaluationBatch b;
@@ -97,96 +111,130 @@ BENCHMARK(BM_EmptyTaskRoundTrip)->UseManualTime()->Iterations(1)->Unit(benchmark
 
 void BM_DefaultDesignGeneration(benchmark::State& state) {
   const auto& p = setup().problem;
-  const std::size_t n = 40;
+  const std::size_t n = 40, parts = p.num_parts();
   const auto batch = batch_of(p, n, 7);
   ga::EvaluationResults r;
-  // Three rounds of (the 40 candidates one by one on rank 0, then on the farm),
-  // interleaved so that both see the same machine; medians of the rounds.
+  // Three rounds of (the 40 x 13 simulations one by one on rank 0, then the
+  // generation on the farm), interleaved so that both see the same machine;
+  // medians of the rounds.
   std::vector<double> serial_rounds, farm_rounds;
-  std::vector<std::vector<double>> per_task(n);
+  std::vector<std::vector<std::vector<double>>> rounds_of(n, std::vector<std::vector<double>>(parts));
+  std::size_t tasks = 0;
   for (auto _ : state) {
     for (int round = 0; round < 3; ++round) {
-      ga::OpenMpEvaluator one(1);
       double serial = 0.0;
-      for (std::size_t i = 0; i < n; ++i) {
-        ga::EvaluationBatch b;
-        b.dimension = batch.dimension;
-        b.decisions.assign(batch.x(i).begin(), batch.x(i).end());
-        b.seeds = {batch.seeds[i]};
-        ga::EvaluationResults ri;
-        ri.resize(1, p.num_objectives(), p.num_constraints());
-        const auto t0 = std::chrono::steady_clock::now();
-        one.evaluate(p, b, ri);
-        const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        per_task[i].push_back(t);
-        serial += t;
-      }
+      const auto workspace = p.make_workspace();
+      std::vector<double> values(p.part_size());
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t part = 0; part < parts; ++part) {
+          const auto t0 = std::chrono::steady_clock::now();
+          p.evaluate_part(batch.x(i), {batch.seeds[i], 0, i, workspace.get()}, part, values);
+          const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          rounds_of[i][part].push_back(t);
+          serial += t;
+        }
       serial_rounds.push_back(serial);
       r.resize(n, p.num_objectives(), p.num_constraints());
       const auto t0 = std::chrono::steady_clock::now();
       farm->evaluate(p, batch, r);
       farm_rounds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      tasks = farm->last_batch_tasks();
     }
     std::sort(serial_rounds.begin(), serial_rounds.end());
     std::sort(farm_rounds.begin(), farm_rounds.end());
     state.SetIterationTime(farm_rounds[1]);
   }
-  task_seconds.clear();
-  for (auto& t : per_task) {
-    std::sort(t.begin(), t.end());
-    task_seconds.push_back(t[t.size() / 2]);
+  simulation_seconds.assign(n, std::vector<double>(parts));
+  std::vector<double> candidate_seconds, all;
+  for (std::size_t i = 0; i < n; ++i) {
+    double sum = 0.0;
+    for (std::size_t part = 0; part < parts; ++part) {
+      auto& t = rounds_of[i][part];
+      std::sort(t.begin(), t.end());
+      simulation_seconds[i][part] = t[t.size() / 2];
+      sum += t[t.size() / 2];
+      all.push_back(t[t.size() / 2]);
+    }
+    candidate_seconds.push_back(sum);
   }
+  const auto stats = [](const std::vector<double>& v) {
+    const double mean = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+    double var = 0.0;
+    for (double t : v) var += (t - mean) * (t - mean);
+    return std::pair{mean, std::sqrt(var / static_cast<double>(v.size())) / mean};
+  };
+  const auto [candidate_mean, candidate_cv] = stats(candidate_seconds);
+  const auto [simulation_mean, simulation_cv] = stats(all);
   const double serial = serial_rounds[1], wall = farm_rounds[1];
-  const double mean = std::accumulate(task_seconds.begin(), task_seconds.end(), 0.0) / static_cast<double>(n);
-  double var = 0.0;
-  for (double t : task_seconds) var += (t - mean) * (t - mean);
   const int workers = std::max(1, farm->workers());
   state.counters["workers"] = farm->workers();
+  state.counters["simulations_per_candidate"] = static_cast<double>(parts);
+  state.counters["tasks"] = static_cast<double>(tasks);
   state.counters["serial_s"] = serial;
   state.counters["farm_s"] = wall;
   state.counters["efficiency"] = serial / (workers * wall);
-  state.counters["task_ms_mean"] = mean * 1e3;
-  state.counters["task_ms_min"] = *std::min_element(task_seconds.begin(), task_seconds.end()) * 1e3;
-  state.counters["task_ms_max"] = *std::max_element(task_seconds.begin(), task_seconds.end()) * 1e3;
-  state.counters["task_cv"] = std::sqrt(var / static_cast<double>(n)) / mean;
-  if (overhead_seconds > 0.0) state.counters["overhead_percent"] = 100.0 * overhead_seconds / mean;
+  state.counters["candidate_ms_mean"] = candidate_mean * 1e3;
+  state.counters["candidate_cv"] = candidate_cv;
+  state.counters["simulation_ms_mean"] = simulation_mean * 1e3;
+  state.counters["simulation_ms_min"] = *std::min_element(all.begin(), all.end()) * 1e3;
+  state.counters["simulation_ms_max"] = *std::max_element(all.begin(), all.end()) * 1e3;
+  state.counters["simulation_cv"] = simulation_cv;
+  if (overhead_seconds > 0.0) state.counters["overhead_percent"] = 100.0 * overhead_seconds / simulation_mean;
 }
 BENCHMARK(BM_DefaultDesignGeneration)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
 
-// Mean efficiency of greedy list scheduling of `population` bootstrap tasks on `workers`.
-double predicted_efficiency(int workers, std::size_t population, double overhead) {
+// Mean efficiency of greedy list scheduling of `population` bootstrap
+// candidates of `simulations` simulations each on `workers`, as that many
+// tasks each (split) or one task each.
+double predicted_efficiency(int workers, std::size_t population, std::size_t simulations, bool split, double overhead) {
   ga::Rng rng(11);
   double sum = 0.0;
   const int draws = 200;
+  const std::size_t measured = simulation_seconds.size();
   for (int d = 0; d < draws; ++d) {
     std::priority_queue<double, std::vector<double>, std::greater<>> free_at;
     for (int w = 0; w < workers; ++w) free_at.push(0.0);
     double work = 0.0, makespan = 0.0;
-    for (std::size_t i = 0; i < population; ++i) {
-      const double t = task_seconds[std::min(task_seconds.size() - 1,
-                                             static_cast<std::size_t>(rng.uniform() * task_seconds.size()))];
-      const double start = free_at.top();
+    auto run = [&](double t) {
+      const double end = free_at.top() + t + overhead;
       free_at.pop();
-      const double end = start + t + overhead;
       free_at.push(end);
       work += t;
       makespan = std::max(makespan, end);
+    };
+    for (std::size_t i = 0; i < population; ++i) {
+      const auto& c = simulation_seconds[std::min(measured - 1, static_cast<std::size_t>(rng.uniform() * measured))];
+      const std::size_t s = std::min(simulations, c.size());
+      if (split)
+        for (std::size_t j = 0; j < s; ++j) run(c[j]);
+      else
+        run(std::accumulate(c.begin(), c.begin() + static_cast<long>(s), 0.0));
     }
     sum += work / (workers * makespan);
   }
   return sum / draws;
 }
 
+// The smallest population (a multiple of 8, at most 64 per worker) whose predicted efficiency reaches `target`.
+double population_for(int workers, std::size_t simulations, double target) {
+  for (std::size_t pop = 8; pop <= 64 * static_cast<std::size_t>(workers); pop += 8)
+    if (predicted_efficiency(workers, pop, simulations, true, overhead_seconds) >= target) return static_cast<double>(pop);
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
 void BM_PredictedEfficiency(benchmark::State& state) {
   const int workers = static_cast<int>(state.range(0));
   for (auto _ : state) benchmark::DoNotOptimize(workers);
-  if (task_seconds.empty()) {
+  if (simulation_seconds.empty()) {
     state.SkipWithError("run BM_DefaultDesignGeneration first");
     return;
   }
-  state.counters["default_population_40"] = predicted_efficiency(workers, 40, overhead_seconds);
-  state.counters["population_4W"] = predicted_efficiency(workers, 4 * static_cast<std::size_t>(workers), overhead_seconds);
-  state.counters["population_16W"] = predicted_efficiency(workers, 16 * static_cast<std::size_t>(workers), overhead_seconds);
+  const std::size_t parts = simulation_seconds.front().size();
+  state.counters["pop40_task_per_candidate"] = predicted_efficiency(workers, 40, parts, false, overhead_seconds);
+  state.counters["pop40_task_per_simulation"] = predicted_efficiency(workers, 40, parts, true, overhead_seconds);
+  state.counters["pop_for_0.9_1sim"] = population_for(workers, 1, 0.9);
+  state.counters["pop_for_0.9_2sims"] = population_for(workers, 2, 0.9);
+  state.counters["pop_for_0.9_" + std::to_string(parts) + "sims"] = population_for(workers, parts, 0.9);
 }
 BENCHMARK(BM_PredictedEfficiency)->Arg(16)->Arg(64)->Arg(256)->ArgName("workers")->Iterations(1);
 

@@ -165,7 +165,7 @@ void run_design_command(const DesignArgs& a, GlobalOptions& global) {
   const MpiRun mpi(a.mpi, a.threads, global.quiet);
   if (mpi.worker()) return mpi.serve(problem);  // rank 0 writes everything
   const auto evaluator = mpi.evaluator();        // releases the workers however this ends
-  mpi.describe(static_cast<std::size_t>(design.ga.population));
+  mpi.describe(static_cast<std::size_t>(design.ga.population), problem.num_parts());
   if (!a.resume.empty() && !std::filesystem::exists(a.resume))
     throw InputError(a.resume, "checkpoint file not found");
   const bool folder_existed = !a.out.empty() && std::filesystem::exists(a.out);

@@ -77,16 +77,20 @@ std::unique_ptr<ga::Evaluator> MpiRun::evaluator() const {
   return std::make_unique<ga::MpiEvaluator>(MPI_COMM_WORLD, threads_);
 }
 
-void MpiRun::describe(std::size_t batch_size) const {
+void MpiRun::describe(std::size_t batch_size, std::size_t parts) const {
   if (!active_ || quiet_) return;
   std::cerr << "sptune: MPI: " << size_ << " ranks: rank 0 runs the engine and writes the outputs, " << size_ - 1
             << " workers evaluate";
   if (threads_ > 0) std::cerr << " on " << threads_ << " threads each";
   std::cerr << "\n";
+  const std::size_t units = batch_size * parts;
+  if (parts > 1)
+    std::cerr << "sptune: MPI: a batch of " << batch_size << " candidates is " << units << " simulations ("
+              << parts << " each), handed out one by one\n";
   if (size_ == 1)
     std::cerr << "sptune: MPI: one rank only: rank 0 evaluates on its own threads\n";
-  else if (static_cast<std::size_t>(size_ - 1) > batch_size)
-    std::cerr << "sptune: MPI: " << size_ - 1 << " workers for batches of " << batch_size
+  else if (static_cast<std::size_t>(size_ - 1) > units)
+    std::cerr << "sptune: MPI: " << size_ - 1 << " workers for batches of " << units
               << " evaluations: some workers stay idle (the results do not change)\n";
 }
 

@@ -28,9 +28,9 @@ class MpiRun {
   // alone). Create it right after the problem, before anything that may throw:
   // its destruction releases the workers.
   std::unique_ptr<ga::Evaluator> evaluator() const;
-  // Rank 0: a log line on the layout, and on idle workers when a batch is
-  // smaller than the farm.
-  void describe(std::size_t batch_size) const;
+  // Rank 0: a log line on the layout, and on idle workers when a batch of
+  // `batch_size` candidates of `parts` simulations each is smaller than the farm.
+  void describe(std::size_t batch_size, std::size_t parts = 1) const;
 
  private:
   bool active_ = false;

@@ -18,12 +18,15 @@ namespace {
 
 enum Tag : int { kReady = 1, kTask = 2, kResult = 3, kStop = 4 };
 
-// A chunk: batch indices [first, first + count).
+// A chunk: units [first, first + count) of a batch, unit u being part
+// u % parts of candidate u / parts (Problem::num_parts), with the seeds and
+// genes of the candidates it touches, from first_candidate on.
 struct TaskHeader {
-  std::uint64_t problem, generation, first, count, dimension, objectives, constraints;
+  std::uint64_t problem, generation, first, count, dimension, objectives, constraints, parts, part_size,
+      first_candidate, candidates;
 };
 struct ResultHeader {
-  std::uint64_t first, count, failed_index;
+  std::uint64_t first, count, failed_index;  // failed_index: the candidate
   std::int32_t ok;
 };
 
@@ -115,11 +118,17 @@ void MpiEvaluator::evaluate(const Problem& problem, const EvaluationBatch& batch
     problem_index = static_cast<std::uint64_t>(it - problems_.begin());
   }
   const std::size_t n = batch.size(), m = results.num_objectives, k = results.num_constraints;
-  // Chunks of one worker team each, handed out in index order.
-  std::deque<std::pair<std::size_t, std::size_t>> pending;  // first, count
+  // Units of work: every part of every candidate, so that a generation of
+  // fewer candidates than workers still keeps them all busy.
+  const std::size_t parts = problem.num_parts(), width = problem.part_size(), units = n * parts;
+  std::vector<double> values(units * width);
+  // Chunks of one worker team each, handed out in unit order.
+  std::deque<std::pair<std::size_t, std::size_t>> pending;  // first unit, count
   std::vector<std::size_t> chunk_of(worker_threads_.begin(), worker_threads_.end());
   const std::size_t smallest = *std::min_element(chunk_of.begin(), chunk_of.end());
-  for (std::size_t first = 0; first < n; first += smallest) pending.emplace_back(first, std::min(smallest, n - first));
+  for (std::size_t first = 0; first < units; first += smallest)
+    pending.emplace_back(first, std::min(smallest, units - first));
+  tasks_ = pending.size();
   std::vector<int> in_flight(static_cast<std::size_t>(size_), 0);
   int outstanding = 0;
   bool failed = false;
@@ -129,11 +138,12 @@ void MpiEvaluator::evaluate(const Problem& problem, const EvaluationBatch& batch
   auto send_to = [&](int w) {
     const auto [first, count] = pending.front();
     pending.pop_front();
+    const std::size_t c0 = first / parts, c1 = (first + count - 1) / parts + 1;
     std::vector<char> buf;
-    const TaskHeader h{problem_index, batch.generation, first, count, batch.dimension, m, k};
+    const TaskHeader h{problem_index, batch.generation, first, count, batch.dimension, m, k, parts, width, c0, c1 - c0};
     append(buf, &h, 1);
-    append(buf, batch.seeds.data() + first, count);
-    append(buf, batch.decisions.data() + first * batch.dimension, count * batch.dimension);
+    append(buf, batch.seeds.data() + c0, c1 - c0);
+    append(buf, batch.decisions.data() + c0 * batch.dimension, (c1 - c0) * batch.dimension);
     MPI_Send(buf.data(), static_cast<int>(buf.size()), MPI_BYTE, w, kTask, comm_);
     ++in_flight[static_cast<std::size_t>(w)];
     ++outstanding;
@@ -153,10 +163,7 @@ void MpiEvaluator::evaluate(const Problem& problem, const EvaluationBatch& batch
     ResultHeader h{};
     const char* p = take(buf.data(), &h, 1);
     if (h.ok) {
-      for (std::size_t i = 0; i < h.count; ++i) {
-        p = take(p, results.f(h.first + i).data(), m);
-        p = take(p, results.g(h.first + i).data(), k);
-      }
+      take(p, values.data() + h.first * width, h.count * width);
     } else if (!failed || h.failed_index < error_index) {  // report the lowest index, as the OpenMP evaluator does
       failed = true;
       error_rank = w;
@@ -166,6 +173,10 @@ void MpiEvaluator::evaluate(const Problem& problem, const EvaluationBatch& batch
     if (!failed && !pending.empty()) send_to(w);
   }
   if (failed) throw MpiTaskError(error_rank, batch.generation, error_index, error_text);
+  // Combined in candidate order on rank 0, from the values a single thread computes.
+  const std::span<const double> all(values);
+  for (std::size_t i = 0; i < n; ++i)
+    problem.combine_parts(batch.x(i), all.subspan(i * parts * width, parts * width), results.f(i), results.g(i));
 }
 
 void serve_mpi_tasks(const Problem& problem, MPI_Comm comm, int threads) {
@@ -197,65 +208,44 @@ void serve_mpi_tasks_with_fault(const std::vector<const Problem*>& problems, MPI
     const bool inject = fault.generation >= 0 && h.generation == static_cast<std::uint64_t>(fault.generation);
     if (inject && fault.abort) {
       std::fprintf(stderr, "sptune: MPI rank %d: injected fault at generation %llu, candidate %llu: aborting\n", rank,
-                   static_cast<unsigned long long>(h.generation), static_cast<unsigned long long>(h.first));
+                   static_cast<unsigned long long>(h.generation), static_cast<unsigned long long>(h.first_candidate));
       std::fflush(stderr);
       MPI_Abort(comm, 70);
     }
     EvaluationBatch chunk;
     chunk.dimension = h.dimension;
     chunk.generation = h.generation;
-    chunk.first_index = h.first;
-    chunk.seeds.resize(h.count);
-    chunk.decisions.resize(h.count * h.dimension);
-    p = take(p, chunk.seeds.data(), h.count);
-    take(p, chunk.decisions.data(), h.count * h.dimension);
-    EvaluationResults values;
-    values.resize(h.count, h.objectives, h.constraints);
+    chunk.first_index = h.first_candidate;
+    chunk.seeds.resize(h.candidates);
+    chunk.decisions.resize(h.candidates * h.dimension);
+    p = take(p, chunk.seeds.data(), h.candidates);
+    take(p, chunk.decisions.data(), h.candidates * h.dimension);
+    std::vector<double> values(h.count * h.part_size);
     std::vector<char> out;
     ResultHeader r{h.first, h.count, 0, 1};
     std::string error;
-    // Each candidate on its own, so an error names the candidate that threw.
+    const std::size_t first_local = h.first - h.first_candidate * h.parts;
+    std::size_t failed_unit = first_local;  // the team names the unit that threw; else the task's first
     try {
       if (h.problem >= problems.size() || h.objectives != problem.num_objectives() ||
-          h.constraints != problem.num_constraints())
+          h.constraints != problem.num_constraints() || h.parts != problem.num_parts() ||
+          h.part_size != problem.part_size())
         throw std::runtime_error("rank " + std::to_string(rank) + " built another problem (" + problem.name() + ")");
       if (inject) throw std::runtime_error("injected exception");
-      team.evaluate(problem, chunk, values);
+      team.evaluate_parts(problem, chunk, first_local, h.count, values, &failed_unit);
     } catch (const std::exception& e) {
       error = e.what();
     } catch (...) {
       error = "unknown exception";
     }
     if (!error.empty()) {
-      // Find the lowest index that fails on its own (the team reports the lowest, but not which).
       r.ok = 0;
-      r.failed_index = h.first;
-      for (std::size_t i = 0; i < h.count; ++i) {
-        EvaluationBatch one;
-        one.dimension = h.dimension;
-        one.generation = h.generation;
-        one.first_index = h.first + i;
-        one.seeds = {chunk.seeds[i]};
-        one.decisions.assign(chunk.decisions.begin() + static_cast<long>(i * h.dimension),
-                             chunk.decisions.begin() + static_cast<long>((i + 1) * h.dimension));
-        EvaluationResults v;
-        v.resize(1, h.objectives, h.constraints);
-        try {
-          if (inject) throw std::runtime_error("injected exception");
-          OpenMpEvaluator(1).evaluate(problem, one, v);
-        } catch (...) {
-          r.failed_index = h.first + i;
-          break;
-        }
-      }
+      r.failed_index = h.first_candidate + failed_unit / std::max<std::uint64_t>(h.parts, 1);
       append(out, &r, 1);
       append(out, error.data(), error.size());
     } else {
       append(out, &r, 1);
-      for (std::size_t i = 0; i < h.count; ++i) {
-        append(out, values.f(i).data(), h.objectives);
-        append(out, values.g(i).data(), h.constraints);
-      }
+      append(out, values.data(), values.size());
     }
     MPI_Send(out.data(), static_cast<int>(out.size()), MPI_BYTE, 0, kResult, comm);
   }

@@ -2,7 +2,9 @@
 // Batch evaluation over MPI ranks (Open MPI): a task farm. Rank 0 runs the
 // engine and hands out chunks of a batch to the workers (ranks 1..N-1), each
 // of which evaluates its chunk on its own OpenMP team and sends the values
-// back. Load balancing is dynamic (two chunks in flight per worker, a new
+// back. The unit of work is a part of a candidate (Problem::num_parts: a
+// design's simulation of one case under one sample), so a generation offers
+// candidates x parts units; rank 0 combines each candidate's parts. Load balancing is dynamic (two chunks in flight per worker, a new
 // one as soon as one comes back: a diverging candidate stops early, others
 // run to the horizon) and results are stored by their index in the batch,
 // never by arrival, so any rank count gives the results of one thread.
@@ -57,6 +59,8 @@ class MpiEvaluator final : public Evaluator {
   void shutdown();
 
   int workers() const { return size_ - 1; }
+  // Tasks (messages) the last batch was cut into.
+  std::size_t last_batch_tasks() const { return tasks_; }
   // Each worker's team size, as it announced it (empty until the first batch).
   const std::vector<int>& worker_threads() const { return worker_threads_; }
 
@@ -70,6 +74,7 @@ class MpiEvaluator final : public Evaluator {
   bool stopped_ = false;
   std::vector<int> worker_threads_;
   std::vector<const Problem*> problems_;
+  std::size_t tasks_ = 0;
 };
 
 // On ranks 1..N-1: evaluates the tasks of `problem` on `threads` OpenMP

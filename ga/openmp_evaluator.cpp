@@ -5,6 +5,7 @@
 #include <exception>
 #include <limits>
 #include <memory>
+#include <span>
 
 namespace sptune::ga {
 
@@ -42,6 +43,41 @@ void OpenMpEvaluator::evaluate(const Problem& problem, const EvaluationBatch& ba
     }
   }
   if (first_error) std::rethrow_exception(first_error);
+}
+
+void OpenMpEvaluator::evaluate_parts(const Problem& problem, const EvaluationBatch& batch, std::size_t first_unit,
+                                     std::size_t count, std::span<double> values, std::size_t* failed_unit) {
+  const std::size_t parts = problem.num_parts(), width = problem.part_size();
+  const auto n = static_cast<long>(count);
+  std::exception_ptr first_error;
+  long first_error_index = std::numeric_limits<long>::max();
+#pragma omp parallel num_threads(threads())
+  {
+    std::unique_ptr<ProblemWorkspace> workspace;
+    bool have_workspace = false;
+#pragma omp for schedule(dynamic, 1)
+    for (long i = 0; i < n; ++i) {
+      try {
+        if (!have_workspace) {
+          workspace = problem.make_workspace();
+          have_workspace = true;
+        }
+        const std::size_t u = first_unit + static_cast<std::size_t>(i), k = u / parts;
+        const EvaluationContext context{batch.seeds.at(k), batch.generation, batch.first_index + k, workspace.get()};
+        problem.evaluate_part(batch.x(k), context, u % parts,
+                              values.subspan(static_cast<std::size_t>(i) * width, width));
+      } catch (...) {
+#pragma omp critical(sptune_ga_openmp_error)
+        if (i < first_error_index) {
+          first_error_index = i;
+          first_error = std::current_exception();
+        }
+      }
+    }
+  }
+  if (!first_error) return;
+  if (failed_unit) *failed_unit = first_unit + static_cast<std::size_t>(first_error_index);
+  std::rethrow_exception(first_error);
 }
 
 }  // namespace sptune::ga

@@ -17,6 +17,13 @@ class OpenMpEvaluator final : public Evaluator {
   std::string name() const override;
   int threads() const;  // the team size a batch will use
   void evaluate(const Problem& problem, const EvaluationBatch& batch, EvaluationResults& results) override;
+  // Parts of the batch's candidates (Problem::num_parts): unit u is part
+  // u % num_parts() of candidate u / num_parts() of the batch; units
+  // [first_unit, first_unit + count) fill `values` (count * part_size(),
+  // unit-major). On an exception, `failed_unit` (if given) is the lowest
+  // unit that threw, and the exception of that unit is rethrown.
+  void evaluate_parts(const Problem& problem, const EvaluationBatch& batch, std::size_t first_unit, std::size_t count,
+                      std::span<double> values, std::size_t* failed_unit = nullptr);
 
  private:
   int threads_;

@@ -46,9 +46,27 @@ class Problem {
   void evaluate(std::span<const double> x, const EvaluationContext& context, std::span<double> objectives,
                 std::span<double> constraints) const;
 
+  // A candidate's evaluation as independent parts (a design: one simulation
+  // per case and sample), so that an evaluator can spread one candidate over
+  // several workers when a generation has fewer candidates than workers.
+  // evaluate_part(x, context, p, values) fills part_size() values for part
+  // p < num_parts(); combine_parts turns the values of every part (part-major)
+  // into the objectives and constraints. Together they must give exactly what
+  // evaluate() gives, bit for bit. Default: one part, the whole evaluation.
+  virtual std::size_t num_parts() const { return 1; }
+  virtual std::size_t part_size() const { return num_objectives() + num_constraints(); }
+  void evaluate_part(std::span<const double> x, const EvaluationContext& context, std::size_t part,
+                     std::span<double> values) const;
+  void combine_parts(std::span<const double> x, std::span<const double> values, std::span<double> objectives,
+                     std::span<double> constraints) const;
+
  private:
   virtual void do_evaluate(std::span<const double> x, const EvaluationContext& context,
                            std::span<double> objectives, std::span<double> constraints) const = 0;
+  virtual void do_evaluate_part(std::span<const double> x, const EvaluationContext& context, std::size_t part,
+                                std::span<double> values) const;
+  virtual void do_combine_parts(std::span<const double> x, std::span<const double> values,
+                                std::span<double> objectives, std::span<double> constraints) const;
 };
 
 }  // namespace sptune::ga

@@ -18,6 +18,9 @@ namespace {
 struct DesignWorkspace final : ga::ProblemWorkspace {
   ClosedLoopSimulator sim;
   std::unique_ptr<ControllerParameters> params;
+  // The candidate whose parts this worker simulates, and its controller.
+  std::vector<double> x;
+  std::unique_ptr<Controller> controller;
 };
 
 }  // namespace
@@ -56,6 +59,8 @@ DesignProblem::DesignProblem(const DesignSpec& spec, const PreparedScenario& sce
     if (c.type == "min_gain" && !given.contains(*c.param))
       throw InputError(JsonPath{source, "/design/constraints"}.where(), "min_gain: no parameter \"" + *c.param + "\"");
   constraint_cases_ = constraint_cases(source);
+  has_min_gain_ = std::any_of(spec_.constraints.begin(), spec_.constraints.end(),
+                              [](const ConstraintSpec& c) { return c.type == "min_gain"; });
   rate_limited_ = samples_ && std::any_of(spec_.constraints.begin(), spec_.constraints.end(),
                                           [](const ConstraintSpec& c) { return c.type == "max_failure_rate"; });
 }
@@ -147,72 +152,93 @@ std::vector<std::pair<std::vector<double>, SimStatus>> DesignProblem::objectives
   return out;
 }
 
-CandidateResult DesignProblem::simulate(const ControllerParameters& params, ClosedLoopSimulator& sim,
-                                        std::vector<TraceRecorder>* traces, bool as_given) const {
-  CandidateResult r;
-  const std::size_t m = spec_.objectives.size(), nc = cases_.size();
-  const bool sampled = samples_ && !as_given;
-  const std::size_t n = sampled ? samples_->count() : 1;
-  // Failure limits of the samples (as verify judges them).
-  const std::vector<LimitSpec> no_limits;
-  const std::vector<LimitSpec>& limits = sampled ? samples_->uncertainty.limits : no_limits;
-  std::vector<double> limit_worst(limits.size(), 0.0);
+std::size_t DesignProblem::limit_count() const { return samples_ ? samples_->uncertainty.limits.size() : 0; }
+
+std::size_t DesignProblem::part_size() const {
+  return kRecordFixedFields + spec_.constraints.size() + limit_count() + spec_.objectives.size();
+}
+
+// A simulation's record, in the order aggregate() reads it: [0] finished,
+// [1] its share of the divergence constraint, [2..4] peak and RMS force and
+// chattering, then one value per step-limit constraint acting on its case,
+// one per failure limit (sampled runs), one per objective.
+void DesignProblem::record(std::size_t k, const SimSummary& s, const PreparedCase& c, bool sampled,
+                           std::span<double> out) const {
+  out[0] = s.ok() ? 1.0 : 0.0;
+  out[1] = s.ok() ? 0.0 : 1e-3 + (1.0 - s.stop_time / c.options.horizon);
+  out[2] = s.metrics.effort.peak_force;
+  out[3] = s.metrics.effort.rms_force;
+  out[4] = s.metrics.effort.chattering;
+  double* step = out.data() + kRecordFixedFields;
+  for (std::size_t i = 0; i < spec_.constraints.size(); ++i) {
+    const ConstraintSpec& cs = spec_.constraints[i];
+    step[i] = 0.0;
+    if (!cs.step_limit() || !constraint_cases_[i][k]) continue;
+    double v = std::numeric_limits<double>::infinity();
+    if (s.metrics.step) {
+      const StepMetrics& st = *s.metrics.step;
+      v = cs.type == "max_overshoot"   ? st.overshoot_percent
+          : cs.type == "max_rise_time" ? st.rise_time.value_or(v)
+                                       : st.settling_time.value_or(v);
+    }
+    step[i] = std::isnan(v) ? std::numeric_limits<double>::infinity() : v;
+  }
+  double* limit = step + spec_.constraints.size();
+  const std::size_t nl = sampled ? limit_count() : 0;
+  for (std::size_t i = 0; i < limit_count(); ++i)
+    limit[i] = i < nl ? objective_value(samples_->uncertainty.limits[i].objective(), s.metrics) : 0.0;
+  double* objective = limit + limit_count();
+  for (std::size_t i = 0; i < spec_.objectives.size(); ++i) objective[i] = objective_value(spec_.objectives[i], s.metrics);
+}
+
+DesignProblem::Aggregate DesignProblem::aggregate(const ControllerParameters* params, std::span<const double> records,
+                                                  bool sampled) const {
+  Aggregate a;
+  const std::size_t m = spec_.objectives.size(), nc = cases_.size(), width = part_size();
+  const std::size_t n = records.size() / (width * nc), nl = sampled ? limit_count() : 0;
+  const std::size_t steps = kRecordFixedFields, limits_at = steps + spec_.constraints.size(),
+                    objectives_at = limits_at + limit_count();
+  std::vector<double> limit_worst(nl, 0.0);
   double unfinished = 0.0, peak = 0.0, rms_force = 0.0, chattering = 0.0;
   std::vector<double> step_worst(spec_.constraints.size(), 0.0);
-  std::vector<std::vector<double>> finished_rows;
-  // One controller for all simulations: the loop resets it at each one's first sample.
-  const auto controller = params.make_controller(scenario_.nominal);
+  std::vector<std::vector<double>> rows, finished_rows;
   for (std::size_t j = 0; j < n; ++j) {
     bool finished = true;
     std::fill(limit_worst.begin(), limit_worst.end(), 0.0);
     for (std::size_t k = 0; k < nc; ++k) {
-      const PreparedCase& c = sampled ? simulated_case(j * nc + k) : scenario_.cases[cases_[k]];
-      TraceRecorder* trace = traces && !sampled ? &(*traces)[k] : nullptr;
-      SimSummary s = sim.run(c.setup(scenario_.nominal), *controller, case_seed_of(k), trace);
-      if (!s.ok()) {
-        unfinished += 1e-3 + (1.0 - s.stop_time / c.options.horizon);
+      const double* rec = records.data() + (j * nc + k) * width;
+      if (rec[0] == 0.0) {
+        unfinished += rec[1];
         finished = false;
       }
-      peak = std::max(peak, s.metrics.effort.peak_force);
-      rms_force = std::max(rms_force, s.metrics.effort.rms_force);
-      chattering = std::max(chattering, s.metrics.effort.chattering);
-      for (std::size_t i = 0; i < spec_.constraints.size(); ++i) {
-        const ConstraintSpec& cs = spec_.constraints[i];
-        if (!cs.step_limit() || !constraint_cases_[i][k]) continue;
-        double v = std::numeric_limits<double>::infinity();
-        if (s.metrics.step) {
-          const StepMetrics& st = *s.metrics.step;
-          v = cs.type == "max_overshoot"       ? st.overshoot_percent
-              : cs.type == "max_rise_time"     ? st.rise_time.value_or(v)
-                                               : st.settling_time.value_or(v);
-        }
-        step_worst[i] = std::max(step_worst[i], std::isnan(v) ? std::numeric_limits<double>::infinity() : v);
-      }
-      for (std::size_t i = 0; i < limits.size(); ++i)
-        limit_worst[i] = std::max(limit_worst[i], objective_value(limits[i].objective(), s.metrics));
-      std::vector<double> values(m);
-      for (std::size_t i = 0; i < m; ++i) values[i] = objective_value(spec_.objectives[i], s.metrics);
-      r.per_case.push_back(std::move(values));
-      r.summaries.push_back(std::move(s));
+      peak = std::max(peak, rec[2]);
+      rms_force = std::max(rms_force, rec[3]);
+      chattering = std::max(chattering, rec[4]);
+      for (std::size_t i = 0; i < spec_.constraints.size(); ++i)
+        if (spec_.constraints[i].step_limit() && constraint_cases_[i][k])
+          step_worst[i] = std::max(step_worst[i], rec[steps + i]);
+      for (std::size_t i = 0; i < nl; ++i) limit_worst[i] = std::max(limit_worst[i], rec[limits_at + i]);
+      rows.emplace_back(rec + objectives_at, rec + objectives_at + m);
     }
     if (sampled) {
       bool failed = !finished;
-      for (std::size_t i = 0; i < limits.size(); ++i) failed = failed || !(limit_worst[i] <= limits[i].max);
-      r.sample_failed.push_back(failed);
+      for (std::size_t i = 0; i < nl; ++i) failed = failed || !(limit_worst[i] <= samples_->uncertainty.limits[i].max);
+      a.sample_failed.push_back(failed);
     }
     if (finished)
-      for (std::size_t k = 0; k < nc; ++k) finished_rows.push_back(r.per_case[j * nc + k]);
+      for (std::size_t k = 0; k < nc; ++k) finished_rows.push_back(rows[j * nc + k]);
   }
   // Objectives over the samples that finished (a diverged run's metrics stop
   // where it did); over everything when none did, which is infeasible anyway.
-  r.objectives = aggregate_rows(spec_.objectives, finished_rows.empty() || !sampled ? r.per_case : finished_rows);
+  a.objectives = aggregate_rows(spec_.objectives, finished_rows.empty() || !sampled ? rows : finished_rows);
   // With a failure-rate limit, a sample that did not finish is one of the failures it counts.
-  r.constraints.push_back(sampled && rate_limited_ ? 0.0 : unfinished);
+  a.constraints.push_back(sampled && rate_limited_ ? 0.0 : unfinished);
+  const auto failures = static_cast<double>(std::count(a.sample_failed.begin(), a.sample_failed.end(), true));
   for (std::size_t ci = 0; ci < spec_.constraints.size(); ++ci) {
     const ConstraintSpec& c = spec_.constraints[ci];
     if (c.type == "min_gain") {
       // On the parameter as simulated (one value or six).
-      const auto numbers = params.numbers(*c.param);
+      const auto numbers = params->numbers(*c.param);
       if (!numbers)
         throw InputError(JsonPath{"", "/design/constraints"}.where(),
                          "min_gain: no number parameter \"" + *c.param + "\"");
@@ -223,11 +249,11 @@ CandidateResult DesignProblem::simulate(const ControllerParameters& params, Clos
         const double bound = (*c.bound)[std::min(i, c.bound->size() - 1)];
         g = std::max(g, (bound - value) / bound);
       }
-      r.constraints.push_back(g);
+      a.constraints.push_back(g);
     } else if (c.type == "max_failure_rate") {
       // As simulated without samples (evaluate_cases): not judged.
-      const double rate = sampled ? static_cast<double>(r.failures()) / static_cast<double>(n) : 0.0;
-      r.constraints.push_back(rate - *c.limit);
+      const double rate = sampled ? failures / static_cast<double>(n) : 0.0;
+      a.constraints.push_back(rate - *c.limit);
     } else {
       const double worst = c.type == "max_peak_force"   ? peak
                            : c.type == "max_rms_force"  ? rms_force
@@ -235,10 +261,64 @@ CandidateResult DesignProblem::simulate(const ControllerParameters& params, Clos
                                                         : step_worst[ci];
       // Relative excess, at most 10: a step that never settles is very infeasible, not infinitely.
       const double g = (worst - *c.limit) / *c.limit;
-      r.constraints.push_back(std::isnan(g) ? 10.0 : std::min(g, 10.0));
+      a.constraints.push_back(std::isnan(g) ? 10.0 : std::min(g, 10.0));
     }
   }
+  a.rows = std::move(rows);
+  return a;
+}
+
+CandidateResult DesignProblem::simulate(const ControllerParameters& params, ClosedLoopSimulator& sim,
+                                        std::vector<TraceRecorder>* traces, bool as_given) const {
+  CandidateResult r;
+  const std::size_t nc = cases_.size(), width = part_size();
+  const bool sampled = samples_ && !as_given;
+  const std::size_t n = sampled ? samples_->count() : 1;
+  std::vector<double> records(n * nc * width);
+  // One controller for all simulations: the loop resets it at each one's first sample.
+  const auto controller = params.make_controller(scenario_.nominal);
+  for (std::size_t j = 0; j < n; ++j)
+    for (std::size_t k = 0; k < nc; ++k) {
+      const PreparedCase& c = sampled ? simulated_case(j * nc + k) : scenario_.cases[cases_[k]];
+      TraceRecorder* trace = traces && !sampled ? &(*traces)[k] : nullptr;
+      SimSummary s = sim.run(c.setup(scenario_.nominal), *controller, case_seed_of(k), trace);
+      record(k, s, c, sampled, std::span<double>(records).subspan((j * nc + k) * width, width));
+      r.summaries.push_back(std::move(s));
+    }
+  Aggregate a = aggregate(&params, records, sampled);
+  r.objectives = std::move(a.objectives);
+  r.constraints = std::move(a.constraints);
+  r.sample_failed = std::move(a.sample_failed);
+  r.per_case = std::move(a.rows);
   return r;
+}
+
+void DesignProblem::do_evaluate_part(std::span<const double> x, const ga::EvaluationContext& context,
+                                     std::size_t part, std::span<double> values) const {
+  auto* ws = static_cast<DesignWorkspace*>(context.workspace);
+  std::unique_ptr<DesignWorkspace> local;
+  if (!ws) {
+    local.reset(static_cast<DesignWorkspace*>(make_workspace().release()));
+    ws = local.get();
+  }
+  // A worker's parts of one candidate share its controller (reset at each run's first sample).
+  if (!ws->controller || !std::equal(x.begin(), x.end(), ws->x.begin(), ws->x.end())) {
+    layout_.apply(x, *ws->params);
+    ws->controller = ws->params->make_controller(scenario_.nominal);
+    ws->x.assign(x.begin(), x.end());
+  }
+  const std::size_t k = part % cases_.size();
+  const PreparedCase& c = simulated_case(part);
+  const SimSummary s = ws->sim.run(c.setup(scenario_.nominal), *ws->controller, case_seed_of(k));
+  record(k, s, c, samples_.has_value(), values);
+}
+
+void DesignProblem::do_combine_parts(std::span<const double> x, std::span<const double> values,
+                                     std::span<double> objectives, std::span<double> constraints) const {
+  const auto params = has_min_gain_ ? typed_at(x) : nullptr;
+  const Aggregate a = aggregate(params.get(), values, samples_.has_value());
+  std::copy(a.objectives.begin(), a.objectives.end(), objectives.begin());
+  std::copy(a.constraints.begin(), a.constraints.end(), constraints.begin());
 }
 
 void DesignProblem::do_evaluate(std::span<const double> x, const ga::EvaluationContext& context,

@@ -50,6 +50,10 @@ class DesignProblem final : public ga::Problem {
   std::size_t num_objectives() const override { return spec_.objectives.size(); }
   std::size_t num_constraints() const override { return 1 + spec_.constraints.size(); }
   std::unique_ptr<ga::ProblemWorkspace> make_workspace() const override;
+  // One part per simulation (simulated_case order): an MPI farm hands out a
+  // candidate's cases and samples to different workers.
+  std::size_t num_parts() const override { return simulation_count(); }
+  std::size_t part_size() const override;
 
   // The full record of one candidate; `traces` (one per case, may be null)
   // receive the simulations' traces.
@@ -90,6 +94,23 @@ class DesignProblem final : public ga::Problem {
  private:
   void do_evaluate(std::span<const double> x, const ga::EvaluationContext& context, std::span<double> objectives,
                    std::span<double> constraints) const override;
+  void do_evaluate_part(std::span<const double> x, const ga::EvaluationContext& context, std::size_t part,
+                        std::span<double> values) const override;
+  void do_combine_parts(std::span<const double> x, std::span<const double> values, std::span<double> objectives,
+                        std::span<double> constraints) const override;
+  // What the objectives and constraints need of one simulation (of design case k), and
+  // their aggregation over every simulation's record (simulated_case order): the
+  // same code for a whole candidate and for one combined from its parts.
+  static constexpr std::size_t kRecordFixedFields = 5;  // before the step limits
+  struct Aggregate {
+    std::vector<double> objectives, constraints;
+    std::vector<bool> sample_failed;
+    std::vector<std::vector<double>> rows;  // each simulation's objective values
+  };
+  std::size_t limit_count() const;
+  void record(std::size_t k, const SimSummary& s, const PreparedCase& c, bool sampled, std::span<double> out) const;
+  // `params` (the simulated parameters) is read by min_gain constraints only.
+  Aggregate aggregate(const ControllerParameters* params, std::span<const double> records, bool sampled) const;
   // Objectives, constraints and summaries of one parameter set (no params
   // JSON): over the design samples unless `as_given`.
   CandidateResult simulate(const ControllerParameters& params, ClosedLoopSimulator& sim,
@@ -106,7 +127,8 @@ class DesignProblem final : public ga::Problem {
   GainLayout layout_;
   std::optional<DesignSamples> samples_;
   std::vector<std::vector<bool>> constraint_cases_;  // step limits: which design cases they act on
-  bool rate_limited_ = false;  // a max_failure_rate constraint judges the samples that did not finish
+  bool rate_limited_ = false;
+  bool has_min_gain_ = false;  // a max_failure_rate constraint judges the samples that did not finish
 };
 
 }  // namespace sptune

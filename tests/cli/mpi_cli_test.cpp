@@ -1,6 +1,6 @@
 // The MPI task farm end to end, under Open MPI's mpirun on this machine
 // (as root, oversubscribed): 2 and 3 ranks give the bytes of one thread for
-// a small design and for ga-bench; a worker that dies or throws ends the job
+// a small design (its tasks one case of one candidate each) and for ga-bench; a worker that dies or throws ends the job
 // naming its rank, and --resume from the checkpoint (with or without MPI)
 // finishes with the uninterrupted front; the launcher misuses are refused or
 // stated. In the sanitizer tree too, with Open MPI's own leaks suppressed
@@ -38,6 +38,8 @@ TEST_F(MpiCli, DesignOnTwoAndThreeRanksGivesTheFrontOfOneThread) {
     const auto r = run_sptune_under(mpirun(ranks), "design " + kDesign + " --no-refine --threads 1 --mpi --out " + o);
     ASSERT_EQ(r.exit_status, 0) << r.err;
     EXPECT_NE(r.err.find("sptune: MPI: " + std::to_string(ranks) + " ranks"), std::string::npos) << r.err;
+    // One task per (candidate, case): the two cases of a candidate may run on different workers.
+    EXPECT_NE(r.err.find("a batch of 8 candidates is 16 simulations (2 each)"), std::string::npos) << r.err;
     for (const char* file : {"pareto.csv", "pareto.json", "gains.json"})  // history.csv holds wall times
       EXPECT_EQ(read_file(dir_ / "one" / file), read_file(std::filesystem::path(o) / file)) << file << ", " << ranks << " ranks";
   }
