@@ -67,6 +67,7 @@ target_compile_definitions(verify_bench PRIVATE SPTUNE_SOURCE_DIR="${PROJECT_SOU
 sptune_add_bench(mpi_bench SOURCES mpi_bench.cpp LIBS sptune_ga_mpi sptune_optim
                  SMOKE ${SPTUNE_BENCH_SMOKE} --benchmark_filter=BM_EmptyTaskRoundTrip --benchmark_color=false
                  SMOKE_LAUNCHER ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 2)
+target_compile_definitions(mpi_bench PRIVATE SPTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_tests_properties(bench_smoke.mpi_bench PROPERTIES
                      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
 # The controller runtime's step time (median, p99.9, worst of 10^6 steps) and

@@ -5,11 +5,15 @@
 //   - BM_DefaultDesignGeneration: one generation (population 40) of the
 //     default design (the embedded robust design: one case under 13 design
 //     samples, so 520 simulations) on the farm, one thread per worker, one
-//     simulation per task; its efficiency is t_serial / (workers x wall),
+//     simulation per task: /0 a first generation (drawn uniformly from the
+//     search box: many candidates diverge early), /1 the last generation of
+//     the committed default design (results/default-design/checkpoint.json:
+//     good candidates, every run to the horizon); its efficiency is t_serial / (workers x wall),
 //     t_serial the same 520 simulations one by one on one thread of rank 0
 //     (three interleaved rounds, medians: this machine is a VM whose speed
 //     drifts by tens of percent). Each simulation's time is kept for the model.
-//   - BM_PredictedEfficiency: the model below at 16, 64 and 256 workers, with
+//   - BM_PredictedEfficiency: the model below at 16, 64 and 256 workers, for
+//     each of the two generations (second argument), with
 //     one task per candidate (the farm before it split candidates) and one
 //     per simulation, and the smallest population that reaches 0.9 with 1, 2
 //     and 13 simulations per candidate.
@@ -31,6 +35,7 @@
 #include <numeric>
 #include <queue>
 
+#include "ga/checkpoint.hpp"
 #include "ga/mpi_evaluator.hpp"
 #include "ga/openmp_evaluator.hpp"
 #include "ga/random.hpp"
@@ -74,7 +79,18 @@ Setup& setup() {
 }
 ga::MpiEvaluator* farm = nullptr;
 double overhead_seconds = 0.0;
-std::vector<std::vector<double>> simulation_seconds;  // per candidate, per simulation, one thread
+// Per generation kind, per candidate, per simulation: seconds on one thread.
+std::vector<std::vector<double>> simulation_seconds[2];
+
+// The last population of the committed default design.
+ga::EvaluationBatch last_generation() {
+  const ga::Checkpoint c = ga::load_checkpoint(std::string(SPTUNE_SOURCE_DIR) + "/results/default-design/checkpoint.json");
+  ga::EvaluationBatch b;
+  b.dimension = c.population.dimension;
+  b.decisions = c.population.decisions;
+  for (std::size_t i = 0; i < c.population.size(); ++i) b.seeds.push_back(i + 1);
+  return b;
+}
 
 ga::EvaluationBatch batch_of(const ga::Problem& p, std::size_t n, std::uint64_t seed) {
   ga::EvaluationBatch b;
@@ -111,8 +127,9 @@ BENCHMARK(BM_EmptyTaskRoundTrip)->UseManualTime()->Iterations(1)->Unit(benchmark
 
 void BM_DefaultDesignGeneration(benchmark::State& state) {
   const auto& p = setup().problem;
-  const std::size_t n = 40, parts = p.num_parts();
-  const auto batch = batch_of(p, n, 7);
+  const int kind = static_cast<int>(state.range(0));
+  const auto batch = kind == 0 ? batch_of(p, 40, 7) : last_generation();
+  const std::size_t n = batch.size(), parts = p.num_parts();
   ga::EvaluationResults r;
   // Three rounds of (the 40 x 13 simulations one by one on rank 0, then the
   // generation on the farm), interleaved so that both see the same machine;
@@ -144,6 +161,7 @@ void BM_DefaultDesignGeneration(benchmark::State& state) {
     std::sort(farm_rounds.begin(), farm_rounds.end());
     state.SetIterationTime(farm_rounds[1]);
   }
+  auto& simulation_seconds = sptune::simulation_seconds[kind];
   simulation_seconds.assign(n, std::vector<double>(parts));
   std::vector<double> candidate_seconds, all;
   for (std::size_t i = 0; i < n; ++i) {
@@ -181,12 +199,13 @@ void BM_DefaultDesignGeneration(benchmark::State& state) {
   state.counters["simulation_cv"] = simulation_cv;
   if (overhead_seconds > 0.0) state.counters["overhead_percent"] = 100.0 * overhead_seconds / simulation_mean;
 }
-BENCHMARK(BM_DefaultDesignGeneration)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_DefaultDesignGeneration)->Arg(0)->Arg(1)->ArgName("last")->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
 
 // Mean efficiency of greedy list scheduling of `population` bootstrap
 // candidates of `simulations` simulations each on `workers`, as that many
 // tasks each (split) or one task each.
-double predicted_efficiency(int workers, std::size_t population, std::size_t simulations, bool split, double overhead) {
+double predicted_efficiency(const std::vector<std::vector<double>>& simulation_seconds, int workers,
+                            std::size_t population, std::size_t simulations, bool split, double overhead) {
   ga::Rng rng(11);
   double sum = 0.0;
   const int draws = 200;
@@ -216,27 +235,33 @@ double predicted_efficiency(int workers, std::size_t population, std::size_t sim
 }
 
 // The smallest population (a multiple of 8, at most 64 per worker) whose predicted efficiency reaches `target`.
-double population_for(int workers, std::size_t simulations, double target) {
+double population_for(const std::vector<std::vector<double>>& times, int workers, std::size_t simulations,
+                      double target) {
   for (std::size_t pop = 8; pop <= 64 * static_cast<std::size_t>(workers); pop += 8)
-    if (predicted_efficiency(workers, pop, simulations, true, overhead_seconds) >= target) return static_cast<double>(pop);
+    if (predicted_efficiency(times, workers, pop, simulations, true, overhead_seconds) >= target)
+      return static_cast<double>(pop);
   return std::numeric_limits<double>::quiet_NaN();
 }
 
 void BM_PredictedEfficiency(benchmark::State& state) {
   const int workers = static_cast<int>(state.range(0));
+  const auto& times = simulation_seconds[state.range(1)];
   for (auto _ : state) benchmark::DoNotOptimize(workers);
-  if (simulation_seconds.empty()) {
+  if (times.empty()) {
     state.SkipWithError("run BM_DefaultDesignGeneration first");
     return;
   }
-  const std::size_t parts = simulation_seconds.front().size();
-  state.counters["pop40_task_per_candidate"] = predicted_efficiency(workers, 40, parts, false, overhead_seconds);
-  state.counters["pop40_task_per_simulation"] = predicted_efficiency(workers, 40, parts, true, overhead_seconds);
-  state.counters["pop_for_0.9_1sim"] = population_for(workers, 1, 0.9);
-  state.counters["pop_for_0.9_2sims"] = population_for(workers, 2, 0.9);
-  state.counters["pop_for_0.9_" + std::to_string(parts) + "sims"] = population_for(workers, parts, 0.9);
+  const std::size_t parts = times.front().size();
+  state.counters["pop40_task_per_candidate"] = predicted_efficiency(times, workers, 40, parts, false, overhead_seconds);
+  state.counters["pop40_task_per_simulation"] = predicted_efficiency(times, workers, 40, parts, true, overhead_seconds);
+  state.counters["pop_for_0.9_1sim"] = population_for(times, workers, 1, 0.9);
+  state.counters["pop_for_0.9_2sims"] = population_for(times, workers, 2, 0.9);
+  state.counters["pop_for_0.9_" + std::to_string(parts) + "sims"] = population_for(times, workers, parts, 0.9);
 }
-BENCHMARK(BM_PredictedEfficiency)->Arg(16)->Arg(64)->Arg(256)->ArgName("workers")->Iterations(1);
+BENCHMARK(BM_PredictedEfficiency)
+    ->ArgsProduct({{16, 64, 256}, {0, 1}})
+    ->ArgNames({"workers", "last"})
+    ->Iterations(1);
 
 }  // namespace
 }  // namespace sptune
