@@ -14,7 +14,8 @@
 # integrator and case combinations and its leg-sensor comparison,
 # design_bench's other designs, its 1-thread runs and its whole default design
 # with the certificate (about two minutes), fuzzy_bench's and
-# nfsmc_bench's 5 s ch5_fast comparisons, fk_bench's training, siso_bench's
+# nfsmc_bench's 5 s ch5_fast comparisons, fk_bench's training (but for a one-iteration
+# LM-against-L-BFGS pair), siso_bench's
 # whole comparison, verify_bench's 1-thread run and mpi_bench's design
 # generation (and so its predicted efficiencies, which need it).
 set(SPTUNE_BENCH_SMOKE --benchmark_min_time=0)
@@ -58,7 +59,7 @@ sptune_add_bench(nfsmc_bench SOURCES nfsmc_bench.cpp LIBS sptune_core
                  SMOKE ${SPTUNE_BENCH_SMOKE} --benchmark_filter=-BM_Ch5Fast)
 target_compile_definitions(nfsmc_bench PRIVATE SPTUNE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 sptune_add_bench(fk_bench SOURCES fk_bench.cpp LIBS sptune_core
-                 SMOKE ${SPTUNE_BENCH_SMOKE} --benchmark_filter=-BM_TrainDefault)
+                 SMOKE ${SPTUNE_BENCH_SMOKE} "--benchmark_filter=BM_EstimatePerMethod|BM_TrainLmVsLbfgs/1/50/")
 target_compile_definitions(fk_bench PRIVATE SPTUNE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 sptune_add_bench(verify_bench SOURCES verify_bench.cpp LIBS sptune_optim
                  SMOKE ${SPTUNE_BENCH_SMOKE} --benchmark_filter=/2/)  # 1000 samples on 2 threads: about 12 s

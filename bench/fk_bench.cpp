@@ -3,11 +3,20 @@
 // from a cold start), Newton-Raphson warm-started from a pose 1 mm / 1 mrad
 // away (a loop's previous estimate) and cold from the home pose; all in one
 // benchmark so the ratios are not skewed by machine load. And the training
-// wall time of `sptune fk-train` with its defaults.
+// wall time of `sptune fk-train` with its defaults; and Levenberg-Marquardt
+// against L-BFGS on the same data (25-35, 6000 poses, 2 threads): the test
+// errors each reaches and the wall time it took, for budgets that take
+// about as long (args: LM iterations, L-BFGS evaluations; the 10-minute pair
+// is left out of the smoke run). With SPTUNE_TRAINING_CURVES=FILE the
+// training MSE against time of both is written to FILE (CSV).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
 
 #include "lib/model/leg_kinematics.hpp"
 #include "lib/model/random_stream.hpp"
@@ -87,6 +96,50 @@ void BM_TrainDefault(benchmark::State& state) {
   state.SetLabel("fk-train defaults, 2 threads");
 }
 BENCHMARK(BM_TrainDefault)->Unit(benchmark::kSecond)->Iterations(1);
+
+void BM_TrainLmVsLbfgs(benchmark::State& state) {
+  struct Run {
+    double seconds = 0.0, max_position = 0.0, max_angle = 0.0, train_mse = 0.0;
+    std::vector<std::pair<double, double>> curve;  // (s, best training MSE)
+  };
+  const auto train = [&](const std::string& trainer, int budget) {
+    FkTrainingOptions o;
+    o.threads = 2;
+    o.trainer = trainer;
+    o.max_evaluations = budget;
+    Run r;
+    const auto t0 = std::chrono::steady_clock::now();
+    o.progress = [&](int, double mse) {
+      r.curve.emplace_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), mse);
+    };
+    const FkNetwork net = train_fk_network(platform(), o);
+    r.seconds = net.training()->seconds;
+    r.max_position = net.training()->test_max_position_error;
+    r.max_angle = net.training()->test_max_angle_error;
+    r.train_mse = net.training()->train_mse;
+    return r;
+  };
+  Run lm, lbfgs;
+  for (auto _ : state) {
+    lm = train("lm", static_cast<int>(state.range(0)));
+    lbfgs = train("lbfgs", static_cast<int>(state.range(1)));
+  }
+  state.counters["lm_s"] = lm.seconds;
+  state.counters["lm_test_max_mm"] = lm.max_position * 1e3;
+  state.counters["lm_test_max_mrad"] = lm.max_angle * 1e3;
+  state.counters["lm_train_mse"] = lm.train_mse;
+  state.counters["lbfgs_s"] = lbfgs.seconds;
+  state.counters["lbfgs_test_max_mm"] = lbfgs.max_position * 1e3;
+  state.counters["lbfgs_test_max_mrad"] = lbfgs.max_angle * 1e3;
+  state.counters["lbfgs_train_mse"] = lbfgs.train_mse;
+  if (const char* file = std::getenv("SPTUNE_TRAINING_CURVES")) {
+    std::ofstream out(file);
+    out << "trainer,seconds,train_mse\n";
+    for (const auto& [t, mse] : lm.curve) out << "lm," << t << "," << mse << "\n";
+    for (const auto& [t, mse] : lbfgs.curve) out << "lbfgs," << t << "," << mse << "\n";
+  }
+}
+BENCHMARK(BM_TrainLmVsLbfgs)->Args({1, 50})->Args({20, 12000})->Args({140, 100000})->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
 }  // namespace sptune

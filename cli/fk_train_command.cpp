@@ -66,7 +66,10 @@ void add_fk_train_command(CLI::App& app, GlobalOptions& global) {
   cmd->add_option("--test-samples", a->options.test_samples, "held-out poses (drawn separately in the workspace)");
   cmd->add_option("--sampling", a->options.sampling, "uniform | latin_hypercube");
   cmd->add_option("--widen", a->options.widen, "training box = workspace widened by this fraction of its span per side");
-  cmd->add_option("--evaluations", a->options.max_evaluations, "L-BFGS loss+gradient evaluations");
+  cmd->add_option("--trainer", a->options.trainer,
+                  "lbfgs (NLopt's L-BFGS) | lm (Levenberg-Marquardt, Ceres: dense normal equations, as the thesis trained)");
+  cmd->add_option("--evaluations", a->options.max_evaluations,
+                  "L-BFGS loss+gradient evaluations, or Levenberg-Marquardt iterations (one Jacobian each)");
   cmd->add_option("--memory", a->options.memory, "L-BFGS correction pairs");
   cmd->add_option("--seed", a->seed, "seed of the data and the initial weights")->check(CLI::Range(0, 2147483647));
   cmd->add_option("-t,--threads", a->threads, "threads (0 = all cores; the result is the same for any)")

@@ -6,6 +6,7 @@
 #include <limits>
 #include <memory>
 #include <span>
+#include <vector>
 
 namespace sptune::ga {
 
@@ -14,6 +15,17 @@ int OpenMpEvaluator::threads() const { return threads_ > 0 ? threads_ : omp_get_
 std::string OpenMpEvaluator::name() const { return "openmp(" + std::to_string(threads()) + ")"; }
 
 void OpenMpEvaluator::evaluate(const Problem& problem, const EvaluationBatch& batch, EvaluationResults& results) {
+  // Fewer than four candidates per thread: the candidates' parts, so that
+  // every thread has work to the end (the values are the same either way).
+  if (problem.num_parts() > 1 && batch.size() < 4 * static_cast<std::size_t>(threads())) {
+    const std::size_t parts = problem.num_parts(), width = problem.part_size();
+    std::vector<double> values(batch.size() * parts * width);
+    evaluate_parts(problem, batch, 0, batch.size() * parts, values);
+    const std::span<const double> all(values);
+    for (std::size_t i = 0; i < batch.size(); ++i)
+      problem.combine_parts(batch.x(i), all.subspan(i * parts * width, parts * width), results.f(i), results.g(i));
+    return;
+  }
   const auto n = static_cast<long>(batch.size());
   // An exception must not leave a parallel region; keep the one of the lowest
   // index so the error reported does not depend on the schedule either.

@@ -3,6 +3,10 @@
 // time (schedule(dynamic, 1)) because design evaluations are expensive and
 // uneven: a static split would leave a core idle behind one slow simulation.
 // Each thread builds one workspace per batch and reuses it for its individuals.
+// A batch of fewer than four candidates per thread is evaluated by parts
+// (Problem::num_parts: a design's simulations), then combined, so a node of
+// many cores keeps them all busy on a small population; the values are the
+// same bits either way.
 // Lives in its own target, sptune_ga_openmp, so sptune_ga needs no OpenMP.
 #include "ga/evaluator.hpp"
 

@@ -29,7 +29,8 @@ struct FkTrainingRecord {
   int test_samples = 0;          // held-out poses, drawn separately inside the workspace
   double widen = 0.0;            // training box = workspace widened by this fraction of its span per side
   int seed = 0;
-  int evaluations = 0;           // L-BFGS loss+gradient evaluations
+  std::string trainer = "lbfgs";  // lbfgs | lm (Levenberg-Marquardt)
+  int evaluations = 0;           // L-BFGS loss+gradient evaluations, or LM iterations
   double seconds = 0.0;          // wall time of the optimisation
   double train_mse = 0.0;        // normalised outputs
   double test_mse = 0.0;         // normalised outputs
@@ -44,6 +45,7 @@ struct FkTrainingRecord {
     v.field("test_samples", test_samples, {.bounds = Bounds::non_negative()});
     v.field("widen", widen, {.unit = "fraction of the span", .bounds = Bounds::non_negative()});
     v.field("seed", seed);
+    v.field("trainer", trainer, {.description = "lbfgs | lm (Levenberg-Marquardt)", .required = false});
     v.field("evaluations", evaluations, {.bounds = Bounds::non_negative()});
     v.field("seconds", seconds, {.unit = "s", .bounds = Bounds::non_negative()});
     v.field("train_mse", train_mse, {.bounds = Bounds::non_negative()});

@@ -8,6 +8,7 @@
 #include "lib/model/leg_kinematics.hpp"
 #include "lib/model/pose_error_stats.hpp"
 #include "lib/model/random_stream.hpp"
+#include "lib/nn/mlp_lm_training.hpp"
 #include "lib/nn/mlp_training.hpp"
 
 namespace sptune {
@@ -50,6 +51,7 @@ void FkTrainingOptions::validate() const {
     throw InputError("--sampling", "must be uniform or latin_hypercube");
   if (!(widen >= 0.0 && widen <= 1.0)) throw InputError("--widen", "must be in [0, 1]");
   if (max_evaluations < 1) throw InputError("--evaluations", "must be positive");
+  if (trainer != "lbfgs" && trainer != "lm") throw InputError("--trainer", "must be lbfgs or lm");
   if (memory < 1 || memory > 1000) throw InputError("--memory", "must be in [1, 1000]");
   if (seed > 2147483647ULL) throw InputError("--seed", "must be in [0, 2147483647] (it is saved with the network)");
 }
@@ -127,7 +129,8 @@ FkNetwork train_fk_network(const Platform& platform, const FkTrainingOptions& op
   t.threads = options.threads;
   t.progress = options.progress;
   const auto start = std::chrono::steady_clock::now();
-  const MlpTrainingSummary s = train_mlp(mlp, U, V, t);
+  const MlpTrainingSummary s =
+      options.trainer == "lm" ? train_mlp_levenberg_marquardt(mlp, U, V, t) : train_mlp(mlp, U, V, t);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   FkTrainingRecord r;
@@ -136,6 +139,7 @@ FkNetwork train_fk_network(const Platform& platform, const FkTrainingOptions& op
   r.test_samples = options.test_samples;
   r.widen = options.widen;
   r.seed = static_cast<int>(options.seed);
+  r.trainer = options.trainer;
   r.evaluations = s.evaluations;
   r.seconds = seconds;
   r.train_mse = s.final_mse;

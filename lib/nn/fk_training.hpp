@@ -1,7 +1,8 @@
 #pragma once
 // Offline training of a forward-kinematics network (thesis section 3.5.2):
 // random poses in a box, their leg lengths by inverse kinematics (3.3), an
-// Mlp fitted from legs to poses by L-BFGS (lib/nn/mlp_training.hpp), and its
+// Mlp fitted from legs to poses by L-BFGS (lib/nn/mlp_training.hpp) or
+// Levenberg-Marquardt (lib/nn/mlp_lm_training.hpp), and its
 // errors on a held-out set drawn separately inside the workspace itself.
 // Deterministic for a seed, for any thread count.
 #include <cstdint>
@@ -37,6 +38,9 @@ struct FkTrainingOptions {
   // evaluations here (docs/neural_fk.md).
   int max_evaluations = 10000;
   int memory = 300;
+  // lbfgs, or lm: Levenberg-Marquardt (Ceres, dense normal equations), for
+  // at most max_evaluations iterations, each one Jacobian of every residual.
+  std::string trainer = "lbfgs";
   std::uint64_t seed = 1;
   int threads = 1;
   std::function<void(int, double)> progress;  // (evaluations, best training MSE)

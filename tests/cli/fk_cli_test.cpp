@@ -50,6 +50,23 @@ TEST_F(FkCli, TrainingWritesTheNetworkAndItsSummary) {
   EXPECT_EQ(file["platform_hash"], summary_["platform_hash"]);
 }
 
+TEST_F(FkCli, LevenbergMarquardtTrainsThroughItsPluginAndAMissingPluginIsSaid) {
+  const std::string args = "-q fk-train --trainer lm --layers 8 --samples 300 --test-samples 50 --evaluations 20 --out ";
+  const auto r = run_sptune(args + (dir_ / "lm.json").string());
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const auto summary = nlohmann::json::parse(r.out);
+  EXPECT_EQ(summary["training"]["trainer"], "lm");
+  EXPECT_LE(summary["training"]["evaluations"].get<int>(), 20);
+  EXPECT_LT(summary["training"]["train_mse"].get<double>(), 0.1);  // about 0.06 (L-BFGS: 0.12 after 40 gradients)
+  // Without its plugin, the trainer says where it looked and what to do; no file is written.
+  const auto missing = run_sptune_under("env SPTUNE_LM_PLUGIN=/nonexistent/sptune_ceres_lm.so",
+                                        args + (dir_ / "none.json").string());
+  EXPECT_EQ(missing.exit_status, 1) << missing.err;
+  EXPECT_NE(missing.err.find("/nonexistent/sptune_ceres_lm.so: no such file"), std::string::npos) << missing.err;
+  EXPECT_NE(missing.err.find("--trainer lbfgs"), std::string::npos) << missing.err;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "none.json"));
+}
+
 TEST_F(FkCli, HybridGivesTheExactPoseWithoutAStart) {
   const Platform p = Platform::from_spec(default_scenario().platform);
   Vec6 pose;

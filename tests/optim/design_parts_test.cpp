@@ -5,7 +5,8 @@
 // the results of one thread. Checked on a sampled design with failure
 // limits, a failure-rate, chattering and min_gain constraint, and on a
 // two-case step design with step limits, at points across the search box
-// (its corners included, where some simulations do not finish).
+// (its corners included, where some simulations do not finish); an OpenMP
+// team gives the same bits by parts (a small batch) and by candidates.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -92,7 +93,7 @@ TEST(DesignParts, AStepDesignCombinedFromItsCasesIsTheWholeCandidate) {
                                "not exercised";
 }
 
-TEST(DesignParts, AnOpenMpTeamEvaluatesTheUnitsOfABatchAsTheirCandidatesWould) {
+TEST(DesignParts, AnOpenMpTeamGivesTheWholeCandidatesBitsByPartsOrByCandidates) {
   test::DesignScenario s = test::load_design_scenario("examples/sampled_task_ismc.json", 0.1);
   s.design.uncertainty->samples = 2;
   const DesignProblem p(s.design, s.prepared, s.cases, 1, s.spec.name,
@@ -105,20 +106,30 @@ TEST(DesignParts, AnOpenMpTeamEvaluatesTheUnitsOfABatchAsTheirCandidatesWould) {
     batch.decisions.insert(batch.decisions.end(), x.begin(), x.end());
     batch.seeds.push_back(batch.seeds.size() + 1);
   }
-  ga::EvaluationResults whole;
-  whole.resize(xs.size(), p.num_objectives(), p.num_constraints());
+  const std::size_t m = p.num_objectives(), k = p.num_constraints();
+  std::vector<std::vector<double>> f(xs.size(), std::vector<double>(m)), g(xs.size(), std::vector<double>(k));
+  for (std::size_t c = 0; c < xs.size(); ++c) p.evaluate(xs[c], {}, f[c], g[c]);  // whole, one by one
+  // Five candidates: by candidates on one thread (5 >= 4 per thread), by parts on two (5 < 8).
+  for (int threads : {1, 2}) {
+    ga::EvaluationResults r;
+    r.resize(xs.size(), m, k);
+    ga::OpenMpEvaluator(threads).evaluate(p, batch, r);
+    for (std::size_t c = 0; c < xs.size(); ++c) {
+      EXPECT_TRUE(same_bits(f[c], r.f(c))) << threads << " threads, candidate " << c;
+      EXPECT_TRUE(same_bits(g[c], r.g(c))) << threads << " threads, candidate " << c;
+    }
+  }
+  // Units in two ranges cut inside the first candidate, as a farm's chunks are.
   ga::OpenMpEvaluator team(2);
-  team.evaluate(p, batch, whole);
-  // Units from the middle of the first candidate to the end, then the rest.
   const std::size_t parts = p.num_parts(), width = p.part_size(), units = xs.size() * parts, cut = parts / 2;
   std::vector<double> values(units * width);
   team.evaluate_parts(p, batch, cut, units - cut, std::span<double>(values).subspan(cut * width));
   team.evaluate_parts(p, batch, 0, cut, std::span<double>(values).first(cut * width));
   for (std::size_t c = 0; c < xs.size(); ++c) {
-    std::vector<double> f(p.num_objectives()), g(p.num_constraints());
-    p.combine_parts(batch.x(c), std::span<const double>(values).subspan(c * parts * width, parts * width), f, g);
-    EXPECT_TRUE(same_bits(f, whole.f(c))) << c;
-    EXPECT_TRUE(same_bits(g, whole.g(c))) << c;
+    std::vector<double> fc(m), gc(k);
+    p.combine_parts(batch.x(c), std::span<const double>(values).subspan(c * parts * width, parts * width), fc, gc);
+    EXPECT_TRUE(same_bits(f[c], fc)) << c;
+    EXPECT_TRUE(same_bits(g[c], gc)) << c;
   }
 }
 
