@@ -9,6 +9,41 @@
 #include <vector>
 
 namespace sptune::ga {
+namespace {
+
+// body(i, workspace) for every i in [0, n) on a team of `threads`, handed out
+// one at a time, each thread with one workspace. An exception must not leave
+// a parallel region: the one of the lowest index is kept (so the error
+// reported does not depend on the schedule either) and returned with it.
+template <class Body>
+std::exception_ptr on_team(int threads, const Problem& problem, long n, long& failed, Body body) {
+  std::exception_ptr first_error;
+  failed = std::numeric_limits<long>::max();
+#pragma omp parallel num_threads(threads)
+  {
+    std::unique_ptr<ProblemWorkspace> workspace;
+    bool have_workspace = false;
+#pragma omp for schedule(dynamic, 1)
+    for (long i = 0; i < n; ++i) {
+      try {
+        if (!have_workspace) {
+          workspace = problem.make_workspace();
+          have_workspace = true;
+        }
+        body(static_cast<std::size_t>(i), workspace.get());
+      } catch (...) {
+#pragma omp critical(sptune_ga_openmp_error)
+        if (i < failed) {
+          failed = i;
+          first_error = std::current_exception();
+        }
+      }
+    }
+  }
+  return first_error;
+}
+
+}  // namespace
 
 int OpenMpEvaluator::threads() const { return threads_ > 0 ? threads_ : omp_get_max_threads(); }
 
@@ -26,70 +61,28 @@ void OpenMpEvaluator::evaluate(const Problem& problem, const EvaluationBatch& ba
       problem.combine_parts(batch.x(i), all.subspan(i * parts * width, parts * width), results.f(i), results.g(i));
     return;
   }
-  const auto n = static_cast<long>(batch.size());
-  // An exception must not leave a parallel region; keep the one of the lowest
-  // index so the error reported does not depend on the schedule either.
-  std::exception_ptr first_error;
-  long first_error_index = std::numeric_limits<long>::max();
-#pragma omp parallel num_threads(threads())
-  {
-    std::unique_ptr<ProblemWorkspace> workspace;
-    bool have_workspace = false;
-#pragma omp for schedule(dynamic, 1)
-    for (long i = 0; i < n; ++i) {
-      try {
-        if (!have_workspace) {
-          workspace = problem.make_workspace();
-          have_workspace = true;
-        }
-        const auto k = static_cast<std::size_t>(i);
-        const EvaluationContext context{batch.seeds[k], batch.generation, batch.first_index + k, workspace.get()};
+  long failed = 0;
+  const std::exception_ptr error =
+      on_team(threads(), problem, static_cast<long>(batch.size()), failed, [&](std::size_t k, ProblemWorkspace* ws) {
+        const EvaluationContext context{batch.seeds[k], batch.generation, batch.first_index + k, ws};
         problem.evaluate(batch.x(k), context, results.f(k), results.g(k));
-      } catch (...) {
-#pragma omp critical(sptune_ga_openmp_error)
-        if (i < first_error_index) {
-          first_error_index = i;
-          first_error = std::current_exception();
-        }
-      }
-    }
-  }
-  if (first_error) std::rethrow_exception(first_error);
+      });
+  if (error) std::rethrow_exception(error);
 }
 
 void OpenMpEvaluator::evaluate_parts(const Problem& problem, const EvaluationBatch& batch, std::size_t first_unit,
                                      std::size_t count, std::span<double> values, std::size_t* failed_unit) {
   const std::size_t parts = problem.num_parts(), width = problem.part_size();
-  const auto n = static_cast<long>(count);
-  std::exception_ptr first_error;
-  long first_error_index = std::numeric_limits<long>::max();
-#pragma omp parallel num_threads(threads())
-  {
-    std::unique_ptr<ProblemWorkspace> workspace;
-    bool have_workspace = false;
-#pragma omp for schedule(dynamic, 1)
-    for (long i = 0; i < n; ++i) {
-      try {
-        if (!have_workspace) {
-          workspace = problem.make_workspace();
-          have_workspace = true;
-        }
-        const std::size_t u = first_unit + static_cast<std::size_t>(i), k = u / parts;
-        const EvaluationContext context{batch.seeds.at(k), batch.generation, batch.first_index + k, workspace.get()};
-        problem.evaluate_part(batch.x(k), context, u % parts,
-                              values.subspan(static_cast<std::size_t>(i) * width, width));
-      } catch (...) {
-#pragma omp critical(sptune_ga_openmp_error)
-        if (i < first_error_index) {
-          first_error_index = i;
-          first_error = std::current_exception();
-        }
-      }
-    }
-  }
-  if (!first_error) return;
-  if (failed_unit) *failed_unit = first_unit + static_cast<std::size_t>(first_error_index);
-  std::rethrow_exception(first_error);
+  long failed = 0;
+  const std::exception_ptr error =
+      on_team(threads(), problem, static_cast<long>(count), failed, [&](std::size_t i, ProblemWorkspace* ws) {
+        const std::size_t u = first_unit + i, k = u / parts;
+        const EvaluationContext context{batch.seeds.at(k), batch.generation, batch.first_index + k, ws};
+        problem.evaluate_part(batch.x(k), context, u % parts, values.subspan(i * width, width));
+      });
+  if (!error) return;
+  if (failed_unit) *failed_unit = first_unit + static_cast<std::size_t>(failed);
+  std::rethrow_exception(error);
 }
 
 }  // namespace sptune::ga

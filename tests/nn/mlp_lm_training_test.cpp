@@ -13,6 +13,7 @@
 #include "lib/model/random_stream.hpp"
 #include "lib/nn/fk_training.hpp"
 #include "lib/nn/mlp.hpp"
+#include "tests/nn/random_matrix.hpp"
 #include "lib/nn/mlp_lm_training.hpp"
 #include "lib/nn/mlp_training.hpp"
 #include "lib/scenario/scenario_file.hpp"
@@ -20,13 +21,7 @@
 namespace sptune {
 namespace {
 
-Eigen::MatrixXd random_matrix(int rows, int cols, std::uint64_t seed) {
-  RandomStream rng(seed);
-  Eigen::MatrixXd m(rows, cols);
-  for (int c = 0; c < cols; ++c)
-    for (int r = 0; r < rows; ++r) m(r, c) = 2.0 * rng.uniform() - 1.0;
-  return m;
-}
+using test::random_matrix;
 
 TEST(MlpLevenbergMarquardt, ResidualJacobianEqualsCentralDifferences) {
   Mlp net({4, 5, 3, 2});  // two hidden layers: the chain rule through both

@@ -5,18 +5,13 @@
 
 #include "lib/model/random_stream.hpp"
 #include "lib/nn/mlp.hpp"
+#include "tests/nn/random_matrix.hpp"
 #include "lib/nn/mlp_training.hpp"
 
 namespace sptune {
 namespace {
 
-Eigen::MatrixXd random_matrix(int rows, int cols, std::uint64_t seed) {
-  RandomStream rng(seed);
-  Eigen::MatrixXd m(rows, cols);
-  for (int c = 0; c < cols; ++c)
-    for (int r = 0; r < rows; ++r) m(r, c) = 2.0 * rng.uniform() - 1.0;
-  return m;
-}
+using test::random_matrix;
 
 TEST(Mlp, BackPropagatedGradientEqualsCentralDifferences) {
   Mlp net({6, 5, 4, 6});  // two hidden layers: the chain rule through both
