@@ -80,7 +80,7 @@ Setup& setup() {
 ga::MpiEvaluator* farm = nullptr;
 double overhead_seconds = 0.0;
 // Per generation kind, per candidate, per simulation: seconds on one thread.
-std::vector<std::vector<double>> simulation_seconds[2];
+std::vector<std::vector<double>> measured_seconds[2];
 
 // The last population of the committed default design.
 ga::EvaluationBatch last_generation() {
@@ -161,7 +161,7 @@ void BM_DefaultDesignGeneration(benchmark::State& state) {
     std::sort(farm_rounds.begin(), farm_rounds.end());
     state.SetIterationTime(farm_rounds[1]);
   }
-  auto& simulation_seconds = sptune::simulation_seconds[kind];
+  auto& simulation_seconds = measured_seconds[kind];
   simulation_seconds.assign(n, std::vector<double>(parts));
   std::vector<double> candidate_seconds, all;
   for (std::size_t i = 0; i < n; ++i) {
@@ -245,7 +245,7 @@ double population_for(const std::vector<std::vector<double>>& times, int workers
 
 void BM_PredictedEfficiency(benchmark::State& state) {
   const int workers = static_cast<int>(state.range(0));
-  const auto& times = simulation_seconds[state.range(1)];
+  const auto& times = measured_seconds[state.range(1)];
   for (auto _ : state) benchmark::DoNotOptimize(workers);
   if (times.empty()) {
     state.SkipWithError("run BM_DefaultDesignGeneration first");
