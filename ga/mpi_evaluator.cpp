@@ -173,10 +173,7 @@ void MpiEvaluator::evaluate(const Problem& problem, const EvaluationBatch& batch
     if (!failed && !pending.empty()) send_to(w);
   }
   if (failed) throw MpiTaskError(error_rank, batch.generation, error_index, error_text);
-  // Combined in candidate order on rank 0, from the values a single thread computes.
-  const std::span<const double> all(values);
-  for (std::size_t i = 0; i < n; ++i)
-    problem.combine_parts(batch.x(i), all.subspan(i * parts * width, parts * width), results.f(i), results.g(i));
+  combine_batch(problem, batch, values, results);  // on rank 0, from the values one thread computes
 }
 
 void serve_mpi_tasks(const Problem& problem, MPI_Comm comm, int threads) {

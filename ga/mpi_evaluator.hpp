@@ -4,9 +4,10 @@
 // of which evaluates its chunk on its own OpenMP team and sends the values
 // back. The unit of work is a part of a candidate (Problem::num_parts: a
 // design's simulation of one case under one sample), so a generation offers
-// candidates x parts units; rank 0 combines each candidate's parts. Load balancing is dynamic (two chunks in flight per worker, a new
-// one as soon as one comes back: a diverging candidate stops early, others
-// run to the horizon) and results are stored by their index in the batch,
+// candidates x parts units; rank 0 combines each candidate's parts. Load
+// balancing is dynamic (two chunks in flight per worker, a new one as soon
+// as one comes back: a diverging candidate stops early, others run to the
+// horizon) and results are stored by their index in the batch,
 // never by arrival, so any rank count gives the results of one thread.
 //
 // Every rank builds the same problem from the same input; workers call

@@ -56,9 +56,7 @@ void OpenMpEvaluator::evaluate(const Problem& problem, const EvaluationBatch& ba
     const std::size_t parts = problem.num_parts(), width = problem.part_size();
     std::vector<double> values(batch.size() * parts * width);
     evaluate_parts(problem, batch, 0, batch.size() * parts, values);
-    const std::span<const double> all(values);
-    for (std::size_t i = 0; i < batch.size(); ++i)
-      problem.combine_parts(batch.x(i), all.subspan(i * parts * width, parts * width), results.f(i), results.g(i));
+    combine_batch(problem, batch, values, results);
     return;
   }
   long failed = 0;

@@ -184,9 +184,8 @@ void DesignProblem::record(std::size_t k, const SimSummary& s, const PreparedCas
     step[i] = std::isnan(v) ? std::numeric_limits<double>::infinity() : v;
   }
   double* limit = step + spec_.constraints.size();
-  const std::size_t nl = sampled ? limit_count() : 0;
   for (std::size_t i = 0; i < limit_count(); ++i)
-    limit[i] = i < nl ? objective_value(samples_->uncertainty.limits[i].objective(), s.metrics) : 0.0;
+    limit[i] = sampled ? objective_value(samples_->uncertainty.limits[i].objective(), s.metrics) : 0.0;
   double* objective = limit + limit_count();
   for (std::size_t i = 0; i < spec_.objectives.size(); ++i) objective[i] = objective_value(spec_.objectives[i], s.metrics);
 }

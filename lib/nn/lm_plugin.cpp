@@ -4,7 +4,6 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <mutex>
 #include <stdexcept>
 
 namespace sptune {
@@ -48,8 +47,8 @@ Loaded load() {
 }  // namespace
 
 std::vector<std::string> lm_plugin_candidates() {
-  std::vector<std::string> out;
   if (const char* named = std::getenv("SPTUNE_LM_PLUGIN"); named != nullptr && *named != '\0') return {named};
+  std::vector<std::string> out;
   std::error_code ec;
   const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (!ec) out.push_back((exe.parent_path().parent_path() / "lib" / "sptune" / kFile).string());

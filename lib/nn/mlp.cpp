@@ -49,12 +49,30 @@ void Mlp::set_output_linear(const Eigen::MatrixXd& linear) {
   out_linear_ = linear;
 }
 
-Eigen::Map<const Eigen::MatrixXd> Mlp::weight(int l) const {
-  return {parameters_.data() + offsets_[l], sizes_[l + 1], sizes_[l]};
+Eigen::Map<const Eigen::MatrixXd> Mlp::weight(int l) const { return weight(l, parameters_.data()); }
+
+Eigen::Map<const Eigen::VectorXd> Mlp::bias(int l) const { return bias(l, parameters_.data()); }
+
+Eigen::Map<const Eigen::MatrixXd> Mlp::weight(int l, const double* p) const {
+  return {p + offsets_[l], sizes_[l + 1], sizes_[l]};
 }
 
-Eigen::Map<const Eigen::VectorXd> Mlp::bias(int l) const {
-  return {parameters_.data() + offsets_[l] + static_cast<Eigen::Index>(sizes_[l + 1]) * sizes_[l], sizes_[l + 1]};
+Eigen::Map<const Eigen::VectorXd> Mlp::bias(int l, const double* p) const {
+  return {p + offsets_[l] + static_cast<Eigen::Index>(sizes_[l + 1]) * sizes_[l], sizes_[l + 1]};
+}
+
+void Mlp::propagate_batch(const double* p, const Eigen::Ref<const Eigen::MatrixXd>& input,
+                          std::vector<Eigen::MatrixXd>& a) const {
+  const int layers = layer_count();
+  for (int l = 0; l < layers; ++l) {
+    Eigen::MatrixXd& out = a[static_cast<std::size_t>(l) + 1];
+    if (l == 0)
+      out.noalias() = weight(l, p) * input;
+    else
+      out.noalias() = weight(l, p) * a[static_cast<std::size_t>(l)];
+    out.colwise() += bias(l, p);
+    if (l + 1 < layers) out = out.array().tanh().matrix();
+  }
 }
 
 void Mlp::propagate(MlpWorkspace& ws) const {

@@ -57,6 +57,14 @@ class Mlp {
 
   Eigen::Map<const Eigen::MatrixXd> weight(int layer) const;
   Eigen::Map<const Eigen::VectorXd> bias(int layer) const;
+  // The same views into another parameter vector of this shape (training).
+  Eigen::Map<const Eigen::MatrixXd> weight(int layer, const double* parameters) const;
+  Eigen::Map<const Eigen::VectorXd> bias(int layer, const double* parameters) const;
+  // The forward pass at `parameters` over the columns of `input`: a[l + 1]
+  // gets weight layer l's values (a must have layer_count() + 1 entries;
+  // a[0] is left alone).
+  void propagate_batch(const double* parameters, const Eigen::Ref<const Eigen::MatrixXd>& input,
+                       std::vector<Eigen::MatrixXd>& a) const;
 
  private:
   // a_0 in ws.a_ -> network output in ws.a_.

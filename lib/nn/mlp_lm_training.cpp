@@ -2,9 +2,8 @@
 
 #include <algorithm>
 #include <limits>
-#include <string>
-#include <memory>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "lib/nn/lm_plugin.hpp"
@@ -16,21 +15,10 @@ void mlp_residuals(const Mlp& net, const double* parameters, const Eigen::Matrix
   const std::vector<int>& sizes = net.layer_sizes();
   const int layers = net.layer_count(), m = net.outputs();
   const Eigen::Index n = U.cols(), P = net.parameter_count();
-  const auto weight = [&](int l) {
-    return Eigen::Map<const Eigen::MatrixXd>(parameters + net.weight_offset(l), sizes[l + 1], sizes[l]);
-  };
-  const auto bias = [&](int l) {
-    return Eigen::Map<const Eigen::VectorXd>(parameters + net.weight_offset(l) + Eigen::Index(sizes[l + 1]) * sizes[l],
-                                             sizes[l + 1]);
-  };
   // a[l]: layer l's values for every sample (a[0] the inputs).
   std::vector<Eigen::MatrixXd> a(static_cast<std::size_t>(layers) + 1);
   a[0] = U;
-  for (int l = 0; l < layers; ++l) {
-    a[l + 1].noalias() = weight(l) * a[l];
-    a[l + 1].colwise() += bias(l);
-    if (l + 1 < layers) a[l + 1] = a[l + 1].array().tanh().matrix();
-  }
+  net.propagate_batch(parameters, U, a);
   Eigen::Map<Eigen::MatrixXd>(residuals, m, n) = a[layers] - V;
   if (jacobian == nullptr) return;
   Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> J(jacobian, n * m, P);
@@ -54,7 +42,7 @@ void mlp_residuals(const Mlp& net, const double* parameters, const Eigen::Matrix
         for (int i = 0; i < out; ++i) row[b0 + i] = delta(i, s);
       }
       if (l > 0) {
-        previous.noalias() = weight(l).transpose() * delta;
+        previous.noalias() = net.weight(l, parameters).transpose() * delta;
         previous.array() *= 1.0 - a[l].array().square();
         delta.swap(previous);
       }
@@ -63,8 +51,6 @@ void mlp_residuals(const Mlp& net, const double* parameters, const Eigen::Matrix
 }
 
 namespace {
-
-constexpr Eigen::Index kChunkSamples = 500;  // fixed: the blocks do not depend on threads
 
 // The residual blocks the plugin asks for: fixed chunks of samples.
 struct Chunks {
@@ -106,8 +92,8 @@ MlpTrainingSummary train_mlp_levenberg_marquardt(Mlp& net, const Eigen::MatrixXd
   initialise_mlp(net, options.seed);
   Eigen::VectorXd p = net.parameters();
   Chunks chunks{net, {}, {}, {}, options, 1.0 / static_cast<double>(U.cols() * V.rows())};
-  for (Eigen::Index first = 0; first < U.cols(); first += kChunkSamples) {
-    const Eigen::Index count = std::min(kChunkSamples, U.cols() - first);
+  for (Eigen::Index first = 0; first < U.cols(); first += kMlpChunkSamples) {
+    const Eigen::Index count = std::min(kMlpChunkSamples, U.cols() - first);
     chunks.u.emplace_back(U.middleCols(first, count));
     chunks.v.emplace_back(V.middleCols(first, count));
     chunks.residuals.push_back(static_cast<int>(count * V.rows()));

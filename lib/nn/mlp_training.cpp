@@ -11,24 +11,20 @@
 
 namespace sptune {
 
-namespace {
-constexpr Eigen::Index kChunkSamples = 500;  // fixed: the summation order does not depend on threads
-}
-
 MlpBatchLoss::MlpBatchLoss(const Mlp& shape, Eigen::MatrixXd U, Eigen::MatrixXd V, int threads)
-    : sizes_(shape.layer_sizes()), u_(std::move(U)), v_(std::move(V)), threads_(std::max(1, threads)) {
+    : shape_(shape), u_(std::move(U)), v_(std::move(V)), threads_(std::max(1, threads)) {
   if (u_.rows() != shape.inputs() || v_.rows() != shape.outputs() || u_.cols() != v_.cols() || u_.cols() == 0)
     throw std::invalid_argument("MlpBatchLoss: data do not match the network");
-  for (int l = 0; l < shape.layer_count(); ++l) offsets_.push_back(shape.weight_offset(l));
-  for (Eigen::Index first = 0; first < u_.cols(); first += kChunkSamples) {
+  const std::vector<int>& sizes = shape.layer_sizes();
+  for (Eigen::Index first = 0; first < u_.cols(); first += kMlpChunkSamples) {
     Chunk c;
     c.first = first;
-    c.count = std::min(kChunkSamples, u_.cols() - first);
-    c.a.resize(sizes_.size());
-    c.delta.resize(sizes_.size() - 1);
-    for (std::size_t l = 1; l < sizes_.size(); ++l) {
-      c.a[l].resize(sizes_[l], c.count);
-      c.delta[l - 1].resize(sizes_[l], c.count);
+    c.count = std::min(kMlpChunkSamples, u_.cols() - first);
+    c.a.resize(sizes.size());
+    c.delta.resize(sizes.size() - 1);
+    for (std::size_t l = 1; l < sizes.size(); ++l) {
+      c.a[l].resize(sizes[l], c.count);
+      c.delta[l - 1].resize(sizes[l], c.count);
     }
     c.gradient.resize(shape.parameter_count());
     chunks_.push_back(std::move(c));
@@ -36,24 +32,10 @@ MlpBatchLoss::MlpBatchLoss(const Mlp& shape, Eigen::MatrixXd U, Eigen::MatrixXd 
 }
 
 double MlpBatchLoss::chunk_loss(Chunk& c, const double* p, bool with_gradient) const {
-  const int layers = static_cast<int>(sizes_.size()) - 1;
-  auto weight = [&](int l) {
-    return Eigen::Map<const Eigen::MatrixXd>(p + offsets_[l], sizes_[l + 1], sizes_[l]);
-  };
-  auto bias = [&](int l) {
-    return Eigen::Map<const Eigen::VectorXd>(p + offsets_[l] + Eigen::Index(sizes_[l + 1]) * sizes_[l],
-                                             sizes_[l + 1]);
-  };
+  const int layers = shape_.layer_count();
+  const std::vector<int>& sizes = shape_.layer_sizes();
   const auto input = u_.middleCols(c.first, c.count);
-  for (int l = 0; l < layers; ++l) {
-    Eigen::MatrixXd& out = c.a[l + 1];
-    if (l == 0)
-      out.noalias() = weight(l) * input;
-    else
-      out.noalias() = weight(l) * c.a[l];
-    out.colwise() += bias(l);
-    if (l + 1 < layers) out = out.array().tanh().matrix();
-  }
+  shape_.propagate_batch(p, input, c.a);
   const double scale = 1.0 / static_cast<double>(u_.cols() * v_.rows());
   Eigen::MatrixXd& d = c.delta[layers - 1];
   d = c.a[layers] - v_.middleCols(c.first, c.count);
@@ -62,15 +44,16 @@ double MlpBatchLoss::chunk_loss(Chunk& c, const double* p, bool with_gradient) c
   d *= 2.0 * scale;
   for (int l = layers - 1; l >= 0; --l) {
     const Eigen::MatrixXd& dl = c.delta[l];
-    Eigen::Map<Eigen::MatrixXd> gw(c.gradient.data() + offsets_[l], sizes_[l + 1], sizes_[l]);
+    const Eigen::Index offset = shape_.weight_offset(l);
+    Eigen::Map<Eigen::MatrixXd> gw(c.gradient.data() + offset, sizes[l + 1], sizes[l]);
     if (l == 0)
       gw.noalias() = dl * input.transpose();
     else
       gw.noalias() = dl * c.a[l].transpose();
-    Eigen::Map<Eigen::VectorXd>(c.gradient.data() + offsets_[l] + Eigen::Index(sizes_[l + 1]) * sizes_[l],
-                                sizes_[l + 1]) = dl.rowwise().sum();
+    Eigen::Map<Eigen::VectorXd>(c.gradient.data() + offset + Eigen::Index(sizes[l + 1]) * sizes[l], sizes[l + 1]) =
+        dl.rowwise().sum();
     if (l > 0) {
-      c.delta[l - 1].noalias() = weight(l).transpose() * dl;
+      c.delta[l - 1].noalias() = shape_.weight(l, p).transpose() * dl;
       c.delta[l - 1].array() *= 1.0 - c.a[l].array().square();
     }
   }

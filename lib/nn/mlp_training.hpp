@@ -15,6 +15,10 @@
 
 namespace sptune {
 
+// Samples per chunk of a batch loss or a Levenberg-Marquardt residual block:
+// fixed, so that no sum depends on the thread count.
+inline constexpr Eigen::Index kMlpChunkSamples = 500;
+
 // MSE and gradient of a network on a data set (columns are samples).
 class MlpBatchLoss {
  public:
@@ -36,8 +40,7 @@ class MlpBatchLoss {
   };
   double chunk_loss(Chunk& c, const double* p, bool with_gradient) const;
 
-  std::vector<int> sizes_;
-  std::vector<Eigen::Index> offsets_;
+  Mlp shape_;
   Eigen::MatrixXd u_, v_;
   std::vector<Chunk> chunks_;
   int threads_;
